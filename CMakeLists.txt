@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.22)
+project(candela LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(CANDELA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(CANDELA_BENCH "Build the Google Benchmark binaries" ON)
+
+# Release with assertions: optimised, asserts kept (the test build).
+set(CMAKE_CXX_FLAGS_RELWITHASSERTS "-O2 -g1" CACHE STRING "" FORCE)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithAsserts)
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic -Werror)
+if(CANDELA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(TBB REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+# Each folder of src/ is one library; the link graph enforces the layering
+# core <- parallel <- scene <- shading <- raster; io is the only user of file-format libraries.
+function(candela_library name)
+  cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(candela_${name} STATIC ${srcs})
+  target_include_directories(candela_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
+  target_link_libraries(candela_${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+endfunction()
+
+candela_library(core)
+candela_library(parallel DEPS candela_core TBB::tbb)
+candela_library(scene DEPS candela_core)
+candela_library(shading DEPS candela_scene)
+candela_library(raster DEPS candela_shading candela_parallel)
+candela_library(io DEPS candela_scene
+                PRIVATE_DEPS nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader PkgConfig::STB)
+
+add_executable(candela ${CMAKE_SOURCE_DIR}/apps/candela/main.cpp
+                       ${CMAKE_SOURCE_DIR}/apps/candela/bench.cpp)
+target_link_libraries(candela PRIVATE candela_raster candela_io CLI11::CLI11)
+target_compile_definitions(candela PRIVATE CANDELA_DEFAULT_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
+
+enable_testing()
+add_subdirectory(tests)
+if(CANDELA_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,39 @@
+# The two commands of the README. Both install missing Debian packages first.
+BUILD       ?= build
+BUILD_ASAN  ?= build-asan
+JOBS        ?= $(shell nproc)
+
+.PHONY: all deps build demo test sanitize bench clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+# Release with assertions: -O2 without -DNDEBUG, so every assert in the pipeline stays armed.
+$(BUILD)/build.ninja: | deps
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithAsserts
+
+build: deps $(BUILD)/build.ninja
+	cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	$(BUILD)/candela render -o demo.png --stats
+	@echo "wrote demo.png"
+
+test: build
+	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# Address and undefined-behaviour sanitizers over the whole test suite.
+$(BUILD_ASAN)/build.ninja: | deps
+	cmake -S . -B $(BUILD_ASAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCANDELA_SANITIZE=ON -DCANDELA_BENCH=OFF
+
+sanitize: deps $(BUILD_ASAN)/build.ninja
+	cmake --build $(BUILD_ASAN) -j $(JOBS)
+	cd $(BUILD_ASAN) && ctest --output-on-failure -j $(JOBS)
+
+bench: build
+	$(BUILD)/candela bench
+
+clean:
+	rm -rf $(BUILD) $(BUILD_ASAN)

@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(srcs)
+  add_executable(bench_stages ${srcs})
+  target_link_libraries(bench_stages PRIVATE candela_raster candela_io benchmark::benchmark_main)
+endif()

@@ -1,0 +1,25 @@
+// Sub-pixel fixed point for window coordinates: the one place the snapping rule lives.
+// 8 fractional bits, as llvmpipe: a vertex moves by at most 1/512 pixel when snapped, and edge
+// functions over images up to kMaxImageSize pixels stay exact in 64-bit integers.
+#pragma once
+#include <cmath>
+#include <cstdint>
+
+namespace candela {
+
+constexpr int kSubpixelBits = 8;
+constexpr int32_t kSubpixelOne = 1 << kSubpixelBits;
+constexpr int32_t kSubpixelHalf = kSubpixelOne / 2;
+// Largest image side. Snapped coordinates fit in 24 bits (with margin for clipping round-off),
+// edge-function products in 48 bits.
+constexpr int kMaxImageSize = 16384;
+
+// Round to nearest (ties away from zero), the snapping rule. The caller guarantees |v| is
+// within the clipped viewport plus round-off, so the result fits comfortably in int32.
+inline int32_t snap_to_fixed(double v) {
+  return static_cast<int32_t>(std::lround(v * kSubpixelOne));
+}
+// Centre of pixel i (pixel centres at half-integers) in fixed point.
+constexpr int64_t pixel_center_fixed(int i) { return int64_t{i} * kSubpixelOne + kSubpixelHalf; }
+
+}  // namespace candela

@@ -1,0 +1,44 @@
+// Result<T>: a value, or an Error that names the file, the line (0 when there is none) and what is
+// wrong. Parsing and I/O return it; the CLI prints the error and exits 1.
+#pragma once
+#include <string>
+#include <utility>
+#include <variant>
+
+namespace candela {
+
+struct Error {
+  std::string file;
+  int line = 0;
+  std::string message;
+
+  // "file:line: message", "file: message" or "message", as compilers print them.
+  std::string to_string() const {
+    std::string s;
+    if (!file.empty()) s += file + (line > 0 ? ":" + std::to_string(line) : "") + ": ";
+    return s + message;
+  }
+};
+
+template <class T>
+class Result {
+ public:
+  Result(T value) : v_(std::move(value)) {}
+  Result(Error error) : v_(std::move(error)) {}
+
+  bool ok() const { return v_.index() == 0; }
+  explicit operator bool() const { return ok(); }
+  T& value() & { return std::get<0>(v_); }
+  T&& value() && { return std::get<0>(std::move(v_)); }
+  const T& value() const& { return std::get<0>(v_); }
+  T& operator*() & { return value(); }
+  const T& operator*() const& { return value(); }
+  T* operator->() { return &value(); }
+  const T* operator->() const { return &value(); }
+  const Error& error() const { return std::get<1>(v_); }
+
+ private:
+  std::variant<T, Error> v_;
+};
+
+}  // namespace candela

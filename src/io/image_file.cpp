@@ -1,0 +1,29 @@
+// PNG writing: an Image8 (rows top to bottom, 1, 3 or 4 channels) in, a file on disk out,
+// through stb_image_write (its implementation lives in libstb). The image is checked first so
+// stb never reads past the pixel buffer; a failed write is an Error naming the path.
+#include "io/image_file.h"
+
+#include <stb_image_write.h>
+
+#include "core/fixed.h"
+
+namespace candela::io {
+
+Result<bool> write_png(const std::string& path, const Image8& image) {
+  if (image.width <= 0 || image.height <= 0 || image.width > kMaxImageSize ||
+      image.height > kMaxImageSize)
+    return Error{path, 0,
+                 "cannot write a " + std::to_string(image.width) + "x" +
+                     std::to_string(image.height) + " image"};
+  if (image.channels != 1 && image.channels != 3 && image.channels != 4)
+    return Error{path, 0, "unsupported channel count " + std::to_string(image.channels)};
+  const size_t stride = static_cast<size_t>(image.width) * image.channels;
+  if (image.pixels.size() != stride * image.height)
+    return Error{path, 0, "pixel buffer size does not match width * height * channels"};
+  const int ok = stbi_write_png(path.c_str(), image.width, image.height, image.channels,
+                                image.pixels.data(), static_cast<int>(stride));
+  if (!ok) return Error{path, 0, "cannot write PNG (unwritable folder or disk full?)"};
+  return true;
+}
+
+}  // namespace candela::io

@@ -1,0 +1,43 @@
+// Executor: a tbb::task_arena of a fixed size; simple_partitioner so chunks follow `grain`.
+#include "parallel/parallel_for.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+namespace candela::parallel {
+
+struct Executor::Arena {
+  // Lets an arena have more threads than cores (TBB caps workers at the core count otherwise),
+  // so "--threads 7" on two cores really runs seven.
+  tbb::global_control allow;
+  tbb::task_arena arena;
+  explicit Arena(int n)
+      : allow(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(n)), arena(n) {}
+};
+
+Executor::Executor(int threads)
+    : threads_(threads > 0 ? threads : tbb::info::default_concurrency()),
+      arena_(std::make_unique<Arena>(threads_)) {}
+
+Executor::~Executor() = default;
+
+void Executor::parallel_for(size_t n, size_t grain,
+                            const std::function<void(size_t, size_t)>& body) {
+  if (n == 0) return;
+  if (grain == 0) grain = 1;
+  if (threads_ == 1 || n <= grain) {
+    for (size_t b = 0; b < n; b += grain) body(b, std::min(n, b + grain));
+    return;
+  }
+  arena_->arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<size_t>(0, n, grain),
+        [&](const tbb::blocked_range<size_t>& r) { body(r.begin(), r.end()); },
+        tbb::simple_partitioner());
+  });
+}
+
+}  // namespace candela::parallel

@@ -1,0 +1,40 @@
+// Stages 7-10 for the pixels one rasterizer found covered: depth test, interpolation, shading
+// and the write into the framebuffer. Both rasterizers call the same per-pixel code, so they
+// give identical pictures whenever they give identical coverage.
+// In: a TriangleSetup, its DrawState and covered pixels (4x4 block masks or spans).
+// Out: colour, depth (and overdraw counts) written; counters incremented.
+#pragma once
+#include <span>
+
+#include "raster/draw_state.h"
+#include "raster/framebuffer.h"
+#include "raster/pipeline.h"
+#include "raster/rasterize/scan.h"
+#include "raster/rasterize/scanline.h"
+#include "shading/phong.h"
+
+namespace candela::raster {
+
+struct FragmentContext {
+  Framebuffer* fb = nullptr;
+  std::span<const DrawState> draws;
+  std::span<const shading::ShadingLight> lights;
+  Color ambient;
+  DepthFunc depth_func = DepthFunc::Less;
+  bool depth_write = true;
+};
+
+struct FragmentCounters {
+  size_t covered = 0, depth_failed = 0, shaded = 0;
+  FragmentCounters& operator+=(const FragmentCounters& o) {
+    covered += o.covered, depth_failed += o.depth_failed, shaded += o.shaded;
+    return *this;
+  }
+};
+
+void draw_blocks(const FragmentContext& ctx, const TriangleSetup& t, const BlockMask* blocks,
+                 int count, FragmentCounters& counters);
+void draw_spans(const FragmentContext& ctx, const TriangleSetup& t, std::span<const Span> spans,
+                FragmentCounters& counters);
+
+}  // namespace candela::raster

@@ -1,0 +1,85 @@
+// Framebuffer allocation, clearing and resolve to 8-bit sRGB (tile order -> rows, y flipped).
+#include "raster/framebuffer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <new>
+#include <string>
+
+#include "core/fixed.h"
+#include "shading/color.h"
+
+namespace candela::raster {
+
+Result<Framebuffer> make_framebuffer(int width, int height, bool count_overdraw) {
+  if (width < 1 || height < 1)
+    return Error{"", 0, "image size " + std::to_string(width) + "x" + std::to_string(height) +
+                            " is empty or negative"};
+  if (width > kMaxImageSize || height > kMaxImageSize)
+    return Error{"", 0, "image size " + std::to_string(width) + "x" + std::to_string(height) +
+                            " exceeds the maximum of " + std::to_string(kMaxImageSize) +
+                            " pixels per side"};
+  Framebuffer fb;
+  fb.width = width;
+  fb.height = height;
+  fb.tiles_x = (width + kTileSize - 1) / kTileSize;
+  fb.tiles_y = (height + kTileSize - 1) / kTileSize;
+  const size_t n = size_t(fb.tiles_x) * fb.tiles_y * kTilePixels;
+  try {
+    fb.r.resize(n);
+    fb.g.resize(n);
+    fb.b.resize(n);
+    fb.depth.resize(n, 1.0f);
+    if (count_overdraw) fb.overdraw.resize(n, 0);
+  } catch (const std::bad_alloc&) {
+    return Error{"", 0, "image buffers of " + std::to_string(width) + "x" + std::to_string(height) +
+                            " do not fit in memory"};
+  }
+  return fb;
+}
+
+void clear(Framebuffer& fb, Color background, float depth) {
+  std::fill(fb.r.begin(), fb.r.end(), background.x);
+  std::fill(fb.g.begin(), fb.g.end(), background.y);
+  std::fill(fb.b.begin(), fb.b.end(), background.z);
+  std::fill(fb.depth.begin(), fb.depth.end(), depth);
+  std::fill(fb.overdraw.begin(), fb.overdraw.end(), uint16_t{0});
+}
+
+Image8 to_srgb8(const Framebuffer& fb) {
+  Image8 img{fb.width, fb.height, 3, std::vector<uint8_t>(size_t(fb.width) * fb.height * 3)};
+  for (int y = 0; y < fb.height; ++y) {
+    uint8_t* row = &img.pixels[size_t(fb.height - 1 - y) * fb.width * 3];
+    for (int x = 0; x < fb.width; ++x) {
+      const size_t i = fb.index(x, y);
+      row[3 * x + 0] = shading::srgb8_from_linear(fb.r[i]);
+      row[3 * x + 1] = shading::srgb8_from_linear(fb.g[i]);
+      row[3 * x + 2] = shading::srgb8_from_linear(fb.b[i]);
+    }
+  }
+  return img;
+}
+
+Image8 depth_to_gray8(const Framebuffer& fb, DepthRange* range) {
+  DepthRange r;
+  for (int y = 0; y < fb.height; ++y)
+    for (int x = 0; x < fb.width; ++x) {
+      const float d = fb.depth[fb.index(x, y)];
+      if (d < 1.0f) r.lo = std::min(r.lo, d), r.hi = std::max(r.hi, d);
+    }
+  Image8 img{fb.width, fb.height, 1, std::vector<uint8_t>(size_t(fb.width) * fb.height, 0)};
+  const float span = r.hi > r.lo ? r.hi - r.lo : 1.0f;
+  for (int y = 0; y < fb.height; ++y)
+    for (int x = 0; x < fb.width; ++x) {
+      const float d = fb.depth[fb.index(x, y)];
+      if (d >= 1.0f) continue;
+      const float t = 1.0f - (d - r.lo) / span;  // nearest white
+      // Covered pixels map to 1..255 so that the farthest one stays distinct from the background.
+      img.pixels[size_t(fb.height - 1 - y) * fb.width + x] =
+          static_cast<uint8_t>(std::lround(std::clamp(1.0f + t * 254.0f, 1.0f, 255.0f)));
+    }
+  if (range) *range = r;
+  return img;
+}
+
+}  // namespace candela::raster

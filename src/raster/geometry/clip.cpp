@@ -1,0 +1,125 @@
+// Stage 4, homogeneous clipping (Sutherland and Hodgman, "Reentrant polygon clipping", 1974;
+// in clip space before the divide, as Blinn and Newell, "Clipping using homogeneous
+// coordinates", 1978).
+// In: a triangle of ClipVertex in clip space and a mask of planes to clip against.
+// Out: a convex polygon of 0 or 3..9 vertices in the input's winding, every vertex inside the
+// selected planes up to round-off.
+// Rules:
+//  - inside means d >= 0 (a vertex on a plane is kept); a NaN distance is outside, and
+//    clip_outcode marks a point with any NaN coordinate outside all six planes;
+//  - a new vertex is interpolated from the inside vertex toward the outside one with
+//    t = d_in / (d_in - d_out) (Masked Occlusion Culling's symmetric clip), so two triangles
+//    sharing an edge get bit-identical vertices whichever way they traverse it;
+//  - the new vertex is then put exactly on the plane (x = -w for the left plane, ...), so the
+//    clipped coordinate is exactly +-1 in NDC;
+//  - a triangle with a non-finite position is degenerate data and is dropped (count 0).
+// For a perspective projection with near > 0, w + z >= 0 is equivalent to w >= near, so every
+// vertex leaving the near clip has w > 0, including triangles that cross the eye plane.
+#include "raster/geometry/clip.h"
+
+#include <cassert>
+#include <cmath>
+
+namespace candela::raster {
+
+float clip_distance(const Vec4& p, int index) {
+  assert(index >= 0 && index < 6);
+  const float c = p[index / 2];
+  return (index % 2 == 0) ? p.w + c : p.w - c;
+}
+
+uint8_t clip_outcode(const Vec4& p) {
+  // A NaN anywhere poisons every distance that a later transform or lerp would compute.
+  if (std::isnan(p.x) || std::isnan(p.y) || std::isnan(p.z) || std::isnan(p.w)) return kClipAll;
+  uint8_t code = 0;
+  for (int i = 0; i < 6; ++i)
+    if (!(clip_distance(p, i) >= 0)) code |= static_cast<uint8_t>(1u << i);  // inf - inf too
+  return code;
+}
+
+namespace {
+
+void copy_vertex(const ClipVertex& from, int num_varyings, ClipVertex& to) {
+  to.pos = from.pos;
+  for (int k = 0; k < num_varyings; ++k) to.var[k] = from.var[k];
+}
+
+// The point where the edge from `in` (d_in > 0) to `out` (d_out < 0) meets plane `index`.
+// Evaluated in double and rounded once, so its only inputs are the two endpoints: the same
+// edge gives the same bits in every triangle that owns it.
+ClipVertex intersect(const ClipVertex& in, float d_in, const ClipVertex& out, float d_out,
+                     int index, int num_varyings) {
+  const double t = static_cast<double>(d_in) / (static_cast<double>(d_in) - d_out);
+  const auto lerp = [t](float a, float b) {
+    return static_cast<float>(a + (static_cast<double>(b) - a) * t);
+  };
+  ClipVertex r;
+  r.pos = {lerp(in.pos.x, out.pos.x), lerp(in.pos.y, out.pos.y), lerp(in.pos.z, out.pos.z),
+           lerp(in.pos.w, out.pos.w)};
+  // On the plane exactly: c = -w for w + c >= 0, c = w for w - c >= 0.
+  const float on_plane = (index % 2 == 0) ? -r.pos.w : r.pos.w;
+  if (index / 2 == 0) r.pos.x = on_plane;
+  else if (index / 2 == 1) r.pos.y = on_plane;
+  else r.pos.z = on_plane;
+  for (int k = 0; k < num_varyings; ++k) r.var[k] = lerp(in.var[k], out.var[k]);
+  return r;
+}
+
+// One Sutherland-Hodgman pass: polygon `src` (n vertices) against plane `index` into `dst`.
+int clip_against_plane(const ClipVertex* src, int n, int index, int num_varyings,
+                       ClipVertex* dst) {
+  int m = 0;
+  const auto emit = [&](const ClipVertex& v) {
+    // A convex polygon gains at most one vertex per plane: 3 + 6 = kMaxClippedVertices.
+    assert(m < kMaxClippedVertices);
+    dst[m++] = v;
+  };
+  for (int i = 0; i < n; ++i) {
+    const ClipVertex& cur = src[i];
+    const ClipVertex& next = src[i + 1 == n ? 0 : i + 1];
+    const float d_cur = clip_distance(cur.pos, index);
+    const float d_next = clip_distance(next.pos, index);
+    const bool in_cur = d_cur >= 0, in_next = d_next >= 0;
+    if (in_cur) emit(cur);
+    // A crossing whose inside end lies on the plane (d == 0) is that end itself, already
+    // emitted (or about to be); skipping it keeps duplicates out.
+    if (in_cur && !in_next && d_cur > 0)
+      emit(intersect(cur, d_cur, next, d_next, index, num_varyings));
+    else if (!in_cur && in_next && d_next > 0)
+      emit(intersect(next, d_next, cur, d_cur, index, num_varyings));
+  }
+  return m;
+}
+
+}  // namespace
+
+void clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
+                   int num_varyings, uint8_t planes, ClippedPolygon& out) {
+  assert(num_varyings >= 0 && num_varyings <= kMaxVaryings);
+  out.count = 0;
+  if (!is_finite(a.pos) || !is_finite(b.pos) || !is_finite(c.pos)) return;
+
+  // Ping-pong between out.v and a scratch buffer; the last pass must land in out.v.
+  ClipVertex scratch[kMaxClippedVertices];
+  int passes = 0;
+  for (int i = 0; i < 6; ++i) passes += (planes >> i) & 1;
+  ClipVertex* src = (passes % 2 == 0) ? out.v : scratch;
+  ClipVertex* dst = (passes % 2 == 0) ? scratch : out.v;
+
+  copy_vertex(a, num_varyings, src[0]);
+  copy_vertex(b, num_varyings, src[1]);
+  copy_vertex(c, num_varyings, src[2]);
+  int n = 3;
+  for (int i = 0; i < 6 && n > 0; ++i) {
+    if (!(planes & (1u << i))) continue;
+    n = clip_against_plane(src, n, i, num_varyings, dst);
+    ClipVertex* t = src;
+    src = dst;
+    dst = t;
+  }
+  // Early exit (n == 0) may leave the result in the scratch buffer; it is empty then anyway.
+  out.count = n >= 3 ? n : 0;
+  assert(out.count == 0 || src == out.v);
+}
+
+}  // namespace candela::raster

@@ -1,0 +1,292 @@
+// The rasterization pipeline: the one place that knows the stage order (see pipeline.h).
+// Geometry (transform, cull, clip, setup, bin) runs in submission order; set-up triangles are
+// flushed to the tiles in batches (as llvmpipe flushes its scene), and every tile applies its
+// triangles in submission order, so the picture does not depend on the thread count.
+#include "raster/pipeline.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+#include <utility>
+
+#include "core/timer.h"
+#include "parallel/parallel_for.h"
+#include "raster/draw_state.h"
+#include "raster/fragment/output.h"
+#include "raster/fragment/shade.h"
+#include "raster/geometry/clip.h"
+#include "raster/geometry/cull.h"
+#include "raster/geometry/vertex_transform.h"
+#include "raster/rasterize/bin.h"
+#include "raster/rasterize/scan.h"
+#include "raster/rasterize/scanline.h"
+#include "scene/camera.h"
+
+namespace candela::raster {
+namespace {
+
+// Set-up triangles held before a flush to the tiles: bounds the memory of huge meshes (about
+// 9 MB of setups) while keeping every tile's list long enough to amortise the flush.
+constexpr size_t kSetupBatch = size_t{1} << 15;
+
+class FrameRenderer {
+ public:
+  FrameRenderer(const RasterSettings& s, Framebuffer& fb, parallel::Executor& ex, RasterStats& st)
+      : settings_(s), fb_(fb), executor_(ex), stats_(st) {
+    bins_.reset(fb.tiles_x, fb.tiles_y);
+    tile_counters_.resize(bins_.tile.size());
+  }
+
+  // Classifies, orients, sets up and bins one window-space triangle.
+  void emit(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c, uint32_t draw,
+            bool two_sided, int num_varyings) {
+    const FaceResult face = classify_face(a, b, c, settings_.cull, settings_.front_face, two_sided);
+    if (face == FaceResult::Degenerate) {
+      ++stats_.triangles_degenerate;
+      return;
+    }
+    if (face == FaceResult::Culled) {
+      ++stats_.triangles_culled;
+      return;
+    }
+    // Setup wants counter-clockwise corners: reverse clockwise ones (same pixels, same rule).
+    const bool ccw = signed_area_fixed(a, b, c) > 0;
+    TriangleSetup& t = setups_.emplace_back();
+    if (!setup_triangle(a, ccw ? b : c, ccw ? c : b, num_varyings, Viewport{fb_.width, fb_.height}, t)) {
+      setups_.pop_back();
+      return;
+    }
+    t.draw = draw;
+    t.front_facing = face == FaceResult::Front;
+    ++stats_.triangles_rasterized;
+    if (painter()) {
+      depth_keys_.push_back(a.z + b.z + c.z);
+      return;
+    }
+    stats_.tile_bins += static_cast<size_t>(bin_triangle(bins_, t, static_cast<uint32_t>(setups_.size() - 1)));
+    if (setups_.size() >= kSetupBatch) flush();
+  }
+
+  // Painter's algorithm: farthest first by the centroid's depth, ties in submission order.
+  void sort_for_painter() {
+    std::vector<uint32_t> order(setups_.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](uint32_t i, uint32_t j) { return depth_keys_[i] > depth_keys_[j]; });
+    std::vector<TriangleSetup> sorted;
+    sorted.reserve(setups_.size());
+    for (uint32_t i : order) sorted.push_back(setups_[i]);
+    setups_ = std::move(sorted);
+    for (uint32_t i = 0; i < setups_.size(); ++i)
+      stats_.tile_bins += static_cast<size_t>(bin_triangle(bins_, setups_[i], i));
+    depth_keys_.clear();
+  }
+
+  void flush() {
+    if (setups_.empty()) return;
+    Stopwatch sw;
+    if (settings_.rasterizer == RasterizerKind::Scanline) {
+      FragmentCounters& c = tile_counters_[0];
+      for (const TriangleSetup& t : setups_) {
+        spans_.clear();
+        scanline_spans(t, spans_);
+        draw_spans(ctx, t, spans_, c);
+      }
+    } else {
+      executor_.parallel_for(bins_.tile.size(), 1, [&](size_t begin, size_t end) {
+        BlockMask blocks[kMaxBlocksPerTile];
+        for (size_t tile = begin; tile < end; ++tile) {
+          const int tx = static_cast<int>(tile % bins_.tiles_x) * kTileSize;
+          const int ty = static_cast<int>(tile / bins_.tiles_x) * kTileSize;
+          for (uint32_t idx : bins_.tile[tile]) {
+            const TriangleSetup& t = setups_[idx];
+            const int n = scan_tile(t, tx, ty, blocks);
+            draw_blocks(ctx, t, blocks, n, tile_counters_[tile]);
+          }
+        }
+      });
+    }
+    setups_.clear();
+    bins_.clear();
+    stats_.ms_raster += sw.milliseconds();
+  }
+
+  void finish() {
+    if (painter()) sort_for_painter();
+    flush();
+    FragmentCounters total;
+    for (const FragmentCounters& c : tile_counters_) total += c;
+    stats_.fragments_covered = total.covered;
+    stats_.depth_failures = total.depth_failed;
+    stats_.fragments_shaded = total.shaded;
+  }
+
+  bool painter() const { return settings_.hidden_surface == HiddenSurface::Painter; }
+
+  FragmentContext ctx;
+
+ private:
+  const RasterSettings& settings_;
+  Framebuffer& fb_;
+  parallel::Executor& executor_;
+  RasterStats& stats_;
+  std::vector<TriangleSetup> setups_;
+  std::vector<float> depth_keys_;
+  Bins bins_;
+  std::vector<FragmentCounters> tile_counters_;
+  std::vector<Span> spans_;
+};
+
+scene::ShadingMode shading_for(const scene::Material& m, const scene::Mesh& mesh,
+                               const RasterSettings& s) {
+  scene::ShadingMode mode = s.shading.value_or(m.shading);
+  // Without vertex normals there is nothing to interpolate: fall back to face normals.
+  if (mesh.normals.size() != mesh.positions.size() &&
+      (mode == scene::ShadingMode::Gouraud || mode == scene::ShadingMode::Phong))
+    mode = scene::ShadingMode::Flat;
+  return mode;
+}
+
+}  // namespace
+
+Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& settings,
+                           Framebuffer& fb) {
+  Stopwatch total;
+  RasterStats stats;
+  const auto cam = scene::camera_matrices(scene.camera, float(fb.width) / float(fb.height));
+  if (!cam) return cam.error();
+  if (scene.materials.empty()) return Error{"", 0, "scene has no materials (index 0 is the default)"};
+
+  parallel::Executor executor(settings.threads);
+  const std::vector<shading::ShadingLight> lights =
+      shading::prepare_lights(scene.lights, cam->view_from_world);
+  clear(fb, scene.image.background);
+  const scene::FlattenResult flat = scene::flatten(scene);
+  const Frustum frustum = frustum_planes(cam->clip_from_world);
+  const Viewport viewport{fb.width, fb.height};
+  const bool ortho = scene.camera.projection == scene::Projection::Orthographic;
+
+  std::vector<DrawState> draws;
+  draws.reserve(flat.instances.size());
+  FrameRenderer frame(settings, fb, executor, stats);
+  frame.ctx.fb = &fb;
+  frame.ctx.lights = lights;
+  frame.ctx.ambient = scene.ambient_light;
+  frame.ctx.depth_func = frame.painter() ? DepthFunc::Always : settings.depth_func;
+  frame.ctx.depth_write = !frame.painter();
+
+  TransformedVertices tv;
+  Stopwatch progress_clock;
+  double next_progress = 1.0;
+  for (size_t inst_index = 0; inst_index < flat.instances.size(); ++inst_index) {
+    const scene::Instance& inst = flat.instances[inst_index];
+    if (settings.progress && total.seconds() > next_progress) {
+      std::fprintf(stderr, "\rraster: instance %zu / %zu", inst_index, flat.instances.size());
+      next_progress = total.seconds() + 0.5;
+    }
+    const scene::Mesh& mesh = scene.meshes[inst.mesh];
+    ++stats.instances;
+    const Sphere local = bounding_sphere(scene::mesh_bounds(mesh));
+    const Sphere world{transform_point(inst.world_from_object, local.center),
+                       local.radius * max_scale(inst.world_from_object)};
+    const Containment where = classify_sphere(frustum, world);
+    if (where == Containment::Outside || mesh.triangle_count() == 0) {
+      ++stats.instances_culled;
+      stats.triangles_submitted += mesh.triangle_count();
+      continue;
+    }
+    ++(where == Containment::Inside ? stats.instances_inside : stats.instances_intersecting);
+
+    DrawState& draw = draws.emplace_back();
+    draw.material = &scene.materials[inst.material];
+    draw.shading = shading_for(*draw.material, mesh, settings);
+    draw.num_varyings = varyings_for(draw.shading);
+    draw.orthographic = ortho;
+    draw.node = inst.node;
+    const auto draw_index = static_cast<uint32_t>(draws.size() - 1);
+    frame.ctx.draws = draws;  // storage reserved above: pointers stay valid
+
+    Stopwatch sw_vertex;
+    VertexTransformInput vin;
+    vin.view_from_object = cam->view_from_world * inst.world_from_object;
+    vin.clip_from_object = cam->clip_from_view * vin.view_from_object;
+    vin.normal_view_from_object = normal_matrix(vin.view_from_object);
+    vin.draw = &draw;
+    vin.lights = lights;
+    vin.ambient = scene.ambient_light;
+    vin.viewport = viewport;
+    transform_vertices(mesh, vin, executor, tv);
+    stats.vertices += mesh.vertex_count();
+    stats.ms_vertex += sw_vertex.milliseconds();
+
+    Stopwatch sw_geometry;
+    const double raster_before = stats.ms_raster;
+    const bool flat_shaded = draw.shading == scene::ShadingMode::Flat;
+    const bool two_sided = draw.material->two_sided;
+    const int nv = draw.num_varyings;
+    const size_t nvert = mesh.vertex_count();
+    ClippedPolygon poly;
+    WindowVertex win[kMaxClippedVertices];
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+      ++stats.triangles_submitted;
+      const uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
+      if (i0 >= nvert || i1 >= nvert || i2 >= nvert || !is_finite(tv.clip[i0].pos) ||
+          !is_finite(tv.clip[i1].pos) || !is_finite(tv.clip[i2].pos)) {
+        ++stats.triangles_invalid;
+        continue;
+      }
+      const uint8_t oc0 = tv.outcode[i0], oc1 = tv.outcode[i1], oc2 = tv.outcode[i2];
+      if (oc0 & oc1 & oc2) {  // all three outside one plane
+        ++stats.triangles_clip_rejected;
+        continue;
+      }
+      Color face{};
+      if (flat_shaded) {
+        // The vertex stage left each corner's base colour in var[0..2]; a face takes their mean.
+        const auto base_of = [&](uint32_t i) {
+          return Color{tv.clip[i].var[0], tv.clip[i].var[1], tv.clip[i].var[2]};
+        };
+        const Color base = (base_of(i0) + base_of(i1) + base_of(i2)) / 3.0f;
+        face = flat_face_color(draw, tv.p_view[i0], tv.p_view[i1], tv.p_view[i2], base, lights,
+                               scene.ambient_light);
+      }
+      const auto set_face = [&](float* var) { var[0] = face.x, var[1] = face.y, var[2] = face.z; };
+      if ((oc0 | oc1 | oc2) == 0 && tv.window_ok[i0] && tv.window_ok[i1] && tv.window_ok[i2]) {
+        if (flat_shaded) {
+          win[0] = tv.window[i0], win[1] = tv.window[i1], win[2] = tv.window[i2];
+          for (int k = 0; k < 3; ++k) set_face(win[k].var);
+          frame.emit(win[0], win[1], win[2], draw_index, two_sided, nv);
+        } else {
+          frame.emit(tv.window[i0], tv.window[i1], tv.window[i2], draw_index, two_sided, nv);
+        }
+        continue;
+      }
+      ++stats.triangles_clipped;
+      ClipVertex cv[3] = {tv.clip[i0], tv.clip[i1], tv.clip[i2]};
+      if (flat_shaded)
+        for (ClipVertex& v : cv) set_face(v.var);
+      clip_triangle(cv[0], cv[1], cv[2], nv, oc0 | oc1 | oc2, poly);
+      if (poly.count < 3) {
+        ++stats.triangles_clip_rejected;
+        continue;
+      }
+      bool ok = true;
+      for (int k = 0; k < poly.count && ok; ++k) ok = to_window(poly.v[k], viewport, nv, win[k]);
+      if (!ok) {
+        ++stats.triangles_invalid;
+        continue;
+      }
+      stats.triangles_from_clipping += static_cast<size_t>(poly.count - 2);
+      for (int k = 1; k + 1 < poly.count; ++k)
+        frame.emit(win[0], win[k], win[k + 1], draw_index, two_sided, nv);
+    }
+    stats.ms_geometry += sw_geometry.milliseconds() - (stats.ms_raster - raster_before);
+  }
+  frame.ctx.draws = draws;
+  frame.finish();
+  if (settings.progress && total.seconds() > 1.0) std::fprintf(stderr, "\rraster: done%30s\n", "");
+  stats.ms_total = total.milliseconds();
+  return stats;
+}
+
+}  // namespace candela::raster

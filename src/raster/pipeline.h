@@ -1,0 +1,60 @@
+// The rasterization pipeline: the one place that knows the stage order.
+//   scene graph -> instances -> [object cull] -> vertex transform and lighting ->
+//   [triangle cull] -> clip (homogeneous) -> divide + viewport + snap -> setup -> bin ->
+//   scan (tiled or scanline) -> interpolate -> depth test -> shade -> framebuffer
+// In: a Scene and settings. Out: the framebuffer and what every stage did (RasterStats).
+// The picture is bit-identical for any thread count: geometry runs in submission order and
+// every tile applies its triangles in that order.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "core/result.h"
+#include "raster/framebuffer.h"
+#include "raster/geometry/cull.h"
+#include "raster/rasterize/triangle_setup.h"
+#include "scene/scene.h"
+
+namespace candela::raster {
+
+enum class RasterizerKind : uint8_t { Tiled, Scanline };
+enum class DepthFunc : uint8_t { Less, LessEqual, Greater, GreaterEqual, Equal, Always };
+enum class HiddenSurface : uint8_t { ZBuffer, Painter };
+
+struct RasterSettings {
+  int threads = 0;  // 0: all cores
+  RasterizerKind rasterizer = RasterizerKind::Tiled;
+  CullMode cull = CullMode::Back;
+  FrontFace front_face = FrontFace::CounterClockwise;
+  DepthFunc depth_func = DepthFunc::Less;
+  HiddenSurface hidden_surface = HiddenSurface::ZBuffer;
+  std::optional<scene::ShadingMode> shading;  // overrides every material's shading frequency
+  bool count_overdraw = false;  // count fragments per pixel (watertightness tests, --overdraw)
+  bool progress = false;        // progress on stderr for long renders
+};
+
+struct RasterStats {
+  size_t instances = 0, instances_culled = 0, instances_inside = 0, instances_intersecting = 0;
+  size_t vertices = 0;
+  size_t triangles_submitted = 0;
+  size_t triangles_invalid = 0;      // NaN/inf coordinates or bad indices
+  size_t triangles_degenerate = 0;   // zero snapped area
+  size_t triangles_culled = 0;       // back (or front) faces
+  size_t triangles_clipped = 0;      // sent through the clipper
+  size_t triangles_clip_rejected = 0;  // entirely outside one plane
+  size_t triangles_from_clipping = 0;  // produced by fanning clipped polygons
+  size_t triangles_rasterized = 0;   // set up and binned
+  size_t tile_bins = 0;              // (triangle, tile) pairs
+  size_t fragments_covered = 0;      // pixel centres inside a triangle
+  size_t depth_failures = 0;
+  size_t fragments_shaded = 0;
+  double ms_vertex = 0, ms_geometry = 0, ms_raster = 0, ms_total = 0;
+};
+
+// Renders scene into fb (which sets the size; the scene's image size is the caller's business)
+// and returns the stats, or an error for a bad camera.
+Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& settings,
+                           Framebuffer& fb);
+
+}  // namespace candela::raster

@@ -1,0 +1,68 @@
+// Stage 6a, triangle setup: three counter-clockwise WindowVertex in, a TriangleSetup out:
+// integer edge functions with the top-left fill-rule bias folded in, the pixel bounding box
+// clipped to the viewport (the scissor), and plane equations for depth, 1/w and varyings/w.
+//
+// Coverage rule (the one place it lives): pixel (i, j) is covered iff for all three edges
+//   E(X, Y) = a*X + b*Y + c >= 0, with X = pixel_center_fixed(i), Y = pixel_center_fixed(j),
+// where c already holds the bias: an edge that is not top-left has its c lowered by one, so a
+// centre exactly on it (E == 0 before bias) is excluded. For counter-clockwise triangles in
+// window coordinates with y up, an edge v0->v1 is
+//   top:  horizontal with the interior below it, i.e. dy == 0 and dx < 0;
+//   left: going down, i.e. dy < 0.
+// This way two triangles sharing an edge never both cover a pixel and never leave a gap.
+#pragma once
+#include <cstdint>
+
+#include "core/fixed.h"
+#include "raster/geometry/viewport.h"
+
+namespace candela::raster {
+
+struct EdgeFunction {
+  int64_t a = 0, b = 0, c = 0;  // E(X, Y) = a*X + b*Y + c, X and Y in fixed point
+  int64_t at(int64_t x_fixed, int64_t y_fixed) const { return a * x_fixed + b * y_fixed + c; }
+};
+
+// value(px, py) = c + a*(px - ref_x) + b*(py - ref_y), px and py pixel coordinates (float).
+struct PlaneEq {
+  float a = 0, b = 0, c = 0;
+};
+
+struct TriangleSetup {
+  EdgeFunction edge[3];
+  int32_t x[3], y[3];                   // the snapped vertices, counter-clockwise
+  int32_t min_x, min_y, max_x, max_y;   // covered pixels lie in [min, max], inclusive
+  float ref_x, ref_y;                   // vertex 0 in pixels, origin of the plane equations
+  PlaneEq z;                            // window depth, linear in screen space
+  PlaneEq inv_w;                        // 1/w, linear in screen space
+  // Varying k for k < num_varyings. Not affine: the plane of varying/w (perspective-correct),
+  // so a fragment computes var / inv_w. Affine: the plane of the plain varying. Fragment code:
+  //   value = affine ? eval(var[k]) : eval(var[k]) / eval(inv_w).
+  PlaneEq var[kMaxVaryings];
+  uint32_t draw = 0;                    // which draw call (material, shading) it belongs to
+  uint8_t num_varyings = 0;
+  bool front_facing = true;             // false: a back face kept (two-sided or cull none)
+  bool affine = false;                  // equal inv_w (bit-exact) at all three vertices
+};
+
+// v0, v1, v2 must be counter-clockwise with non-zero area (cull.h classify_face). Edge i runs
+// from vertex i to vertex (i+1)%3: a = -dy, b = dx (positive inside), bias in c. The bounding box
+// holds the pixels whose centres lie within the vertices' extent, clipped to the viewport.
+// Returns false when it is empty (nothing to draw). Sets draw = 0 and front_facing = true; the
+// caller sets them.
+bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2,
+                    int num_varyings, Viewport vp, TriangleSetup& out);
+
+// Whether the centre of pixel (i, j) is covered: the reference for every rasterizer.
+inline bool covers(const TriangleSetup& t, int i, int j) {
+  const int64_t X = pixel_center_fixed(i), Y = pixel_center_fixed(j);
+  return t.edge[0].at(X, Y) >= 0 && t.edge[1].at(X, Y) >= 0 && t.edge[2].at(X, Y) >= 0;
+}
+
+// Plane value at the centre of pixel (i, j).
+inline float eval_plane(const PlaneEq& p, const TriangleSetup& t, int i, int j) {
+  return p.c + p.a * ((static_cast<float>(i) + 0.5f) - t.ref_x) +
+         p.b * ((static_cast<float>(j) + 0.5f) - t.ref_y);
+}
+
+}  // namespace candela::raster

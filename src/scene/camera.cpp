@@ -1,0 +1,68 @@
+// Viewing and projection matrices (OpenGL conventions, right-handed view space looking down -z).
+#include "scene/camera.h"
+
+#include <cmath>
+
+namespace candela::scene {
+
+Result<Mat4> look_at(Vec3 eye, Vec3 target, Vec3 up) {
+  if (!is_finite(eye) || !is_finite(target) || !is_finite(up))
+    return Error{"", 0, "camera: eye, target and up must be finite"};
+  const Vec3 view = target - eye;
+  if (length(view) == 0) return Error{"", 0, "camera: eye and target are the same point"};
+  const Vec3 f = normalize(view);
+  const Vec3 side = cross(f, up);
+  // Parallel when the sine of the angle between up and the view direction is ~0. The tolerance
+  // is relative to |up| so that short up vectors behave like long ones.
+  if (length(up) == 0 || length(side) <= 1e-6f * length(up))
+    return Error{"", 0, "camera: the up vector is parallel to the view direction"};
+  const Vec3 s = normalize(side);
+  const Vec3 u = cross(s, f);
+  Mat4 m;
+  m.m[0][0] = s.x, m.m[0][1] = s.y, m.m[0][2] = s.z, m.m[0][3] = -dot(s, eye);
+  m.m[1][0] = u.x, m.m[1][1] = u.y, m.m[1][2] = u.z, m.m[1][3] = -dot(u, eye);
+  m.m[2][0] = -f.x, m.m[2][1] = -f.y, m.m[2][2] = -f.z, m.m[2][3] = dot(f, eye);
+  return m;
+}
+
+Mat4 perspective(float fov_y_deg, float aspect, float near, float far) {
+  const float t = 1.0f / std::tan(radians(fov_y_deg) * 0.5f);
+  Mat4 m;
+  m.m[0][0] = t / aspect;
+  m.m[1][1] = t;
+  m.m[2][2] = (far + near) / (near - far);
+  m.m[2][3] = 2 * far * near / (near - far);
+  m.m[3][2] = -1;
+  m.m[3][3] = 0;
+  return m;
+}
+
+Mat4 orthographic(float height, float aspect, float near, float far) {
+  Mat4 m;
+  m.m[0][0] = 2.0f / (height * aspect);
+  m.m[1][1] = 2.0f / height;
+  m.m[2][2] = -2.0f / (far - near);
+  m.m[2][3] = -(far + near) / (far - near);
+  return m;
+}
+
+Result<CameraMatrices> camera_matrices(const Camera& c, float aspect) {
+  if (!(std::isfinite(c.near) && std::isfinite(c.far) && c.near > 0 && c.far > c.near))
+    return Error{"", 0, "camera: need 0 < near < far"};
+  if (!(std::isfinite(aspect) && aspect > 0)) return Error{"", 0, "camera: bad aspect ratio"};
+  Mat4 proj;
+  if (c.projection == Projection::Perspective) {
+    if (!(c.fov_y_deg > 0 && c.fov_y_deg < 180))
+      return Error{"", 0, "camera: fov_y must be between 0 and 180 degrees"};
+    proj = perspective(c.fov_y_deg, aspect, c.near, c.far);
+  } else {
+    if (!(std::isfinite(c.ortho_height) && c.ortho_height > 0))
+      return Error{"", 0, "camera: ortho_height must be positive"};
+    proj = orthographic(c.ortho_height, aspect, c.near, c.far);
+  }
+  auto view = look_at(c.eye, c.target, c.up);
+  if (!view) return view.error();
+  return CameraMatrices{*view, proj, proj * *view};
+}
+
+}  // namespace candela::scene

@@ -1,0 +1,148 @@
+// The scene model shared by every renderer: meshes, materials, lights, the camera and the
+// scene graph. A Scene owns all of its data in contiguous vectors; nodes refer to meshes and
+// materials by index. It is built by io/ (scene files, OBJ) or by code, then only read.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/bounds.h"
+#include "core/mat4.h"
+#include "core/vec.h"
+
+namespace candela::scene {
+
+using MeshId = uint32_t;
+using MaterialId = uint32_t;
+using NodeId = uint32_t;
+constexpr uint32_t kNone = UINT32_MAX;
+
+// An indexed triangle mesh, one array per attribute (structure of arrays). normals, colors and
+// uvs are either empty or as long as positions.
+struct Mesh {
+  std::string name;
+  std::vector<Vec3> positions;
+  std::vector<Vec3> normals;
+  std::vector<Color> colors;
+  std::vector<Vec2> uvs;
+  std::vector<uint32_t> indices;  // three per triangle, counter-clockwise front faces
+
+  size_t triangle_count() const { return indices.size() / 3; }
+  size_t vertex_count() const { return positions.size(); }
+};
+
+// Bounds of the finite positions (non-finite ones are left to the pipeline to drop and count).
+Bounds3 mesh_bounds(const Mesh& mesh);
+
+// Shading frequency of the Phong model (issue: flat, Gouraud, Phong), or no lighting at all.
+enum class ShadingMode : uint8_t { Flat, Gouraud, Phong, Unlit };
+
+// The Phong reflection model's coefficients, shared by the rasterizer and the ray tracer:
+// I = ka*Ia*C + sum_lights (kd*max(0,N.L)*C + ks*max(0,R.V or N.H)^shininess*S) * light.
+struct Material {
+  std::string name = "default";
+  Color color{0.8f, 0.8f, 0.8f};     // diffuse (and ambient) reflectance, linear
+  Color specular_color{1, 1, 1};
+  float ka = 1.0f;                    // ambient coefficient, times the scene's ambient light
+  float kd = 1.0f;
+  float ks = 0.0f;
+  float shininess = 32.0f;
+  bool blinn = true;                  // Blinn-Phong half vector instead of the reflected ray
+  ShadingMode shading = ShadingMode::Phong;
+  bool two_sided = false;             // never culled; back faces lit with the flipped normal
+  // Used by the ray tracer (recursive reflection and refraction).
+  float reflectivity = 0.0f;
+  float transparency = 0.0f;
+  float ior = 1.5f;
+};
+
+// Light sources. Intensity is linear radiance-like units times colour. Point and spot lights fall
+// off as 1 / (constant + linear*d + quadratic*d^2).
+struct Attenuation {
+  float constant = 1, linear = 0, quadratic = 0;
+};
+struct DirectionalLight {
+  Vec3 direction{0, -1, 0};  // the direction the light travels, world space
+  Color color{1, 1, 1};
+  float intensity = 1;
+};
+struct PointLight {
+  Vec3 position{0, 0, 0};
+  Color color{1, 1, 1};
+  float intensity = 1;
+  Attenuation attenuation;
+};
+struct SpotLight {
+  Vec3 position{0, 0, 0};
+  Vec3 direction{0, -1, 0};
+  Color color{1, 1, 1};
+  float intensity = 1;
+  Attenuation attenuation;
+  float inner_angle_deg = 20;  // full intensity inside, smooth falloff to the outer angle
+  float outer_angle_deg = 30;
+};
+using Light = std::variant<DirectionalLight, PointLight, SpotLight>;
+
+enum class Projection : uint8_t { Perspective, Orthographic };
+
+struct Camera {
+  Vec3 eye{0, 0, 5};
+  Vec3 target{0, 0, 0};
+  Vec3 up{0, 1, 0};
+  Projection projection = Projection::Perspective;
+  float fov_y_deg = 45;       // perspective: vertical field of view
+  float ortho_height = 2;     // orthographic: height of the view volume in world units
+  float near = 0.1f;
+  float far = 100.0f;
+};
+
+// A node of the scene graph: its own transform relative to its parent, an optional mesh drawn
+// with a material, and children. world_from_node = parent's world_from_node * local.
+struct Node {
+  std::string name;
+  Mat4 local;
+  MeshId mesh = kNone;
+  MaterialId material = kNone;  // kNone: the scene's default material (index 0)
+  std::vector<NodeId> children;
+};
+
+struct ImageSettings {
+  int width = 800;
+  int height = 600;
+  Color background{0.05f, 0.05f, 0.08f};
+};
+
+struct Scene {
+  ImageSettings image;
+  Camera camera;
+  Color ambient_light{0.1f, 0.1f, 0.1f};
+  std::vector<Light> lights;
+  std::vector<Material> materials;  // never empty once built: index 0 is the default
+  std::vector<Mesh> meshes;
+  std::vector<Node> nodes;
+  std::vector<NodeId> roots;
+};
+
+// One mesh drawn once: the result of flattening the graph.
+struct Instance {
+  NodeId node;
+  MeshId mesh;
+  MaterialId material;
+  Mat4 world_from_object;
+};
+
+// Walks the graph with an explicit stack (push, multiply, pop; no recursion depth limit) and
+// returns every node that has a mesh, in depth-first order. A child shared by several parents
+// is drawn once per path (instancing). An edge back to a node on the current path (a cycle) or
+// to a missing node is cut and counted; at most kMaxInstances instances are produced.
+constexpr size_t kMaxInstances = size_t{1} << 22;
+struct FlattenResult {
+  std::vector<Instance> instances;
+  size_t edges_cut = 0;       // cycles and references to nodes that do not exist
+  size_t instances_dropped = 0;  // past kMaxInstances
+};
+FlattenResult flatten(const Scene& scene);
+
+}  // namespace candela::scene

@@ -1,0 +1,80 @@
+// Phong and Blinn-Phong local illumination (Phong 1975; Blinn 1977).
+#include "shading/phong.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace candela::shading {
+
+std::vector<ShadingLight> prepare_lights(std::span<const scene::Light> lights,
+                                         const Mat4& space_from_world) {
+  std::vector<ShadingLight> out;
+  out.reserve(lights.size());
+  for (const scene::Light& light : lights) {
+    ShadingLight s;
+    if (const auto* d = std::get_if<scene::DirectionalLight>(&light)) {
+      s.kind = ShadingLight::Kind::Directional;
+      s.to_light = normalize(-transform_vector(space_from_world, d->direction));
+      s.radiance = d->color * d->intensity;
+    } else if (const auto* p = std::get_if<scene::PointLight>(&light)) {
+      s.kind = ShadingLight::Kind::Point;
+      s.position = transform_point(space_from_world, p->position);
+      s.radiance = p->color * p->intensity;
+      s.attenuation = p->attenuation;
+    } else if (const auto* sp = std::get_if<scene::SpotLight>(&light)) {
+      s.kind = ShadingLight::Kind::Spot;
+      s.position = transform_point(space_from_world, sp->position);
+      s.spot_axis = normalize(transform_vector(space_from_world, sp->direction));
+      s.radiance = sp->color * sp->intensity;
+      s.attenuation = sp->attenuation;
+      const float inner = std::min(sp->inner_angle_deg, sp->outer_angle_deg);
+      s.cos_inner = std::cos(radians(inner));
+      s.cos_outer = std::cos(radians(sp->outer_angle_deg));
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+Color phong(const scene::Material& m, Color base, Vec3 p, Vec3 n, Vec3 v,
+            std::span<const ShadingLight> lights, Color ambient) {
+  Color result = ambient * base * m.ka;
+  for (const ShadingLight& light : lights) {
+    Vec3 l = light.to_light;
+    float scale = 1;
+    if (light.kind != ShadingLight::Kind::Directional) {
+      const Vec3 d = light.position - p;
+      const float dist = length(d);
+      if (dist <= 0) continue;
+      l = d / dist;
+      const scene::Attenuation& a = light.attenuation;
+      const float denom = a.constant + a.linear * dist + a.quadratic * dist * dist;
+      scale = denom > 0 ? 1.0f / denom : 1.0f;
+      if (light.kind == ShadingLight::Kind::Spot) {
+        const float c = dot(-l, light.spot_axis);
+        if (c <= light.cos_outer) continue;
+        if (c < light.cos_inner) {
+          const float t = (c - light.cos_outer) / (light.cos_inner - light.cos_outer);
+          scale *= t * t * (3 - 2 * t);  // smoothstep between the cones
+        }
+      }
+    }
+    const float n_dot_l = dot(n, l);
+    if (n_dot_l <= 0) continue;
+    Color c = base * (m.kd * n_dot_l);
+    if (m.ks > 0) {
+      float s;
+      if (m.blinn) {
+        s = std::max(0.0f, dot(n, normalize(l + v)));
+      } else {
+        const Vec3 r = n * (2 * n_dot_l) - l;
+        s = std::max(0.0f, dot(r, v));
+      }
+      if (s > 0) c += m.specular_color * (m.ks * std::pow(s, m.shininess));
+    }
+    result += c * light.radiance * scale;
+  }
+  return result;
+}
+
+}  // namespace candela::shading

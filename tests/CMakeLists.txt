@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test binary per library; tests/<lib>/*.cpp mirror src/<lib>/.
+set(CANDELA_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data")
+set(CANDELA_EXAMPLES "${CMAKE_SOURCE_DIR}/examples")
+function(candela_test lib)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_executable(test_${lib} ${srcs})
+  target_include_directories(test_${lib} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(test_${lib} PRIVATE ${ARGN} GTest::gtest_main)
+  target_compile_definitions(test_${lib} PRIVATE
+    CANDELA_SHARED_DATA="${CANDELA_SHARED_DATA}"
+    CANDELA_EXAMPLES="${CANDELA_EXAMPLES}"
+    CANDELA_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    CANDELA_BINARY="$<TARGET_FILE:candela>")
+  gtest_discover_tests(test_${lib} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+candela_test(core candela_core)
+candela_test(scene candela_scene)
+candela_test(shading candela_shading)
+candela_test(raster candela_raster)
+candela_test(io candela_io candela_raster)
+candela_test(cli candela_io candela_raster)

@@ -1,0 +1,43 @@
+// PNG writing: a valid image round-trips to a file with the PNG signature; bad images and
+// unwritable paths are errors that name the path.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "io/image_file.h"
+
+namespace candela::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(ImageFile, WritesPng) {
+  const fs::path file = fs::temp_directory_path() / "candela_test_write.png";
+  fs::remove(file);
+  Image8 im{4, 3, 3, std::vector<uint8_t>(4 * 3 * 3, 128)};
+  auto r = write_png(file.string(), im);
+  ASSERT_TRUE(r) << r.error().to_string();
+  std::ifstream in(file, std::ios::binary);
+  char sig[8] = {};
+  in.read(sig, 8);
+  EXPECT_EQ(std::string(sig + 1, 3), "PNG");
+  EXPECT_GT(fs::file_size(file), 8u);
+}
+
+TEST(ImageFile, ErrorsNameThePath) {
+  Image8 im{4, 3, 3, std::vector<uint8_t>(4 * 3 * 3, 0)};
+  auto unwritable = write_png("/nonexistent/dir/out.png", im);
+  ASSERT_FALSE(unwritable);
+  EXPECT_EQ(unwritable.error().file, "/nonexistent/dir/out.png");
+
+  Image8 short_buffer{4, 3, 3, std::vector<uint8_t>(5, 0)};
+  EXPECT_FALSE(write_png("/tmp/candela_never.png", short_buffer));
+  Image8 empty{0, 0, 3, {}};
+  EXPECT_FALSE(write_png("/tmp/candela_never.png", empty));
+  Image8 two_channels{1, 1, 2, {0, 0}};
+  EXPECT_FALSE(write_png("/tmp/candela_never.png", two_channels));
+}
+
+}  // namespace
+}  // namespace candela::io
