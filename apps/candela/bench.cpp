@@ -16,6 +16,7 @@
 #include "commands.h"
 #include "core/timer.h"
 #include "io/obj.h"
+#include "raster/frame_memory.h"
 #include "raster/pipeline.h"
 
 namespace candela::app {
@@ -33,10 +34,11 @@ template <class Prepare>
 double time_frames(scene::Scene& sc, const raster::RasterSettings& rs, raster::Framebuffer& fb,
                    const BenchOptions& o, Prepare&& prepare) {
   std::vector<double> ms;
+  raster::FrameMemory memory;
   for (int f = 0; f < o.warmup + o.frames; ++f) {
     prepare(f);
     Stopwatch sw;
-    const auto stats = raster::render(sc, rs, fb);
+    const auto stats = raster::render(sc, rs, fb, &memory);
     const double t = sw.milliseconds();
     if (!stats) {
       std::fprintf(stderr, "bench: %s\n", stats.error().to_string().c_str());

@@ -19,13 +19,6 @@ Mat4 operator*(const Mat4& a, const Mat4& b) {
   return r;
 }
 
-Vec4 operator*(const Mat4& a, Vec4 v) {
-  const auto row = [&](int i) {
-    return a.m[i][0] * v.x + a.m[i][1] * v.y + a.m[i][2] * v.z + a.m[i][3] * v.w;
-  };
-  return {row(0), row(1), row(2), row(3)};
-}
-
 Mat4 transpose(const Mat4& a) {
   Mat4 r;
   for (int i = 0; i < 4; ++i)

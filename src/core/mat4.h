@@ -17,7 +17,12 @@ struct Mat4 {
 };
 
 Mat4 operator*(const Mat4& a, const Mat4& b);
-Vec4 operator*(const Mat4& a, Vec4 v);
+inline Vec4 operator*(const Mat4& a, Vec4 v) {  // inline: the vertex stage's inner loop
+  const auto row = [&](int i) {
+    return a.m[i][0] * v.x + a.m[i][1] * v.y + a.m[i][2] * v.z + a.m[i][3] * v.w;
+  };
+  return {row(0), row(1), row(2), row(3)};
+}
 Mat4 transpose(const Mat4& a);
 // General inverse by cofactors; empty when the matrix is singular or not finite.
 std::optional<Mat4> inverse(const Mat4& a);

@@ -13,6 +13,7 @@
 #include "parallel/parallel_for.h"
 #include "raster/draw_state.h"
 #include "raster/fragment/output.h"
+#include "raster/frame_memory.h"
 #include "raster/fragment/shade.h"
 #include "raster/geometry/clip.h"
 #include "raster/geometry/cull.h"
@@ -31,10 +32,22 @@ constexpr size_t kSetupBatch = size_t{1} << 15;
 
 class FrameRenderer {
  public:
-  FrameRenderer(const RasterSettings& s, Framebuffer& fb, parallel::Executor& ex, RasterStats& st)
-      : settings_(s), fb_(fb), executor_(ex), stats_(st) {
+  FrameRenderer(const RasterSettings& s, Framebuffer& fb, parallel::Executor& ex, RasterStats& st,
+                FrameMemory& memory)
+      : settings_(s),
+        fb_(fb),
+        executor_(ex),
+        stats_(st),
+        setups_(memory.setups),
+        depth_keys_(memory.depth_keys),
+        bins_(memory.bins),
+        tile_counters_(memory.tile_counters),
+        spans_(memory.spans) {
+    setups_.clear();
+    setups_.reserve(kSetupBatch);
+    depth_keys_.clear();
     bins_.reset(fb.tiles_x, fb.tiles_y);
-    tile_counters_.resize(bins_.tile.size());
+    tile_counters_.assign(bins_.tile.size(), FragmentCounters{});
   }
 
   // Classifies, orients, sets up and bins one window-space triangle.
@@ -130,11 +143,11 @@ class FrameRenderer {
   Framebuffer& fb_;
   parallel::Executor& executor_;
   RasterStats& stats_;
-  std::vector<TriangleSetup> setups_;
-  std::vector<float> depth_keys_;
-  Bins bins_;
-  std::vector<FragmentCounters> tile_counters_;
-  std::vector<Span> spans_;
+  std::vector<TriangleSetup>& setups_;
+  std::vector<float>& depth_keys_;
+  Bins& bins_;
+  std::vector<FragmentCounters>& tile_counters_;
+  std::vector<Span>& spans_;
 };
 
 scene::ShadingMode shading_for(const scene::Material& m, const scene::Mesh& mesh,
@@ -150,7 +163,9 @@ scene::ShadingMode shading_for(const scene::Material& m, const scene::Mesh& mesh
 }  // namespace
 
 Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& settings,
-                           Framebuffer& fb) {
+                           Framebuffer& fb, FrameMemory* memory) {
+  FrameMemory local_memory;
+  FrameMemory& mem = memory ? *memory : local_memory;
   Stopwatch total;
   RasterStats stats;
   const auto cam = scene::camera_matrices(scene.camera, float(fb.width) / float(fb.height));
@@ -168,14 +183,14 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
 
   std::vector<DrawState> draws;
   draws.reserve(flat.instances.size());
-  FrameRenderer frame(settings, fb, executor, stats);
+  FrameRenderer frame(settings, fb, executor, stats, mem);
   frame.ctx.fb = &fb;
   frame.ctx.lights = lights;
   frame.ctx.ambient = scene.ambient_light;
   frame.ctx.depth_func = frame.painter() ? DepthFunc::Always : settings.depth_func;
   frame.ctx.depth_write = !frame.painter();
 
-  TransformedVertices tv;
+  TransformedVertices& tv = mem.vertices;
   Stopwatch progress_clock;
   double next_progress = 1.0;
   for (size_t inst_index = 0; inst_index < flat.instances.size(); ++inst_index) {

@@ -52,9 +52,12 @@ struct RasterStats {
   double ms_vertex = 0, ms_geometry = 0, ms_raster = 0, ms_total = 0;
 };
 
+struct FrameMemory;  // frame_memory.h
+
 // Renders scene into fb (which sets the size; the scene's image size is the caller's business)
-// and returns the stats, or an error for a bad camera.
+// and returns the stats, or an error for a bad camera. `memory`, when given, is reused across
+// calls; without it the buffers are allocated for this frame alone.
 Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& settings,
-                           Framebuffer& fb);
+                           Framebuffer& fb, FrameMemory* memory = nullptr);
 
 }  // namespace candela::raster

@@ -1,21 +1,35 @@
-// Stage 7, interpolation at a pixel centre: screen-linear for depth, perspective-correct for
-// the varyings (the planes hold var/w; dividing by the interpolated 1/w recovers var). When all
+// Stage 7, interpolation at pixel centres: screen-linear for depth, perspective-correct for the
+// varyings (the planes hold var/w; dividing by the interpolated 1/w recovers var). When all
 // three vertices share one w (TriangleSetup::affine) the planes hold var itself.
+// Work is split by row: RowInterpolator::begin_row(j) evaluates every plane's c + b*j once, and
+// each pixel adds a*i (triangle_setup.h), so values are bit-identical however a rasterizer
+// walks the pixels.
 #pragma once
 #include "raster/rasterize/triangle_setup.h"
 
 namespace candela::raster {
 
-inline float interpolate_depth(const TriangleSetup& t, int x, int y) { return eval_plane(t.z, t, x, y); }
+struct RowInterpolator {
+  const TriangleSetup& t;
+  float z_row = 0, inv_w_row = 0;
+  float var_row[kMaxVaryings] = {};
 
-inline void interpolate_varyings(const TriangleSetup& t, int x, int y, float* out) {
-  const int n = t.num_varyings;
-  if (t.affine) {
-    for (int k = 0; k < n; ++k) out[k] = eval_plane(t.var[k], t, x, y);
-    return;
+  void begin_row(int j) {
+    z_row = eval_plane_row(t.z, j);
+    inv_w_row = eval_plane_row(t.inv_w, j);
+    for (int k = 0; k < t.num_varyings; ++k) var_row[k] = eval_plane_row(t.var[k], j);
   }
-  const float w = 1.0f / eval_plane(t.inv_w, t, x, y);
-  for (int k = 0; k < n; ++k) out[k] = eval_plane(t.var[k], t, x, y) * w;
-}
+  float depth(int i) const { return z_row + t.z.a * static_cast<float>(i); }
+  void varyings(int i, float* out) const {
+    const int n = t.num_varyings;
+    const float fi = static_cast<float>(i);
+    if (t.affine) {
+      for (int k = 0; k < n; ++k) out[k] = var_row[k] + t.var[k].a * fi;
+      return;
+    }
+    const float w = 1.0f / (inv_w_row + t.inv_w.a * fi);
+    for (int k = 0; k < n; ++k) out[k] = (var_row[k] + t.var[k].a * fi) * w;
+  }
+};
 
 }  // namespace candela::raster

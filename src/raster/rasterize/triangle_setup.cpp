@@ -75,17 +75,18 @@ bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const Window
   const double dx1 = (v1.x - v0.x) * kInvOne, dy1 = (v1.y - v0.y) * kInvOne;
   const double dx2 = (v2.x - v0.x) * kInvOne, dy2 = (v2.y - v0.y) * kInvOne;
   const double inv_det = 1.0 / (dx1 * dy2 - dx2 * dy1);
+  // c is the value extrapolated to the centre of pixel (0, 0), from the rounded gradients so
+  // that the float plane passes through vertex 0 as closely as float allows.
+  const double ref_x = v0.x * kInvOne - 0.5, ref_y = v0.y * kInvOne - 0.5;
   auto plane = [&](double f0, double f1, double f2) {
     const double d1 = f1 - f0, d2 = f2 - f0;
     PlaneEq p;
     p.a = static_cast<float>((d1 * dy2 - d2 * dy1) * inv_det);
     p.b = static_cast<float>((dx1 * d2 - dx2 * d1) * inv_det);
-    p.c = static_cast<float>(f0);
+    p.c = static_cast<float>(f0 - double{p.a} * ref_x - double{p.b} * ref_y);
     return p;
   };
 
-  out.ref_x = static_cast<float>(v0.x * kInvOne);
-  out.ref_y = static_cast<float>(v0.y * kInvOne);
   out.z = plane(v0.z, v1.z, v2.z);
   out.inv_w = plane(v0.inv_w, v1.inv_w, v2.inv_w);
   // Equal w everywhere (orthographic, or a screen-parallel triangle): 1/w is constant, so the

@@ -23,7 +23,10 @@ struct EdgeFunction {
   int64_t at(int64_t x_fixed, int64_t y_fixed) const { return a * x_fixed + b * y_fixed + c; }
 };
 
-// value(px, py) = c + a*(px - ref_x) + b*(py - ref_y), px and py pixel coordinates (float).
+// An attribute as a plane over pixel indices: the value at the centre of pixel (i, j) is
+//   (c + b*j) + a*i   (float, evaluated in exactly this order),
+// so c is the value at the centre of pixel (0, 0). A row's c + b*j can be computed once and
+// reused along the row with bit-identical results, which every rasterizer's fragment loop does.
 struct PlaneEq {
   float a = 0, b = 0, c = 0;
 };
@@ -32,7 +35,6 @@ struct TriangleSetup {
   EdgeFunction edge[3];
   int32_t x[3], y[3];                   // the snapped vertices, counter-clockwise
   int32_t min_x, min_y, max_x, max_y;   // covered pixels lie in [min, max], inclusive
-  float ref_x, ref_y;                   // vertex 0 in pixels, origin of the plane equations
   PlaneEq z;                            // window depth, linear in screen space
   PlaneEq inv_w;                        // 1/w, linear in screen space
   // Varying k for k < num_varyings. Not affine: the plane of varying/w (perspective-correct),
@@ -60,9 +62,9 @@ inline bool covers(const TriangleSetup& t, int i, int j) {
 }
 
 // Plane value at the centre of pixel (i, j).
-inline float eval_plane(const PlaneEq& p, const TriangleSetup& t, int i, int j) {
-  return p.c + p.a * ((static_cast<float>(i) + 0.5f) - t.ref_x) +
-         p.b * ((static_cast<float>(j) + 0.5f) - t.ref_y);
+inline float eval_plane_row(const PlaneEq& p, int j) { return p.c + p.b * static_cast<float>(j); }
+inline float eval_plane(const PlaneEq& p, int i, int j) {
+  return eval_plane_row(p, j) + p.a * static_cast<float>(i);
 }
 
 }  // namespace candela::raster
