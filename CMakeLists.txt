@@ -25,6 +25,7 @@ find_package(TBB REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(pugixml REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
@@ -43,12 +44,14 @@ candela_library(parallel DEPS candela_core TBB::tbb)
 candela_library(scene DEPS candela_core)
 candela_library(shading DEPS candela_scene)
 candela_library(raster DEPS candela_shading candela_parallel)
+candela_library(trace DEPS candela_shading candela_parallel)
 candela_library(io DEPS candela_scene
-                PRIVATE_DEPS nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader PkgConfig::STB)
+                PRIVATE_DEPS nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader PkgConfig::STB
+                             pugixml::pugixml)
 
-add_executable(candela ${CMAKE_SOURCE_DIR}/apps/candela/main.cpp
-                       ${CMAKE_SOURCE_DIR}/apps/candela/bench.cpp)
-target_link_libraries(candela PRIVATE candela_raster candela_io CLI11::CLI11)
+file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/candela/*.cpp)
+add_executable(candela ${app_srcs})
+target_link_libraries(candela PRIVATE candela_raster candela_trace candela_io CLI11::CLI11)
 target_compile_definitions(candela PRIVATE CANDELA_DEFAULT_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
 
 enable_testing()
