@@ -3,7 +3,10 @@
 // stb never reads past the pixel buffer; a failed write is an Error naming the path.
 #include "io/image_file.h"
 
+#include <stb_image.h>
 #include <stb_image_write.h>
+
+#include <cstring>
 
 #include "core/fixed.h"
 
@@ -24,6 +27,22 @@ Result<bool> write_png(const std::string& path, const Image8& image) {
                                 image.pixels.data(), static_cast<int>(stride));
   if (!ok) return Error{path, 0, "cannot write PNG (unwritable folder or disk full?)"};
   return true;
+}
+
+Result<Image8> read_png(const std::string& path, int channels) {
+  if (channels != 1 && channels != 3 && channels != 4)
+    return Error{path, 0, "unsupported channel count " + std::to_string(channels)};
+  int w = 0, h = 0, n = 0;
+  if (!stbi_info(path.c_str(), &w, &h, &n))
+    return Error{path, 0, std::string("cannot read image: ") + stbi_failure_reason()};
+  if (w <= 0 || h <= 0 || w > kMaxImageSize || h > kMaxImageSize)
+    return Error{path, 0, "image size " + std::to_string(w) + "x" + std::to_string(h) + " is out of range"};
+  unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, channels);
+  if (!data) return Error{path, 0, std::string("cannot decode image: ") + stbi_failure_reason()};
+  Image8 img{w, h, channels, std::vector<uint8_t>(size_t(w) * h * channels)};
+  std::memcpy(img.pixels.data(), data, img.pixels.size());
+  stbi_image_free(data);
+  return img;
 }
 
 }  // namespace candela::io

@@ -1,4 +1,5 @@
-// Writing images to disk (PNG through stb_image_write). The only place that encodes files.
+// Reading and writing images (PNG through stb_image and stb_image_write). The only place that
+// decodes or encodes image files.
 #pragma once
 #include <string>
 
@@ -6,6 +7,10 @@
 #include "core/result.h"
 
 namespace candela::io {
+
+// Reads an 8-bit PNG (or any format stb_image decodes) as `channels` channels (1, 3 or 4).
+// Errors name the file (missing, truncated, not an image, larger than kMaxImageSize).
+Result<Image8> read_png(const std::string& path, int channels = 3);
 
 // Writes an 8-bit PNG. Errors name the file (unwritable folder, bad size).
 Result<bool> write_png(const std::string& path, const Image8& image);

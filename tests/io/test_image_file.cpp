@@ -39,5 +39,26 @@ TEST(ImageFile, ErrorsNameThePath) {
   EXPECT_FALSE(write_png("/tmp/candela_never.png", two_channels));
 }
 
+TEST(ImageFile, ReadBackIsExact) {
+  const fs::path file = fs::temp_directory_path() / "candela_test_roundtrip.png";
+  Image8 im{5, 2, 3, {}};
+  for (int i = 0; i < 5 * 2 * 3; ++i) im.pixels.push_back(static_cast<uint8_t>(i * 7));
+  ASSERT_TRUE(write_png(file.string(), im));
+  auto back = read_png(file.string());
+  ASSERT_TRUE(back) << back.error().to_string();
+  EXPECT_EQ(back->width, 5);
+  EXPECT_EQ(back->height, 2);
+  EXPECT_EQ(back->pixels, im.pixels);
+}
+
+TEST(ImageFile, ReadingGarbageIsAnErrorNamingTheFile) {
+  const fs::path file = fs::temp_directory_path() / "candela_test_garbage.png";
+  std::ofstream(file) << "not a png";
+  auto r = read_png(file.string());
+  ASSERT_FALSE(r);
+  EXPECT_EQ(r.error().file, file.string());
+  EXPECT_FALSE(read_png("/nonexistent/x.png"));
+}
+
 }  // namespace
 }  // namespace candela::io

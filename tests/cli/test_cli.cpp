@@ -1,0 +1,113 @@
+// The command line as a user meets it: exit status 0 / 1 (bad input, message naming the file
+// and the problem) / 2 (usage), and the files it writes.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+#include "io/image_file.h"
+
+namespace candela::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+  int status = -1;
+  std::string output;  // stdout and stderr together
+};
+
+CliRun run(const std::string& args) {
+  CliRun r;
+  const std::string cmd = std::string(CANDELA_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+fs::path temp(const std::string& name) { return fs::temp_directory_path() / ("candela_cli_" + name); }
+
+TEST(Cli, RendersTheBuiltInDemoWithStats) {
+  const fs::path out = temp("demo.png");
+  fs::remove(out);
+  const CliRun r = run("render -o " + out.string() + " --width 160 --height 90 --stats");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("triangles submitted"), std::string::npos) << r.output;
+  auto img = io::read_png(out.string());
+  ASSERT_TRUE(img);
+  EXPECT_EQ(img->width, 160);
+  EXPECT_EQ(img->height, 90);
+}
+
+TEST(Cli, WritesTheDepthImageAndPrintsItsRange) {
+  const fs::path out = temp("ex.png"), depth = temp("depth.png");
+  const CliRun r = run("render " + std::string(CANDELA_EXAMPLES) + "/tables.json -o " + out.string() +
+                    " --width 64 --height 48 --depth " + depth.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("depth:"), std::string::npos);
+  auto img = io::read_png(depth.string(), 1);
+  ASSERT_TRUE(img);
+  EXPECT_EQ(img->width, 64);
+}
+
+TEST(Cli, MissingSceneFileIsExitOneNamingTheFile) {
+  const CliRun r = run("render /nonexistent/scene.json -o " + temp("x.png").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("/nonexistent/scene.json"), std::string::npos) << r.output;
+}
+
+TEST(Cli, TruncatedSceneFileIsExitOneWithTheLine) {
+  const fs::path scene = temp("truncated.json");
+  std::ofstream(scene) << "{\n  \"image\": {\"width\": 10,\n";
+  const CliRun r = run("render " + scene.string() + " -o " + temp("x.png").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(scene.string() + ":"), std::string::npos) << r.output;
+}
+
+TEST(Cli, ZeroSizedImageInTheSceneIsExitOne) {
+  const fs::path scene = temp("zero.json");
+  std::ofstream(scene) << R"({"image": {"width": 0, "height": 0}})";
+  const CliRun r = run("render " + scene.string() + " -o " + temp("x.png").string());
+  EXPECT_EQ(r.status, 1) << r.output;
+}
+
+TEST(Cli, HugeImageIsRefusedNotAllocated) {
+  const CliRun r = run("render -o " + temp("x.png").string() + " --width 1000000 --height 1000000");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("exceeds"), std::string::npos) << r.output;
+}
+
+TEST(Cli, UsageErrorsAreExitTwo) {
+  EXPECT_EQ(run("render --rasterizer nonsense").status, 2);
+  EXPECT_EQ(run("render --cull sideways").status, 2);
+  EXPECT_EQ(run("render --width -3").status, 2);
+  EXPECT_EQ(run("frobnicate").status, 2);
+  EXPECT_EQ(run("").status, 2);
+}
+
+TEST(Cli, UnwritableOutputIsExitOne) {
+  const CliRun r = run("render -o /nonexistent/dir/out.png --width 8 --height 8");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("/nonexistent/dir/out.png"), std::string::npos) << r.output;
+}
+
+TEST(Cli, EveryOptionCombinationRenders) {
+  for (const char* opts : {"--rasterizer scanline", "--hidden-surface painter", "--cull none",
+                           "--cull front --front-face cw", "--shading flat", "--shading gouraud",
+                           "--shading unlit", "--depth-func lequal", "--threads 1", "--threads 3"}) {
+    const CliRun r = run(std::string("render -o ") + temp("opt.png").string() + " --width 64 --height 36 " + opts);
+    EXPECT_EQ(r.status, 0) << opts << "\n" << r.output;
+  }
+}
+
+}  // namespace
+}  // namespace candela::test
