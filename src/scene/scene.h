@@ -11,6 +11,7 @@
 #include "core/bounds.h"
 #include "core/mat4.h"
 #include "core/vec.h"
+#include "scene/texture.h"
 
 namespace candela::scene {
 
@@ -18,6 +19,16 @@ using MeshId = uint32_t;
 using MaterialId = uint32_t;
 using NodeId = uint32_t;
 constexpr uint32_t kNone = UINT32_MAX;
+
+// The exact surface a built-in shape tessellates, in the mesh's object space, for the ray
+// tracer (which intersects it directly); the rasterizer always draws the triangles.
+// None: the triangles are the surface. Sphere: radius size.x at the origin. Plane: the
+// rectangle |x| <= size.x/2, |z| <= size.z/2 in y = 0, facing +y. Box: edge lengths size.
+enum class AnalyticKind : uint8_t { None, Sphere, Plane, Box };
+struct AnalyticShape {
+  AnalyticKind kind = AnalyticKind::None;
+  Vec3 size;
+};
 
 // An indexed triangle mesh, one array per attribute (structure of arrays). normals, colors and
 // uvs are either empty or as long as positions.
@@ -28,6 +39,7 @@ struct Mesh {
   std::vector<Color> colors;
   std::vector<Vec2> uvs;
   std::vector<uint32_t> indices;  // three per triangle, counter-clockwise front faces
+  AnalyticShape analytic;         // set for built-in spheres, planes and cubes
 
   size_t triangle_count() const { return indices.size() / 3; }
   size_t vertex_count() const { return positions.size(); }
@@ -35,6 +47,8 @@ struct Mesh {
 
 // Bounds of the finite positions (non-finite ones are left to the pipeline to drop and count).
 Bounds3 mesh_bounds(const Mesh& mesh);
+
+enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
 
 // Shading frequency of the Phong model (issue: flat, Gouraud, Phong), or no lighting at all.
 enum class ShadingMode : uint8_t { Flat, Gouraud, Phong, Unlit };
@@ -56,6 +70,15 @@ struct Material {
   float reflectivity = 0.0f;
   float transparency = 0.0f;
   float ior = 1.5f;
+  // Textures and transparency (glTF metal-roughness mapped onto the model above, OBJ map_Kd).
+  TextureRef color_texture;           // multiplies color; its alpha multiplies opacity
+  TextureRef normal_texture;          // tangent-space normal map
+  TextureRef emissive_texture;
+  Color emissive{0, 0, 0};            // added after lighting
+  float opacity = 1.0f;               // alpha, times the texture's and the vertex colour's
+  AlphaMode alpha_mode = AlphaMode::Opaque;
+  float alpha_cutoff = 0.5f;          // Mask: fragments with alpha below are discarded
+  float metallic = 0.0f, roughness = 1.0f;  // used by the ray tracer's reflection
 };
 
 // Light sources. Intensity is linear radiance-like units times colour. Point and spot lights fall
@@ -120,6 +143,7 @@ struct Scene {
   Color ambient_light{0.1f, 0.1f, 0.1f};
   std::vector<Light> lights;
   std::vector<Material> materials;  // never empty once built: index 0 is the default
+  std::vector<Texture> textures;
   std::vector<Mesh> meshes;
   std::vector<Node> nodes;
   std::vector<NodeId> roots;
