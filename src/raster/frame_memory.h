@@ -16,6 +16,8 @@ struct FrameMemory {
   TransformedVertices vertices;
   std::vector<TriangleSetup> setups;
   std::vector<float> depth_keys;  // painter's algorithm
+  std::vector<TriangleSetup> transparent;  // alpha-blended triangles, drawn last
+  std::vector<float> transparent_keys;
   Bins bins;
   std::vector<FragmentCounters> tile_counters;
   std::vector<Span> spans;

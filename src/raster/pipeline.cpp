@@ -40,19 +40,23 @@ class FrameRenderer {
         stats_(st),
         setups_(memory.setups),
         depth_keys_(memory.depth_keys),
+        transparent_(memory.transparent),
+        transparent_keys_(memory.transparent_keys),
         bins_(memory.bins),
         tile_counters_(memory.tile_counters),
         spans_(memory.spans) {
     setups_.clear();
     setups_.reserve(kSetupBatch);
     depth_keys_.clear();
+    transparent_.clear();
+    transparent_keys_.clear();
     bins_.reset(fb.tiles_x, fb.tiles_y);
     tile_counters_.assign(bins_.tile.size(), FragmentCounters{});
   }
 
   // Classifies, orients, sets up and bins one window-space triangle.
   void emit(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c, uint32_t draw,
-            bool two_sided, int num_varyings) {
+            bool two_sided, int num_varyings, bool blend) {
     const FaceResult face = classify_face(a, b, c, settings_.cull, settings_.front_face, two_sided);
     if (face == FaceResult::Degenerate) {
       ++stats_.triangles_degenerate;
@@ -64,35 +68,38 @@ class FrameRenderer {
     }
     // Setup wants counter-clockwise corners: reverse clockwise ones (same pixels, same rule).
     const bool ccw = signed_area_fixed(a, b, c) > 0;
-    TriangleSetup& t = setups_.emplace_back();
+    // Blended triangles wait for the opaque pass, except under the painter's algorithm, which
+    // sorts everything together anyway.
+    const bool deferred = blend && !painter();
+    std::vector<TriangleSetup>& list = deferred ? transparent_ : setups_;
+    TriangleSetup& t = list.emplace_back();
     if (!setup_triangle(a, ccw ? b : c, ccw ? c : b, num_varyings, Viewport{fb_.width, fb_.height}, t)) {
-      setups_.pop_back();
+      list.pop_back();
       return;
     }
     t.draw = draw;
     t.front_facing = face == FaceResult::Front;
     ++stats_.triangles_rasterized;
-    if (painter()) {
-      depth_keys_.push_back(a.z + b.z + c.z);
+    if (deferred || painter()) {
+      (deferred ? transparent_keys_ : depth_keys_).push_back(a.z + b.z + c.z);
       return;
     }
     stats_.tile_bins += static_cast<size_t>(bin_triangle(bins_, t, static_cast<uint32_t>(setups_.size() - 1)));
     if (setups_.size() >= kSetupBatch) flush();
   }
 
-  // Painter's algorithm: farthest first by the centroid's depth, ties in submission order.
-  void sort_for_painter() {
-    std::vector<uint32_t> order(setups_.size());
+  // Farthest first by the centroid's depth, ties in submission order; then binned in that order.
+  // The painter's algorithm applies it to everything, the transparent pass to blended triangles.
+  void sort_back_to_front(std::vector<TriangleSetup>& list, std::vector<float>& keys) {
+    std::vector<uint32_t> order(list.size());
     std::iota(order.begin(), order.end(), 0u);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](uint32_t i, uint32_t j) { return depth_keys_[i] > depth_keys_[j]; });
-    std::vector<TriangleSetup> sorted;
-    sorted.reserve(setups_.size());
-    for (uint32_t i : order) sorted.push_back(setups_[i]);
-    setups_ = std::move(sorted);
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t i, uint32_t j) { return keys[i] > keys[j]; });
+    setups_.clear();
+    bins_.clear();
+    for (uint32_t i : order) setups_.push_back(list[i]);
     for (uint32_t i = 0; i < setups_.size(); ++i)
       stats_.tile_bins += static_cast<size_t>(bin_triangle(bins_, setups_[i], i));
-    depth_keys_.clear();
+    keys.clear();
   }
 
   void flush() {
@@ -125,13 +132,23 @@ class FrameRenderer {
   }
 
   void finish() {
-    if (painter()) sort_for_painter();
+    if (painter()) {
+      std::vector<TriangleSetup> all;
+      all.swap(setups_);
+      sort_back_to_front(all, depth_keys_);
+    }
     flush();
+    if (!transparent_.empty()) {
+      sort_back_to_front(transparent_, transparent_keys_);
+      transparent_.clear();
+      flush();
+    }
     FragmentCounters total;
     for (const FragmentCounters& c : tile_counters_) total += c;
     stats_.fragments_covered = total.covered;
     stats_.depth_failures = total.depth_failed;
     stats_.fragments_shaded = total.shaded;
+    stats_.fragments_discarded = total.discarded;
   }
 
   bool painter() const { return settings_.hidden_surface == HiddenSurface::Painter; }
@@ -145,6 +162,8 @@ class FrameRenderer {
   RasterStats& stats_;
   std::vector<TriangleSetup>& setups_;
   std::vector<float>& depth_keys_;
+  std::vector<TriangleSetup>& transparent_;
+  std::vector<float>& transparent_keys_;
   Bins& bins_;
   std::vector<FragmentCounters>& tile_counters_;
   std::vector<Span>& spans_;
@@ -215,7 +234,15 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
     DrawState& draw = draws.emplace_back();
     draw.material = &scene.materials[inst.material];
     draw.shading = shading_for(*draw.material, mesh, settings);
-    draw.num_varyings = varyings_for(draw.shading);
+    const auto texture_of = [&](const scene::TextureRef& ref) -> const scene::Texture* {
+      return ref.valid() && ref.texture < scene.textures.size() ? &scene.textures[ref.texture] : nullptr;
+    };
+    draw.color_texture = texture_of(draw.material->color_texture);
+    draw.emissive_texture = texture_of(draw.material->emissive_texture);
+    draw.layout = make_layout(draw.shading, draw.color_texture || draw.emissive_texture);
+    draw.num_varyings = draw.layout.count;
+    draw.blend = draw.material->alpha_mode == scene::AlphaMode::Blend;
+    draw.mask = draw.material->alpha_mode == scene::AlphaMode::Mask;
     draw.orthographic = ortho;
     draw.node = inst.node;
     const auto draw_index = static_cast<uint32_t>(draws.size() - 1);
@@ -270,9 +297,9 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
         if (flat_shaded) {
           win[0] = tv.window[i0], win[1] = tv.window[i1], win[2] = tv.window[i2];
           for (int k = 0; k < 3; ++k) set_face(win[k].var);
-          frame.emit(win[0], win[1], win[2], draw_index, two_sided, nv);
+          frame.emit(win[0], win[1], win[2], draw_index, two_sided, nv, draw.blend);
         } else {
-          frame.emit(tv.window[i0], tv.window[i1], tv.window[i2], draw_index, two_sided, nv);
+          frame.emit(tv.window[i0], tv.window[i1], tv.window[i2], draw_index, two_sided, nv, draw.blend);
         }
         continue;
       }
@@ -293,7 +320,7 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
       }
       stats.triangles_from_clipping += static_cast<size_t>(poly.count - 2);
       for (int k = 1; k + 1 < poly.count; ++k)
-        frame.emit(win[0], win[k], win[k + 1], draw_index, two_sided, nv);
+        frame.emit(win[0], win[k], win[k + 1], draw_index, two_sided, nv, draw.blend);
     }
     stats.ms_geometry += sw_geometry.milliseconds() - (stats.ms_raster - raster_before);
   }

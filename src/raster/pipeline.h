@@ -48,6 +48,7 @@ struct RasterStats {
   size_t tile_bins = 0;              // (triangle, tile) pairs
   size_t fragments_covered = 0;      // pixel centres inside a triangle
   size_t depth_failures = 0;
+  size_t fragments_discarded = 0;    // alpha test (MASK materials)
   size_t fragments_shaded = 0;
   double ms_vertex = 0, ms_geometry = 0, ms_raster = 0, ms_total = 0;
 };

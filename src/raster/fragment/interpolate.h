@@ -30,6 +30,17 @@ struct RowInterpolator {
     const float w = 1.0f / (inv_w_row + t.inv_w.a * fi);
     for (int k = 0; k < n; ++k) out[k] = (var_row[k] + t.var[k].a * fi) * w;
   }
+  // Screen-space derivatives of varying k (value v at pixel i of this row), analytic from the
+  // planes: with V = v/w and Q = 1/w linear, dv/dx = (dV/dx - v dQ/dx) / Q (and so for y).
+  void derivatives(int i, int k, float v, float& d_dx, float& d_dy) const {
+    if (t.affine) {
+      d_dx = t.var[k].a, d_dy = t.var[k].b;
+      return;
+    }
+    const float q = inv_w_row + t.inv_w.a * static_cast<float>(i);
+    d_dx = (t.var[k].a - v * t.inv_w.a) / q;
+    d_dy = (t.var[k].b - v * t.inv_w.b) / q;
+  }
 };
 
 }  // namespace candela::raster

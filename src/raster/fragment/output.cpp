@@ -6,6 +6,7 @@
 #include "raster/fragment/depth_test.h"
 #include "raster/fragment/interpolate.h"
 #include "raster/fragment/shade.h"
+#include "shading/texture.h"
 
 namespace candela::raster {
 namespace {
@@ -17,6 +18,29 @@ struct PixelWriter {
   FragmentCounters& counters;
   RowInterpolator interp;
 
+  // Texture coordinates at pixel x of the current row, transformed, with their derivatives.
+  struct Uv {
+    Vec2 uv, dx, dy;
+  };
+  Uv texture_coordinates(int x, const float* var, const scene::TextureRef& ref) const {
+    const int k = draw.layout.uv;
+    Uv r;
+    r.uv = {var[k], var[k + 1]};
+    interp.derivatives(x, k, var[k], r.dx.x, r.dy.x);
+    interp.derivatives(x, k + 1, var[k + 1], r.dx.y, r.dy.y);
+    const Vec2 origin = shading::apply_uv_transform(ref.transform, {0, 0});
+    r.uv = shading::apply_uv_transform(ref.transform, r.uv);
+    r.dx = shading::apply_uv_transform(ref.transform, r.dx) - origin;  // linear part only
+    r.dy = shading::apply_uv_transform(ref.transform, r.dy) - origin;
+    return r;
+  }
+
+  scene::Rgba sample_texture(const scene::Texture& tex, const scene::TextureRef& ref, int x,
+                             const float* var) const {
+    const Uv t = texture_coordinates(x, var, ref);
+    return shading::sample(tex, ref, t.uv, shading::texture_lod(tex, t.dx, t.dy));
+  }
+
   // Pixel (x, row) at framebuffer slot i, after begin_row(row).
   void pixel(int x, size_t i) {
     Framebuffer& fb = *ctx.fb;
@@ -25,14 +49,39 @@ struct PixelWriter {
       ++counters.depth_failed;
       return;
     }
-    if (ctx.depth_write) fb.depth[i] = z;
     float var[kMaxVaryings];
     interp.varyings(x, var);
+    const scene::Material& m = *draw.material;
+    const VaryingLayout& l = draw.layout;
+    Color tint{1, 1, 1};
+    float alpha = m.opacity;
+    if (draw.color_texture) {
+      const scene::Rgba texel = sample_texture(*draw.color_texture, m.color_texture, x, var);
+      tint = {texel.r, texel.g, texel.b};
+      alpha *= texel.a;
+    }
+    if (draw.mask && !(alpha >= m.alpha_cutoff)) {  // alpha test, before any write
+      ++counters.discarded;
+      return;
+    }
     Color c;
     if constexpr (kPhong) {
-      c = shade_phong_fragment(draw, var, interp.t.front_facing, ctx.lights, ctx.ambient);
+      const Color base = Color{var[l.base], var[l.base + 1], var[l.base + 2]} * tint;
+      c = shade_phong_fragment(draw, var, base, interp.t.front_facing, ctx.lights, ctx.ambient);
     } else {
-      c = {var[0], var[1], var[2]};
+      c = Color{var[l.color], var[l.color + 1], var[l.color + 2]} * tint;
+    }
+    if (draw.emissive_texture) {
+      const scene::Rgba e = sample_texture(*draw.emissive_texture, m.emissive_texture, x, var);
+      c += m.emissive * Color{e.r, e.g, e.b};
+    } else {
+      c += m.emissive;
+    }
+    if (draw.blend) {  // "over", depth tested but not written
+      const float keep = 1.0f - alpha;
+      c = c * alpha + Color{fb.r[i], fb.g[i], fb.b[i]} * keep;
+    } else if (ctx.depth_write) {
+      fb.depth[i] = z;
     }
     fb.r[i] = c.x;
     fb.g[i] = c.y;

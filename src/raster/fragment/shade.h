@@ -10,14 +10,17 @@
 
 namespace candela::raster {
 
-inline Color shade_phong_fragment(const DrawState& d, const float* var, bool front_facing,
+// Per-pixel Phong from the interpolated position and normal; `base` is the interpolated base
+// colour already multiplied by any colour texture.
+inline Color shade_phong_fragment(const DrawState& d, const float* var, Color base, bool front_facing,
                                   std::span<const shading::ShadingLight> lights, Color ambient) {
-  const Vec3 p{var[0], var[1], var[2]};
-  Vec3 n = normalize(Vec3{var[3], var[4], var[5]});
+  const VaryingLayout& l = d.layout;
+  const Vec3 p{var[l.position], var[l.position + 1], var[l.position + 2]};
+  Vec3 n = normalize(Vec3{var[l.normal], var[l.normal + 1], var[l.normal + 2]});
   const Vec3 v = view_direction(p, d.orthographic);
   if (!front_facing) n = -n;  // the back side of a two-sided surface
   if (!(dot(n, n) > 0.5f)) n = v;
-  return shading::phong(*d.material, Color{var[6], var[7], var[8]}, p, n, v, lights, ambient);
+  return shading::phong(*d.material, base, p, n, v, lights, ambient);
 }
 
 // One normal per face (from the view-space corners), lit at the centroid. The normal faces the

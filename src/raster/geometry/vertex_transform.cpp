@@ -17,6 +17,7 @@ void transform_vertices(const scene::Mesh& mesh, const VertexTransformInput& in,
   const scene::Material& mat = *draw.material;
   const bool has_normals = mesh.normals.size() == n;
   const bool has_colors = mesh.colors.size() == n;
+  const bool has_uvs = mesh.uvs.size() == n;
 
   executor.parallel_for(n, 4096, [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
@@ -30,24 +31,29 @@ void transform_vertices(const scene::Mesh& mesh, const VertexTransformInput& in,
       Vec3 n_view = has_normals ? normalize(transform_vector(in.normal_view_from_object, mesh.normals[i]))
                                 : Vec3{};
       if (!(dot(n_view, n_view) > 0.5f)) n_view = view_direction(p_view, draw.orthographic);
+      const VaryingLayout& l = draw.layout;
       switch (draw.shading) {
         case scene::ShadingMode::Unlit:
         case scene::ShadingMode::Flat:  // replaced by the face colour during assembly
-          cv.var[0] = base.x, cv.var[1] = base.y, cv.var[2] = base.z;
+          cv.var[l.color] = base.x, cv.var[l.color + 1] = base.y, cv.var[l.color + 2] = base.z;
           break;
         case scene::ShadingMode::Gouraud: {
           const Vec3 v = view_direction(p_view, draw.orthographic);
           // A vertex has no face to ask, so two-sided materials light the side facing the eye.
           if (mat.two_sided && dot(n_view, v) < 0) n_view = -n_view;
           const Color c = shading::phong(mat, base, p_view, n_view, v, in.lights, in.ambient);
-          cv.var[0] = c.x, cv.var[1] = c.y, cv.var[2] = c.z;
+          cv.var[l.color] = c.x, cv.var[l.color + 1] = c.y, cv.var[l.color + 2] = c.z;
           break;
         }
         case scene::ShadingMode::Phong:
-          cv.var[0] = p_view.x, cv.var[1] = p_view.y, cv.var[2] = p_view.z;
-          cv.var[3] = n_view.x, cv.var[4] = n_view.y, cv.var[5] = n_view.z;
-          cv.var[6] = base.x, cv.var[7] = base.y, cv.var[8] = base.z;
+          cv.var[l.position] = p_view.x, cv.var[l.position + 1] = p_view.y, cv.var[l.position + 2] = p_view.z;
+          cv.var[l.normal] = n_view.x, cv.var[l.normal + 1] = n_view.y, cv.var[l.normal + 2] = n_view.z;
+          cv.var[l.base] = base.x, cv.var[l.base + 1] = base.y, cv.var[l.base + 2] = base.z;
           break;
+      }
+      if (l.uv >= 0) {
+        const Vec2 uv = has_uvs ? mesh.uvs[i] : Vec2{};
+        cv.var[l.uv] = uv.x, cv.var[l.uv + 1] = uv.y;
       }
       const uint8_t oc = clip_outcode(cv.pos);
       out.outcode[i] = oc;

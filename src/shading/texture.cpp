@@ -1,0 +1,148 @@
+// Texture sampling: a Texture (mip chain, linear RGBA, rows bottom to top), a TextureRef (wrap
+// modes, filter, uv transform) and uv in, a linear RGBA value out. Follows OpenGL's rules
+// (GL 4.6 core, section 8.14): nearest picks the texel containing uv, bilinear blends the four
+// texels around uv - half a texel, trilinear blends the two mip levels around lambda = log2 rho,
+// with rho the larger screen-space derivative length in texels of level 0. Wrap modes act on
+// integer texel indices (repeat, mirrored repeat with period 2n, clamp to edge).
+// KHR_texture_transform: uv' = T * R * S * uv with R = [[cos r, -sin r], [sin r, cos r]]
+// (the extension's matrix; the glTF importer converts transforms to our v-up convention).
+#include "shading/texture.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace candela::shading {
+namespace {
+
+constexpr scene::Rgba kMagenta{1, 0, 1, 1};
+// Texel coordinates beyond this are clamped before conversion to integers (no overflow);
+// repeating textures lose all precision far before that anyway.
+constexpr double kMaxCoord = 1e9;
+
+int64_t wrap_index(int64_t i, int64_t n, scene::Wrap mode) {
+  switch (mode) {
+    case scene::Wrap::Repeat:
+      return ((i % n) + n) % n;
+    case scene::Wrap::MirroredRepeat: {
+      const int64_t k = ((i % (2 * n)) + 2 * n) % (2 * n);
+      return k < n ? k : 2 * n - 1 - k;
+    }
+    case scene::Wrap::Clamp:
+      break;
+  }
+  return std::clamp<int64_t>(i, 0, n - 1);
+}
+
+int64_t floor_index(double x) {
+  return static_cast<int64_t>(std::floor(std::clamp(x, -kMaxCoord, kMaxCoord)));
+}
+
+const scene::Rgba& texel(const scene::MipLevel& l, int64_t i, int64_t j) {
+  return l.texels[static_cast<size_t>(j) * static_cast<size_t>(l.width) + static_cast<size_t>(i)];
+}
+
+scene::Rgba mix(const scene::Rgba& a, const scene::Rgba& b, float t) {
+  return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t,
+          a.a + (b.a - a.a) * t};
+}
+
+bool level_ok(const scene::MipLevel& l) {
+  return l.width > 0 && l.height > 0 &&
+         l.texels.size() == static_cast<size_t>(l.width) * static_cast<size_t>(l.height);
+}
+
+scene::Rgba sample_nearest(const scene::MipLevel& l, const scene::TextureRef& ref, Vec2 uv) {
+  const int64_t i = wrap_index(floor_index(double(uv.x) * l.width), l.width, ref.wrap_s);
+  const int64_t j = wrap_index(floor_index(double(uv.y) * l.height), l.height, ref.wrap_t);
+  return texel(l, i, j);
+}
+
+scene::Rgba sample_bilinear(const scene::MipLevel& l, const scene::TextureRef& ref, Vec2 uv) {
+  const double x = double(uv.x) * l.width - 0.5, y = double(uv.y) * l.height - 0.5;
+  const int64_t i0 = floor_index(x), j0 = floor_index(y);
+  const float fx = static_cast<float>(std::clamp(x, -kMaxCoord, kMaxCoord) - double(i0));
+  const float fy = static_cast<float>(std::clamp(y, -kMaxCoord, kMaxCoord) - double(j0));
+  const int64_t xa = wrap_index(i0, l.width, ref.wrap_s), xb = wrap_index(i0 + 1, l.width, ref.wrap_s);
+  const int64_t ya = wrap_index(j0, l.height, ref.wrap_t), yb = wrap_index(j0 + 1, l.height, ref.wrap_t);
+  const scene::Rgba lo = mix(texel(l, xa, ya), texel(l, xb, ya), fx);
+  const scene::Rgba hi = mix(texel(l, xa, yb), texel(l, xb, yb), fx);
+  return mix(lo, hi, fy);
+}
+
+}  // namespace
+
+Vec2 apply_uv_transform(const scene::UvTransform& t, Vec2 uv) {
+  const float c = std::cos(t.rotation), s = std::sin(t.rotation);
+  const float x = uv.x * t.scale.x, y = uv.y * t.scale.y;
+  return {c * x - s * y + t.offset.x, s * x + c * y + t.offset.y};
+}
+
+float texture_lod(const scene::Texture& tex, Vec2 duv_dx, Vec2 duv_dy) {
+  if (tex.levels.empty()) return 0;
+  const float w = static_cast<float>(tex.levels[0].width), h = static_cast<float>(tex.levels[0].height);
+  const float ax = duv_dx.x * w, ay = duv_dx.y * h, bx = duv_dy.x * w, by = duv_dy.y * h;
+  const float rho = std::sqrt(std::max(ax * ax + ay * ay, bx * bx + by * by));
+  if (!std::isfinite(rho)) return static_cast<float>(tex.levels.size() - 1);
+  if (rho <= 0) return 0;  // log2(0) = -inf: magnification
+  return std::log2(rho);
+}
+
+scene::Rgba sample(const scene::Texture& tex, const scene::TextureRef& ref, Vec2 uv, float lod) {
+  if (tex.levels.empty() || !level_ok(tex.levels[0])) return kMagenta;
+  if (!std::isfinite(uv.x)) uv.x = 0;
+  if (!std::isfinite(uv.y)) uv.y = 0;
+  switch (ref.filter) {
+    case scene::Filter::Nearest:
+      return sample_nearest(tex.levels[0], ref, uv);
+    case scene::Filter::Bilinear:
+      return sample_bilinear(tex.levels[0], ref, uv);
+    case scene::Filter::Trilinear:
+      break;
+  }
+  // Levels past a malformed one are not used.
+  size_t usable = 1;
+  while (usable < tex.levels.size() && level_ok(tex.levels[usable])) ++usable;
+  const float top = static_cast<float>(usable - 1);
+  const float lambda = std::isfinite(lod) ? std::clamp(lod, 0.0f, top) : (lod > 0 ? top : 0.0f);
+  const size_t l0 = static_cast<size_t>(std::floor(lambda));
+  const float f = lambda - static_cast<float>(l0);
+  const scene::Rgba a = sample_bilinear(tex.levels[l0], ref, uv);
+  if (f <= 0 || l0 + 1 >= usable) return a;
+  return mix(a, sample_bilinear(tex.levels[l0 + 1], ref, uv), f);
+}
+
+void build_mipmaps(scene::Texture& tex) {
+  if (tex.levels.empty()) return;
+  tex.levels.resize(1);
+  if (!level_ok(tex.levels[0])) return;
+  while (tex.levels.back().width > 1 || tex.levels.back().height > 1) {
+    const scene::MipLevel& src = tex.levels.back();
+    scene::MipLevel dst;
+    dst.width = std::max(1, src.width / 2);
+    dst.height = std::max(1, src.height / 2);
+    dst.texels.resize(static_cast<size_t>(dst.width) * static_cast<size_t>(dst.height));
+    for (int j = 0; j < dst.height; ++j) {
+      // Source rows of this output row: 2j and 2j+1 (one row when the source has one), plus the
+      // odd last row on the last output row.
+      const int y0 = src.height == 1 ? 0 : 2 * j;
+      const int y1 = src.height == 1 ? 0 : (j == dst.height - 1 ? src.height - 1 : 2 * j + 1);
+      for (int i = 0; i < dst.width; ++i) {
+        const int x0 = src.width == 1 ? 0 : 2 * i;
+        const int x1 = src.width == 1 ? 0 : (i == dst.width - 1 ? src.width - 1 : 2 * i + 1);
+        scene::Rgba sum{0, 0, 0, 0};
+        for (int y = y0; y <= y1; ++y)
+          for (int x = x0; x <= x1; ++x) {
+            const scene::Rgba& t = texel(src, x, y);
+            sum.r += t.r, sum.g += t.g, sum.b += t.b, sum.a += t.a;
+          }
+        const float n = static_cast<float>((y1 - y0 + 1) * (x1 - x0 + 1));
+        dst.texels[static_cast<size_t>(j) * static_cast<size_t>(dst.width) + static_cast<size_t>(i)] =
+            {sum.r / n, sum.g / n, sum.b / n, sum.a / n};
+      }
+    }
+    tex.levels.push_back(std::move(dst));
+  }
+}
+
+}  // namespace candela::shading
