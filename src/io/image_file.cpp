@@ -30,7 +30,7 @@ Result<bool> write_png(const std::string& path, const Image8& image) {
 }
 
 Result<Image8> read_png(const std::string& path, int channels) {
-  if (channels != 1 && channels != 3 && channels != 4)
+  if (channels != 0 && channels != 1 && channels != 3 && channels != 4)
     return Error{path, 0, "unsupported channel count " + std::to_string(channels)};
   int w = 0, h = 0, n = 0;
   if (!stbi_info(path.c_str(), &w, &h, &n))
@@ -39,6 +39,7 @@ Result<Image8> read_png(const std::string& path, int channels) {
     return Error{path, 0, "image size " + std::to_string(w) + "x" + std::to_string(h) + " is out of range"};
   unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, channels);
   if (!data) return Error{path, 0, std::string("cannot decode image: ") + stbi_failure_reason()};
+  if (channels == 0) channels = n;
   Image8 img{w, h, channels, std::vector<uint8_t>(size_t(w) * h * channels)};
   std::memcpy(img.pixels.data(), data, img.pixels.size());
   stbi_image_free(data);

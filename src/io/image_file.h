@@ -8,9 +8,9 @@
 
 namespace candela::io {
 
-// Reads an 8-bit PNG (or any format stb_image decodes) as `channels` channels (1, 3 or 4).
-// Errors name the file (missing, truncated, not an image, larger than kMaxImageSize).
-Result<Image8> read_png(const std::string& path, int channels = 3);
+// Reads an 8-bit PNG (or any format stb_image decodes) with `channels` channels (1, 3 or 4;
+// 0: as stored). Errors name the file (missing, truncated, not an image, too large).
+Result<Image8> read_png(const std::string& path, int channels = 0);
 
 // Writes an 8-bit PNG. Errors name the file (unwritable folder, bad size).
 Result<bool> write_png(const std::string& path, const Image8& image);

@@ -8,11 +8,13 @@
 
 namespace candela::raster {
 
-// Varying layouts (the one place they are defined):
-//   Unlit, Flat, Gouraud: var[0..2] = colour (flat: the face's lit colour at all 3 vertices),
-//                         then uv (2) when the material has a texture
-//   Phong:                var[0..2] = view-space position, var[3..5] = view-space normal,
-//                         var[6..8] = base colour, then uv (2) when textured
+// Varying layouts (the one place they are defined), in this order, each only when needed:
+//   colour (3)    Unlit: base colour; Flat: the face's lit colour; Gouraud: the vertex's lit
+//                 colour. Absent in Phong.
+//   position (3)  view space; Phong, or AOVs that need the surface point
+//   normal (3)    view space; Phong, or AOVs that need the normal
+//   base (3)      material colour times vertex colour; Phong, or the albedo AOV
+//   uv (2)        when a texture is sampled, or the uv AOV
 struct VaryingLayout {
   int count = 3;
   int color = 0;      // lit (Flat, Gouraud) or base (Unlit) colour; -1 in Phong
@@ -22,12 +24,24 @@ struct VaryingLayout {
   int uv = -1;        // texture coordinates, when a texture is used
 };
 
-inline VaryingLayout make_layout(scene::ShadingMode mode, bool textured) {
+struct LayoutNeeds {
+  bool textured = false, geometry = false, albedo = false, uv = false;
+};
+
+inline VaryingLayout make_layout(scene::ShadingMode mode, LayoutNeeds needs) {
   VaryingLayout l;
-  if (mode == scene::ShadingMode::Phong) {
-    l.color = -1, l.position = 0, l.normal = 3, l.base = 6, l.count = 9;
-  }
-  if (textured) l.uv = l.count, l.count += 2;
+  l.count = 0;
+  const bool phong = mode == scene::ShadingMode::Phong;
+  const auto take = [&](int n) {
+    const int at = l.count;
+    l.count += n;
+    return at;
+  };
+  l.color = phong ? -1 : take(3);
+  l.position = phong || needs.geometry ? take(3) : -1;
+  l.normal = phong || needs.geometry ? take(3) : -1;
+  l.base = phong || needs.albedo ? take(3) : -1;
+  l.uv = needs.textured || needs.uv ? take(2) : -1;
   return l;
 }
 
@@ -42,6 +56,7 @@ struct DrawState {
   const scene::Texture* color_texture = nullptr;
   const scene::Texture* emissive_texture = nullptr;
   uint32_t node = 0;
+  uint32_t material_index = 0;
 };
 
 }  // namespace candela::raster

@@ -5,13 +5,14 @@
 #include <cmath>
 #include <new>
 #include <string>
+#include <type_traits>
 
 #include "core/fixed.h"
 #include "shading/color.h"
 
 namespace candela::raster {
 
-Result<Framebuffer> make_framebuffer(int width, int height, bool count_overdraw) {
+Result<Framebuffer> make_framebuffer(int width, int height, bool count_overdraw, uint32_t aovs) {
   if (width < 1 || height < 1)
     return Error{"", 0, "image size " + std::to_string(width) + "x" + std::to_string(height) +
                             " is empty or negative"};
@@ -31,6 +32,20 @@ Result<Framebuffer> make_framebuffer(int width, int height, bool count_overdraw)
     fb.b.resize(n);
     fb.depth.resize(n, 1.0f);
     if (count_overdraw) fb.overdraw.resize(n, 0);
+    AovBuffers& a = fb.aov;
+    a.enabled = aovs;
+    if (aovs & kAovDepth) a.depth.resize(n);
+    if (aovs & kAovDistance) a.distance.resize(n);
+    if (aovs & kAovMask) a.mask.resize(n);
+    for (int c = 0; c < 3; ++c) {
+      if (aovs & kAovNormalWorld) a.normal_world[c].resize(n);
+      if (aovs & kAovNormalView) a.normal_view[c].resize(n);
+      if (aovs & kAovAlbedo) a.albedo[c].resize(n);
+    }
+    for (int c = 0; c < 2; ++c)
+      if (aovs & kAovUv) a.uv[c].resize(n);
+    if (aovs & kAovObjectId) a.object_id.resize(n);
+    if (aovs & kAovMaterialId) a.material_id.resize(n);
   } catch (const std::bad_alloc&) {
     return Error{"", 0, "image buffers of " + std::to_string(width) + "x" + std::to_string(height) +
                             " do not fit in memory"};
@@ -44,6 +59,11 @@ void clear(Framebuffer& fb, Color background, float depth) {
   std::fill(fb.b.begin(), fb.b.end(), background.z);
   std::fill(fb.depth.begin(), fb.depth.end(), depth);
   std::fill(fb.overdraw.begin(), fb.overdraw.end(), uint16_t{0});
+  AovBuffers& a = fb.aov;
+  const auto zero = [](auto& v) { std::fill(v.begin(), v.end(), typename std::decay_t<decltype(v)>::value_type{}); };
+  zero(a.depth), zero(a.distance), zero(a.mask), zero(a.object_id), zero(a.material_id);
+  for (int c = 0; c < 3; ++c) zero(a.normal_world[c]), zero(a.normal_view[c]), zero(a.albedo[c]);
+  zero(a.uv[0]), zero(a.uv[1]);
 }
 
 Image8 to_srgb8(const Framebuffer& fb) {

@@ -78,6 +78,12 @@ class FrameRenderer {
       return;
     }
     t.draw = draw;
+    if (const int at = ctx.draws[draw].layout.position; at >= 0 && wants_exact_depth_) {
+      const auto p = [&](const WindowVertex& v) { return Vec3{v.var[at], v.var[at + 1], v.var[at + 2]}; };
+      const Vec3 n = normalize(cross(p(b) - p(a), p(c) - p(a)));
+      t.view_normal = n;
+      t.view_d = dot(n, p(a));
+    }
     t.front_facing = face == FaceResult::Front;
     ++stats_.triangles_rasterized;
     if (deferred || painter()) {
@@ -152,6 +158,7 @@ class FrameRenderer {
   }
 
   bool painter() const { return settings_.hidden_surface == HiddenSurface::Painter; }
+  bool wants_exact_depth_ = false;
 
   FragmentContext ctx;
 
@@ -208,6 +215,10 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   frame.ctx.ambient = scene.ambient_light;
   frame.ctx.depth_func = frame.painter() ? DepthFunc::Always : settings.depth_func;
   frame.ctx.depth_write = !frame.painter();
+  frame.ctx.world_from_view = inverse(cam->view_from_world).value_or(Mat4{});
+  frame.ctx.view_ray_scale = {1.0f / cam->clip_from_view.m[0][0], 1.0f / cam->clip_from_view.m[1][1]};
+  frame.ctx.orthographic = ortho;
+  frame.wants_exact_depth_ = (fb.aov.enabled & (kAovDepth | kAovDistance)) != 0;
 
   TransformedVertices& tv = mem.vertices;
   Stopwatch progress_clock;
@@ -239,7 +250,14 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
     };
     draw.color_texture = texture_of(draw.material->color_texture);
     draw.emissive_texture = texture_of(draw.material->emissive_texture);
-    draw.layout = make_layout(draw.shading, draw.color_texture || draw.emissive_texture);
+    const uint32_t aovs = fb.aov.enabled;
+    LayoutNeeds needs;
+    needs.textured = draw.color_texture || draw.emissive_texture;
+    needs.geometry = (aovs & (kAovDepth | kAovDistance | kAovNormalWorld | kAovNormalView)) != 0;
+    needs.albedo = (aovs & kAovAlbedo) != 0;
+    needs.uv = (aovs & kAovUv) != 0;
+    draw.layout = make_layout(draw.shading, needs);
+    draw.material_index = inst.material;
     draw.num_varyings = draw.layout.count;
     draw.blend = draw.material->alpha_mode == scene::AlphaMode::Blend;
     draw.mask = draw.material->alpha_mode == scene::AlphaMode::Mask;

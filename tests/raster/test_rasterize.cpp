@@ -261,8 +261,8 @@ TEST(TriangleSetup, BoundingBoxIsTightOnPixelCentres) {
 }
 
 // Plane value at an arbitrary point in pixels (the vertices are not at pixel centres).
-float plane_at(const PlaneEq& p, double x, double y) {
-  return static_cast<float>(p.c + p.a * (x - 0.5) + p.b * (y - 0.5));
+float plane_at(const PlaneEq& p, const TriangleSetup& t, double x, double y) {
+  return static_cast<float>(p.c + p.a * (x - t.plane_x0 - 0.5) + p.b * (y - t.plane_y0 - 0.5));
 }
 
 TEST(TriangleSetup, PlanesInterpolateExactlyAtVertices) {
@@ -290,12 +290,12 @@ TEST(TriangleSetup, PlanesInterpolateExactlyAtVertices) {
     EXPECT_TRUE(t.front_facing);
     for (const auto& vert : v) {
       const double x = vert.x / 256.0, y = vert.y / 256.0;
-      EXPECT_NEAR(plane_at(t.z, x, y), vert.z, 1e-5);
-      const float iw = plane_at(t.inv_w, x, y);
+      EXPECT_NEAR(plane_at(t.z, t, x, y), vert.z, 1e-5);
+      const float iw = plane_at(t.inv_w, t, x, y);
       EXPECT_NEAR(iw, vert.inv_w, 1e-5);
       for (int k = 0; k < 3; ++k) {
-        EXPECT_NEAR(plane_at(t.var[k], x, y), vert.var[k] * vert.inv_w, 1e-5);
-        EXPECT_NEAR(plane_at(t.var[k], x, y) / iw, vert.var[k], 1e-4);
+        EXPECT_NEAR(plane_at(t.var[k], t, x, y), vert.var[k] * vert.inv_w, 1e-5);
+        EXPECT_NEAR(plane_at(t.var[k], t, x, y) / iw, vert.var[k], 1e-4);
       }
     }
   }
@@ -313,11 +313,11 @@ TEST(TriangleSetup, AffineWhenWIsEqual) {
   EXPECT_TRUE(t.affine);
   // The plane holds the plain varying.
   for (const auto& vert : v) {
-    EXPECT_NEAR(plane_at(t.var[0], vert.x / 256.0, vert.y / 256.0), vert.var[0], 1e-5);
+    EXPECT_NEAR(plane_at(t.var[0], t, vert.x / 256.0, vert.y / 256.0), vert.var[0], 1e-5);
   }
   // Linear in screen space: the value at the centroid is the mean.
   const double cx = (v[0].x + v[1].x + v[2].x) / 768.0, cy = (v[0].y + v[1].y + v[2].y) / 768.0;
-  EXPECT_NEAR(plane_at(t.var[0], cx, cy), (1.0 + 3.0 - 2.0) / 3.0, 1e-5);
+  EXPECT_NEAR(plane_at(t.var[0], t, cx, cy), (1.0 + 3.0 - 2.0) / 3.0, 1e-5);
   v[2].inv_w = 0.25f;
   ASSERT_TRUE(setup_triangle(v[0], v[1], v[2], 1, vp, t));
   EXPECT_FALSE(t.affine);
@@ -369,9 +369,9 @@ TEST(TriangleSetup, PerspectiveCorrectMatchesRayIntersection) {
       const double xn = (i + 0.5) / vp.width * 2.0 - 1.0, yn = (j + 0.5) / vp.height * 2.0 - 1.0;
       const V3 dir{xn / f, yn / f, -1.0};
       const double s = d / (n.X * dir.X + n.Y * dir.Y + n.Z * dir.Z);
-      const float iw = eval_plane(t.inv_w, i, j);
-      EXPECT_NEAR(eval_plane(t.var[0], i, j) / iw, s * dir.X, 1e-4) << i << "," << j;
-      EXPECT_NEAR(eval_plane(t.var[1], i, j) / iw, s * dir.Z, 1e-4) << i << "," << j;
+      const float iw = eval_plane(t.inv_w, t, i, j);
+      EXPECT_NEAR(eval_plane(t.var[0], t, i, j) / iw, s * dir.X, 1e-4) << i << "," << j;
+      EXPECT_NEAR(eval_plane(t.var[1], t, i, j) / iw, s * dir.Z, 1e-4) << i << "," << j;
       EXPECT_NEAR(iw, 1.0 / s, 1e-5) << i << "," << j;  // 1/w = 1/-Z
       ++checked;
     }

@@ -41,8 +41,52 @@ struct PixelWriter {
     return shading::sample(tex, ref, t.uv, shading::texture_lod(tex, t.dx, t.dy));
   }
 
+  // The opaque surface at slot i: labels and geometry for the AOVs (layout has what they need).
+  // The view-space point where pixel (x, y)'s ray meets the triangle's plane.
+  Vec3 exact_view_point(int x, int y) const {
+    const Framebuffer& fb = *ctx.fb;
+    const float nx = (static_cast<float>(x) + 0.5f) / static_cast<float>(fb.width) * 2 - 1;
+    const float ny = (static_cast<float>(y) + 0.5f) / static_cast<float>(fb.height) * 2 - 1;
+    const Vec3 across{nx * ctx.view_ray_scale.x, ny * ctx.view_ray_scale.y, 0};
+    const Vec3 o = ctx.orthographic ? across : Vec3{};
+    const Vec3 d = ctx.orthographic ? Vec3{0, 0, -1} : across + Vec3{0, 0, -1};
+    const Vec3& n = interp.t.view_normal;
+    const float s = (interp.t.view_d - dot(n, o)) / dot(n, d);
+    return o + d * s;
+  }
+
+  void write_aovs(size_t i, int x, int y, const float* var, Color tint) const {
+    AovBuffers& a = ctx.fb->aov;
+    const VaryingLayout& l = draw.layout;
+    if (l.position >= 0) {
+      if (!a.depth.empty() || !a.distance.empty()) {
+        const Vec3 p = exact_view_point(x, y);
+        if (!a.depth.empty()) a.depth[i] = -p.z;
+        if (!a.distance.empty()) a.distance[i] = length(p);
+      }
+      if (l.normal >= 0 && (!a.normal_view[0].empty() || !a.normal_world[0].empty())) {
+        Vec3 n = normalize(Vec3{var[l.normal], var[l.normal + 1], var[l.normal + 2]});
+        if (!interp.t.front_facing) n = -n;
+        const auto put = [&](std::vector<float>* planes, Vec3 v) {
+          if (!planes[0].empty()) planes[0][i] = v.x, planes[1][i] = v.y, planes[2][i] = v.z;
+        };
+        put(a.normal_view, n);
+        put(a.normal_world, normalize(transform_vector(ctx.world_from_view, n)));
+      }
+    }
+    if (!a.object_id.empty()) a.object_id[i] = draw.node + 1;
+    if (!a.material_id.empty()) a.material_id[i] = draw.material_index + 1;
+    if (!a.mask.empty()) a.mask[i] = 1;
+    if (!a.albedo[0].empty() && l.base >= 0) {
+      a.albedo[0][i] = var[l.base] * tint.x;
+      a.albedo[1][i] = var[l.base + 1] * tint.y;
+      a.albedo[2][i] = var[l.base + 2] * tint.z;
+    }
+    if (!a.uv[0].empty() && l.uv >= 0) a.uv[0][i] = var[l.uv], a.uv[1][i] = var[l.uv + 1];
+  }
+
   // Pixel (x, row) at framebuffer slot i, after begin_row(row).
-  void pixel(int x, size_t i) {
+  void pixel(int x, int row, size_t i) {
     Framebuffer& fb = *ctx.fb;
     const float z = interp.depth(x);
     if (!depth_passes(ctx.depth_func, z, fb.depth[i])) {
@@ -80,8 +124,10 @@ struct PixelWriter {
     if (draw.blend) {  // "over", depth tested but not written
       const float keep = 1.0f - alpha;
       c = c * alpha + Color{fb.r[i], fb.g[i], fb.b[i]} * keep;
-    } else if (ctx.depth_write) {
-      fb.depth[i] = z;
+      if (!fb.aov.mask.empty()) fb.aov.mask[i] = alpha + fb.aov.mask[i] * keep;
+    } else {
+      if (ctx.depth_write) fb.depth[i] = z;
+      if (fb.aov.enabled) write_aovs(i, x, row, var, tint);
     }
     fb.r[i] = c.x;
     fb.g[i] = c.y;
@@ -119,7 +165,7 @@ void draw_blocks(const FragmentContext& ctx, const TriangleSetup& t, const Block
         write.interp.begin_row(bm.y + r);
         const size_t row_base = base + size_t(r) * kTileSize;
         for (int c = 0; c < 4; ++c)
-          if (row & (1u << c)) write.pixel(bm.x + c, row_base + size_t(c));
+          if (row & (1u << c)) write.pixel(bm.x + c, bm.y + r, row_base + size_t(c));
       }
     }
   });
@@ -131,7 +177,7 @@ void draw_spans(const FragmentContext& ctx, const TriangleSetup& t, std::span<co
     for (const Span& s : spans) {
       counters.covered += static_cast<size_t>(s.x_last - s.x_first + 1);
       write.interp.begin_row(s.y);
-      for (int x = s.x_first; x <= s.x_last; ++x) write.pixel(x, ctx.fb->index(x, s.y));
+      for (int x = s.x_first; x <= s.x_last; ++x) write.pixel(x, s.y, ctx.fb->index(x, s.y));
     }
   });
 }

@@ -22,6 +22,11 @@ struct FragmentContext {
   Color ambient;
   DepthFunc depth_func = DepthFunc::Less;
   bool depth_write = true;
+  Mat4 world_from_view;  // for world-space normals in the AOVs
+  // Pixel rays in view space for exact AOV depths: at NDC (x, y) the ray is
+  // (x * sx, y * sy, -1) from the eye (perspective) or (0, 0, -1) from (x * sx, y * sy, 0).
+  Vec2 view_ray_scale{1, 1};
+  bool orthographic = false;
 };
 
 struct FragmentCounters {

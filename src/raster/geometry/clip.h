@@ -12,7 +12,7 @@
 namespace candela::raster {
 
 // Attributes interpolated across a triangle (colour, normal, view position, uv ...).
-constexpr int kMaxVaryings = 12;
+constexpr int kMaxVaryings = 16;
 
 struct ClipVertex {
   Vec4 pos;  // clip space

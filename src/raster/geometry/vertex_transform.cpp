@@ -32,24 +32,19 @@ void transform_vertices(const scene::Mesh& mesh, const VertexTransformInput& in,
                                 : Vec3{};
       if (!(dot(n_view, n_view) > 0.5f)) n_view = view_direction(p_view, draw.orthographic);
       const VaryingLayout& l = draw.layout;
-      switch (draw.shading) {
-        case scene::ShadingMode::Unlit:
-        case scene::ShadingMode::Flat:  // replaced by the face colour during assembly
-          cv.var[l.color] = base.x, cv.var[l.color + 1] = base.y, cv.var[l.color + 2] = base.z;
-          break;
-        case scene::ShadingMode::Gouraud: {
-          const Vec3 v = view_direction(p_view, draw.orthographic);
-          // A vertex has no face to ask, so two-sided materials light the side facing the eye.
-          if (mat.two_sided && dot(n_view, v) < 0) n_view = -n_view;
-          const Color c = shading::phong(mat, base, p_view, n_view, v, in.lights, in.ambient);
-          cv.var[l.color] = c.x, cv.var[l.color + 1] = c.y, cv.var[l.color + 2] = c.z;
-          break;
-        }
-        case scene::ShadingMode::Phong:
-          cv.var[l.position] = p_view.x, cv.var[l.position + 1] = p_view.y, cv.var[l.position + 2] = p_view.z;
-          cv.var[l.normal] = n_view.x, cv.var[l.normal + 1] = n_view.y, cv.var[l.normal + 2] = n_view.z;
-          cv.var[l.base] = base.x, cv.var[l.base + 1] = base.y, cv.var[l.base + 2] = base.z;
-          break;
+      const auto put = [&](int at, Vec3 v) {
+        if (at >= 0) cv.var[at] = v.x, cv.var[at + 1] = v.y, cv.var[at + 2] = v.z;
+      };
+      put(l.position, p_view);
+      put(l.normal, n_view);
+      put(l.base, base);
+      if (draw.shading == scene::ShadingMode::Gouraud) {
+        const Vec3 v = view_direction(p_view, draw.orthographic);
+        // A vertex has no face to ask, so two-sided materials light the side facing the eye.
+        const Vec3 n_lit = mat.two_sided && dot(n_view, v) < 0 ? -n_view : n_view;
+        put(l.color, shading::phong(mat, base, p_view, n_lit, v, in.lights, in.ambient));
+      } else {
+        put(l.color, base);  // Unlit; Flat replaces it with the face colour during assembly
       }
       if (l.uv >= 0) {
         const Vec2 uv = has_uvs ? mesh.uvs[i] : Vec2{};

@@ -75,9 +75,12 @@ bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const Window
   const double dx1 = (v1.x - v0.x) * kInvOne, dy1 = (v1.y - v0.y) * kInvOne;
   const double dx2 = (v2.x - v0.x) * kInvOne, dy2 = (v2.y - v0.y) * kInvOne;
   const double inv_det = 1.0 / (dx1 * dy2 - dx2 * dy1);
-  // c is the value extrapolated to the centre of pixel (0, 0), from the rounded gradients so
-  // that the float plane passes through vertex 0 as closely as float allows.
-  const double ref_x = v0.x * kInvOne - 0.5, ref_y = v0.y * kInvOne - 0.5;
+  // c is the value at the centre of the plane origin (the bounding box's lower-left pixel),
+  // from the rounded gradients so that the float plane passes through vertex 0 as closely as
+  // float allows.
+  out.plane_x0 = out.min_x;
+  out.plane_y0 = out.min_y;
+  const double ref_x = v0.x * kInvOne - (out.plane_x0 + 0.5), ref_y = v0.y * kInvOne - (out.plane_y0 + 0.5);
   auto plane = [&](double f0, double f1, double f2) {
     const double d1 = f1 - f0, d2 = f2 - f0;
     PlaneEq p;

@@ -24,9 +24,11 @@ struct EdgeFunction {
 };
 
 // An attribute as a plane over pixel indices: the value at the centre of pixel (i, j) is
-//   (c + b*j) + a*i   (float, evaluated in exactly this order),
-// so c is the value at the centre of pixel (0, 0). A row's c + b*j can be computed once and
-// reused along the row with bit-identical results, which every rasterizer's fragment loop does.
+//   (c + b*(j - y0)) + a*(i - x0)   (float, evaluated in exactly this order),
+// with (x0, y0) the lower-left pixel of the triangle's bounding box (TriangleSetup::plane_x0/y0)
+// so that c is the value at that pixel's centre and no evaluation extrapolates further than the
+// triangle's own size. A row's c + b*(j - y0) is computed once and reused along the row with
+// bit-identical results, which every rasterizer's fragment loop does.
 struct PlaneEq {
   float a = 0, b = 0, c = 0;
 };
@@ -35,12 +37,18 @@ struct TriangleSetup {
   EdgeFunction edge[3];
   int32_t x[3], y[3];                   // the snapped vertices, counter-clockwise
   int32_t min_x, min_y, max_x, max_y;   // covered pixels lie in [min, max], inclusive
+  int32_t plane_x0, plane_y0;           // origin of the plane equations (see PlaneEq)
   PlaneEq z;                            // window depth, linear in screen space
   PlaneEq inv_w;                        // 1/w, linear in screen space
   // Varying k for k < num_varyings. Not affine: the plane of varying/w (perspective-correct),
   // so a fragment computes var / inv_w. Affine: the plane of the plain varying. Fragment code:
   //   value = affine ? eval(var[k]) : eval(var[k]) / eval(inv_w).
   PlaneEq var[kMaxVaryings];
+  // The triangle's plane in view space, n.p = d (set by the pipeline when the depth or
+  // distance AOV is wanted): intersected with each pixel's ray for exact depths, free of the
+  // sub-pixel snapping that moves the rasterized triangle by up to 1/512 pixel.
+  Vec3 view_normal;
+  float view_d = 0;
   uint32_t draw = 0;                    // which draw call (material, shading) it belongs to
   uint8_t num_varyings = 0;
   bool front_facing = true;             // false: a back face kept (two-sided or cull none)
@@ -62,9 +70,14 @@ inline bool covers(const TriangleSetup& t, int i, int j) {
 }
 
 // Plane value at the centre of pixel (i, j).
-inline float eval_plane_row(const PlaneEq& p, int j) { return p.c + p.b * static_cast<float>(j); }
-inline float eval_plane(const PlaneEq& p, int i, int j) {
-  return eval_plane_row(p, j) + p.a * static_cast<float>(i);
+inline float eval_plane_row(const PlaneEq& p, const TriangleSetup& t, int j) {
+  return p.c + p.b * static_cast<float>(j - t.plane_y0);
+}
+inline float eval_plane_at(const PlaneEq& p, const TriangleSetup& t, float row, int i) {
+  return row + p.a * static_cast<float>(i - t.plane_x0);
+}
+inline float eval_plane(const PlaneEq& p, const TriangleSetup& t, int i, int j) {
+  return eval_plane_at(p, t, eval_plane_row(p, t, j), i);
 }
 
 }  // namespace candela::raster

@@ -1,0 +1,48 @@
+// The 2D framebuffer: linear-light, premultiplied RGBA floats, rows top first (y down, as
+// draw2d's pixel space), with a scissor rectangle that every drawing call clips to.
+// Blending is Porter-Duff source-over in linear light (gamma-correct): a paint given in sRGB is
+// decoded once (shading/color.h), multiplied by coverage and alpha, and composited; to_image8
+// encodes back to 8-bit sRGB at the end. So a half-covered white pixel on black comes out as
+// sRGB 188 (linear 0.5), not 128.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/image.h"
+#include "core/result.h"
+#include "raster/draw2d/polygon.h"
+
+namespace candela::raster::draw2d {
+
+struct LinearRgba {
+  float r = 0, g = 0, b = 0, a = 0;  // premultiplied
+};
+
+struct Canvas {
+  int width = 0, height = 0;
+  std::vector<LinearRgba> pixels;  // width * height, row-major, top row first
+  PixelRect scissor;               // drawing is limited to it; make_canvas sets the whole canvas
+  LinearRgba& at(int x, int y) { return pixels[size_t(y) * width + x]; }
+  const LinearRgba& at(int x, int y) const { return pixels[size_t(y) * width + x]; }
+};
+
+// Refuses sizes below 1 or above kMaxImageSize (core/fixed.h). Cleared to `background`.
+Result<Canvas> make_canvas(int width, int height, LinearRgba background = {});
+// Sets the scissor to r intersected with the canvas.
+void set_scissor(Canvas& c, const PixelRect& r);
+
+// sRGB colour with straight alpha to the premultiplied linear paint.
+LinearRgba linear_paint(const scene::Rgba& srgb);
+
+// Source-over of paint * coverage[x - x_begin] onto row y, x in [x_begin, x_end) (clipped to
+// the scissor here).
+void blend_row(Canvas& c, int y, int x_begin, int x_end, const float* coverage, const LinearRgba& paint);
+// The same with coverage 1 (aliased spans).
+void blend_span(Canvas& c, int y, int x_begin, int x_end, const LinearRgba& paint);
+// One pixel with coverage in [0, 1] (lines); outside the scissor: nothing.
+void blend_pixel(Canvas& c, int x, int y, float coverage, const LinearRgba& paint);
+
+// 8-bit sRGB RGBA with straight alpha (colour un-premultiplied before encoding).
+Image8 to_image8(const Canvas& c);
+
+}  // namespace candela::raster::draw2d
