@@ -28,6 +28,11 @@ find_package(tinyobjloader REQUIRED)
 find_package(pugixml REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# glTF (libtinygltf: a shared library built against the system stb and nlohmann json), float EXR
+# (libtinyexr, shared) and zlib (the 16-bit PNG writer); used by io/ only.
+find_package(TinyGLTF REQUIRED)
+find_package(tinyexr REQUIRED)
+find_package(ZLIB REQUIRED)
 
 # Each folder of src/ is one library; the link graph enforces the layering
 # core <- parallel <- scene <- shading <- raster; io is the only user of file-format libraries.
@@ -47,7 +52,8 @@ candela_library(raster DEPS candela_shading candela_parallel)
 candela_library(trace DEPS candela_shading candela_parallel)
 candela_library(io DEPS candela_scene
                 PRIVATE_DEPS nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader PkgConfig::STB
-                             pugixml::pugixml)
+                             pugixml::pugixml TinyGLTF::TinyGLTF tinyexr::tinyexr ZLIB::ZLIB
+                             candela_shading)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/candela/*.cpp)
 add_executable(candela ${app_srcs})

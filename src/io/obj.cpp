@@ -21,6 +21,10 @@
 //   component (all-zero Ka, the tinyobjloader default, -> 1 so the scene's ambient light still
 //   applies), Ns -> shininess, d (or 1 - Tr) -> transparency = 1 - d, Ni -> ior, illum 0 ->
 //   unlit, illum 1 -> no specular, illum 3..7 (ray-traced reflection) -> reflectivity = ks.
+//   map_Kd (relative to the OBJ's folder) -> color_texture, decoded sRGB -> linear; an OBJ
+//   without materials whose folder holds <stem>_texture.png (or <stem>.png) and that has uvs
+//   gets a white material with that texture. A missing or undecodable texture is a warning
+//   and a magenta texture.
 // Errors: a missing or unreadable OBJ is Error{path, 0, "cannot open ..."}; a parse failure is
 // Error{path, line, message}. A missing MTL file is a warning and the default material.
 #include "io/obj.h"
@@ -36,6 +40,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "io/texture_file.h"
 #include "scene/shapes.h"
 
 namespace candela::io {
@@ -237,6 +242,24 @@ scene::Mesh build_mesh(const tinyobj::attrib_t& attrib, const Group& g, bool has
   return mesh;
 }
 
+// The sRGB colour texture at `path`, appended to scene.textures once per path; a missing or
+// undecodable file is a warning and a magenta texture.
+scene::TextureRef color_texture(scene::Scene& scene, std::map<std::string, scene::TextureId>& cache,
+                                const std::string& path, LoadStats& stats) {
+  scene::TextureRef ref;
+  auto it = cache.find(path);
+  if (it != cache.end()) {
+    ref.texture = it->second;
+    return ref;
+  }
+  Result<scene::Texture> tex = load_texture(path, /*srgb=*/true);
+  if (!tex) stats.warnings.push_back(tex.error().to_string() + " (using a magenta texture)");
+  scene.textures.push_back(tex ? std::move(*tex) : missing_texture(path));
+  ref.texture = static_cast<scene::TextureId>(scene.textures.size() - 1);
+  cache.emplace(path, ref.texture);
+  return ref;
+}
+
 Result<scene::NodeId> load(scene::Scene& scene, const std::string& path,
                            scene::MaterialId material_override, LoadStats& stats) {
   namespace fs = std::filesystem;
@@ -321,6 +344,15 @@ Result<scene::NodeId> load(scene::Scene& scene, const std::string& path,
     stats.warnings.push_back(path + ": " + std::to_string(bad_attributes) +
                              " out-of-range normal or texcoord indices ignored");
   const std::string stem = fs::path(path).stem().string();
+  // A texture beside an OBJ without materials: <stem>_texture.png or <stem>.png (how spot.obj
+  // ships its spot_texture.png).
+  std::string sidecar;
+  if (materials.empty() && material_override == scene::kNone)
+    for (const char* suffix : {"_texture.png", ".png"}) {
+      const fs::path candidate = fs::path(folder.empty() ? "." : folder) / (stem + suffix);
+      if (sidecar.empty() && fs::is_regular_file(candidate, ec)) sidecar = candidate.string();
+    }
+  std::map<std::string, scene::TextureId> textures;  // by path, so each file is decoded once
   const scene::NodeId parent = static_cast<scene::NodeId>(scene.nodes.size());
   scene.nodes.push_back(scene::Node{stem, Mat4::identity(), scene::kNone, scene::kNone, {}});
   if (groups.empty()) stats.warnings.push_back(path + ": no triangles");
@@ -329,7 +361,18 @@ Result<scene::NodeId> load(scene::Scene& scene, const std::string& path,
     scene::Mesh mesh = build_mesh(attrib, group, has_colors);
     scene::MaterialId material = material_override;
     if (material == scene::kNone && mat >= 0) {
-      scene.materials.push_back(to_material(materials[static_cast<size_t>(mat)]));
+      scene::Material m = to_material(materials[static_cast<size_t>(mat)]);
+      const std::string& texname = materials[static_cast<size_t>(mat)].diffuse_texname;
+      if (!texname.empty())
+        m.color_texture = color_texture(scene, textures, (fs::path(folder) / texname).string(), stats);
+      scene.materials.push_back(std::move(m));
+      material = static_cast<scene::MaterialId>(scene.materials.size() - 1);
+    } else if (material == scene::kNone && !sidecar.empty() && !mesh.uvs.empty()) {
+      scene::Material m;
+      m.name = stem + "/texture";
+      m.color = {1, 1, 1};
+      m.color_texture = color_texture(scene, textures, sidecar, stats);
+      scene.materials.push_back(std::move(m));
       material = static_cast<scene::MaterialId>(scene.materials.size() - 1);
     }
     const std::string mat_name = mat >= 0 ? materials[static_cast<size_t>(mat)].name : "default";

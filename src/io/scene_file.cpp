@@ -26,6 +26,7 @@
 #include <unordered_map>
 
 #include "core/fixed.h"
+#include "io/gltf.h"
 #include "io/obj.h"
 #include "scene/camera.h"
 #include "scene/shapes.h"
@@ -193,10 +194,77 @@ Result<bool> parse_image(Context& c, const Json& j) {
   return true;
 }
 
+// camera.opencv (docs/cameras.md): {"fx", "fy", "cx", "cy", "skew"?, "width", "height"} and
+// either "world_to_camera" (4x4, row-major: 4 rows of 4 numbers) or "R" (3 rows of 3) and "t".
+Result<std::vector<float>> numbers_at(const Json& v, const std::string& path, size_t rows, size_t cols) {
+  std::vector<float> out;
+  if (!v.is_array() || v.size() != rows) return fail(path, "expected " + std::to_string(rows) + " rows");
+  for (size_t r = 0; r < rows; ++r) {
+    const Json& row = rows == 1 ? v : v[r];
+    if (rows == 1) {
+      if (v.size() != cols) return fail(path, "expected " + std::to_string(cols) + " numbers");
+    } else if (!row.is_array() || row.size() != cols) {
+      return fail(path + "[" + std::to_string(r) + "]", "expected " + std::to_string(cols) + " numbers");
+    }
+    for (size_t k = 0; k < cols; ++k) {
+      const Json& x = rows == 1 ? v[k] : row[k];
+      if (!x.is_number()) return fail(path, "expected numbers");
+      out.push_back(x.get<float>());
+    }
+    if (rows == 1) break;
+  }
+  return out;
+}
+
+Result<bool> parse_opencv(Context& c, const Json& j, scene::Camera& cam) {
+  const std::string path = "camera.opencv";
+  CANDELA_TRY(const Json* o, object_at(j, path));
+  c.check_keys(*o, path, {"fx", "fy", "cx", "cy", "skew", "width", "height", "world_to_camera", "R", "t"});
+  scene::OpenCvCamera cv;
+  for (const char* key : {"fx", "fy", "cx", "cy", "width", "height"})
+    if (!member(*o, key)) return fail(join(path, key), "missing");
+  CANDELA_CHECK(read_key(*o, path, "fx", cv.fx, number));
+  CANDELA_CHECK(read_key(*o, path, "fy", cv.fy, number));
+  CANDELA_CHECK(read_key(*o, path, "cx", cv.cx, number));
+  CANDELA_CHECK(read_key(*o, path, "cy", cv.cy, number));
+  CANDELA_CHECK(read_key(*o, path, "skew", cv.skew, number));
+  float w = 0, h = 0;
+  CANDELA_CHECK(read_key(*o, path, "width", w, number));
+  CANDELA_CHECK(read_key(*o, path, "height", h, number));
+  if (!(w >= 1 && w <= kMaxImageSize && h >= 1 && h <= kMaxImageSize && w == std::floor(w) && h == std::floor(h)))
+    return fail(path, "width and height must be whole numbers from 1 to " + std::to_string(kMaxImageSize));
+  cv.width = static_cast<int>(w);
+  cv.height = static_cast<int>(h);
+  const Json* m = member(*o, "world_to_camera");
+  const Json* r = member(*o, "R");
+  const Json* t = member(*o, "t");
+  if (m && (r || t)) return fail(path, "give either \"world_to_camera\" or \"R\" and \"t\", not both");
+  if (m) {
+    CANDELA_TRY(const std::vector<float> e, numbers_at(*m, join(path, "world_to_camera"), 4, 4));
+    for (int i = 0; i < 16; ++i) cv.camera_from_world.m[i / 4][i % 4] = e[size_t(i)];
+  } else if (r && t) {
+    CANDELA_TRY(const std::vector<float> rot, numbers_at(*r, join(path, "R"), 3, 3));
+    CANDELA_TRY(const std::vector<float> tr, numbers_at(*t, join(path, "t"), 1, 3));
+    for (int i = 0; i < 3; ++i) {
+      for (int k = 0; k < 3; ++k) cv.camera_from_world.m[i][k] = rot[size_t(i * 3 + k)];
+      cv.camera_from_world.m[i][3] = tr[size_t(i)];
+    }
+  } else if (r || t) {
+    return fail(path, "\"R\" and \"t\" go together");
+  }
+  auto ok = scene::set_opencv(cam, cv);
+  if (!ok) return fail(path, ok.error().message);
+  // The intrinsics belong to their image size: render at it unless the file says otherwise.
+  c.scene.image.width = cv.width;
+  c.scene.image.height = cv.height;
+  return true;
+}
+
 Result<bool> parse_camera(Context& c, const Json& j) {
   const std::string path = "camera";
   CANDELA_TRY(const Json* o, object_at(j, path));
-  c.check_keys(*o, path, {"type", "eye", "target", "up", "fov_y", "ortho_height", "near", "far"});
+  c.check_keys(*o, path,
+               {"type", "eye", "target", "up", "fov_y", "ortho_height", "near", "far", "opencv"});
   scene::Camera& cam = c.scene.camera;
   if (const Json* t = member(*o, "type")) {
     CANDELA_TRY(const std::string type, string_value(*t, "camera.type"));
@@ -215,6 +283,7 @@ Result<bool> parse_camera(Context& c, const Json& j) {
   CANDELA_CHECK(read_key(*o, path, "ortho_height", cam.ortho_height, number));
   CANDELA_CHECK(read_key(*o, path, "near", cam.near, number));
   CANDELA_CHECK(read_key(*o, path, "far", cam.far, number));
+  if (const Json* cv = member(*o, "opencv")) CANDELA_CHECK(parse_opencv(c, *cv, cam));
   return true;
 }
 
@@ -284,7 +353,8 @@ Result<scene::Material> parse_material(Context& c, const Json& j, const std::str
   CANDELA_TRY(const Json* o, object_at(j, path));
   c.check_keys(*o, path,
                {"color", "specular", "ka", "kd", "ks", "shininess", "blinn", "shading", "two_sided",
-                "reflectivity", "transparency", "ior"});
+                "reflectivity", "transparency", "ior", "absorption", "checker_size",
+                "checker_color"});
   scene::Material m;
   m.name = name;
   CANDELA_CHECK(read_key(*o, path, "color", m.color, color));
@@ -299,6 +369,9 @@ Result<scene::Material> parse_material(Context& c, const Json& j, const std::str
   CANDELA_CHECK(read_key(*o, path, "reflectivity", m.reflectivity, unit));
   CANDELA_CHECK(read_key(*o, path, "transparency", m.transparency, unit));
   CANDELA_CHECK(read_key(*o, path, "ior", m.ior, positive));
+  CANDELA_CHECK(read_key(*o, path, "absorption", m.absorption, color));
+  CANDELA_CHECK(read_key(*o, path, "checker_size", m.checker_size, nonneg));
+  CANDELA_CHECK(read_key(*o, path, "checker_color", m.checker_color, color));
   return m;
 }
 
@@ -393,6 +466,7 @@ Result<MeshId> parse_shape(Context& c, const Json& j, const std::string& path) {
     key << ':' << size;
     if (auto hit = c.shape_cache.find(key.str()); hit != c.shape_cache.end()) return hit->second;
     mesh = scene::make_cube(size);
+    mesh.analytic = {scene::AnalyticKind::Box, {size, size, size}};
   } else if (type == "sphere") {
     c.check_keys(*o, path, {"type", "radius", "segments", "rings"});
     float radius = 1;
@@ -403,6 +477,7 @@ Result<MeshId> parse_shape(Context& c, const Json& j, const std::string& path) {
     key << ':' << radius << ':' << segments << ':' << rings;
     if (auto hit = c.shape_cache.find(key.str()); hit != c.shape_cache.end()) return hit->second;
     mesh = scene::make_uv_sphere(radius, segments, rings);
+    mesh.analytic = {scene::AnalyticKind::Sphere, {radius, radius, radius}};
   } else if (type == "plane") {
     c.check_keys(*o, path, {"type", "size_x", "size_z", "divisions"});
     float sx = 1, sz = 1;
@@ -413,6 +488,7 @@ Result<MeshId> parse_shape(Context& c, const Json& j, const std::string& path) {
     key << ':' << sx << ':' << sz << ':' << divisions;
     if (auto hit = c.shape_cache.find(key.str()); hit != c.shape_cache.end()) return hit->second;
     mesh = scene::make_plane(sx, sz, divisions);
+    mesh.analytic = {scene::AnalyticKind::Plane, {sx, 0, sz}};
   } else if (type == "cylinder" || type == "cone") {
     c.check_keys(*o, path, {"type", "radius", "height", "segments"});
     float radius = 0.5f, height = 1;
@@ -489,7 +565,10 @@ Result<const Json*> parse_node(Context& c, const Json& j, NodeId id) {
   if (mesh) {
     CANDELA_TRY(const std::string file, string_value(*mesh, "mesh"));
     // The OBJ's meshes hang under a child node, so this node's transform applies to them.
-    auto child = add_obj(c.scene, resolve(c.base_dir, file), node.material, c.stats);
+    const std::string ext = std::filesystem::path(file).extension().string();
+    auto child = ext == ".gltf" || ext == ".glb" || ext == ".GLTF" || ext == ".GLB"
+                     ? add_gltf(c.scene, resolve(c.base_dir, file), node.material, {}, c.stats)
+                     : add_obj(c.scene, resolve(c.base_dir, file), node.material, c.stats);
     if (!child) return fail("mesh", child.error().to_string());
     node.children.push_back(*child);
   }
@@ -644,6 +723,26 @@ Result<scene::Scene> parse_scene_json(const std::string& text, const std::string
 }
 
 Result<scene::Scene> load_scene_file(const std::string& path, LoadStats* stats) {
+  return load_scene_file(path, LoadOptions{}, stats);
+}
+
+Result<scene::Scene> load_scene_file(const std::string& path, const LoadOptions& options,
+                                     LoadStats* stats) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  if (ext == ".gltf" || ext == ".glb") return load_gltf(path, options, stats);
+  if (ext == ".obj") {
+    // One model in a default scene: default material, camera framing it and a light.
+    scene::Scene scene;
+    scene.materials.push_back(scene::Material{});
+    LoadStats local;
+    LoadStats& s = stats ? *stats : local;
+    auto node = add_obj(scene, path, scene::kNone, &s);
+    if (!node) return node.error();
+    scene.roots = {*node};
+    frame_scene_default(scene, float(scene.image.width) / float(scene.image.height));
+    return scene;
+  }
   try {
     std::ifstream in(path, std::ios::binary);
     std::error_code ec;

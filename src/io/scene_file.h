@@ -17,7 +17,20 @@ struct LoadStats {
   std::vector<std::string> warnings;  // e.g. a missing MTL file, unknown keys
 };
 
+// How files are loaded; the defaults are what load_scene_file(path, stats) does.
+struct LoadOptions {
+  // glTF: the camera to view from, by name or by index into the file's cameras array ("": the
+  // first camera a node uses; the file has none: a camera framing the scene).
+  std::string camera;
+  // Buffer and image URIs (glTF) that resolve outside the file's folder are refused unless set.
+  bool allow_outside_paths = false;
+};
+
+// Loads a scene by extension: .json (the scene format), .gltf / .glb (glTF 2.0, io/gltf.h) or
+// .obj (one model in a default scene framed by frame_scene_default).
 Result<scene::Scene> load_scene_file(const std::string& path, LoadStats* stats = nullptr);
+Result<scene::Scene> load_scene_file(const std::string& path, const LoadOptions& options,
+                                     LoadStats* stats = nullptr);
 // `source` names the text in errors; relative mesh paths resolve against base_dir.
 Result<scene::Scene> parse_scene_json(const std::string& text, const std::string& source,
                                       const std::string& base_dir, LoadStats* stats = nullptr);

@@ -1,4 +1,7 @@
-// Viewing and projection matrices (OpenGL conventions, right-handed view space looking down -z).
+// Viewing and projection matrices (OpenGL conventions, right-handed view space looking down -z),
+// and OpenCV pinhole cameras (intrinsics fx, fy, cx, cy, skew; extrinsics [R | t]) turned into
+// the same matrices so that the rasterizer lands points on the pixels OpenCV predicts
+// (docs/cameras.md).
 #include "scene/camera.h"
 
 #include <cmath>
@@ -46,9 +49,74 @@ Mat4 orthographic(float height, float aspect, float near, float far) {
   return m;
 }
 
+Mat4 opencv_projection(const OpenCvCamera& cv, float near, float far) {
+  // clip = (x_ndc, y_ndc) * w with w = Z = -z_view; x_window = (x_ndc + 1) W / 2 must equal
+  // u + 0.5 = fx X/Z + skew Y/Z + cx + 0.5 with X = x_view, Y = -y_view; likewise for y.
+  const float w = static_cast<float>(cv.width), h = static_cast<float>(cv.height);
+  Mat4 m;
+  m.m[0][0] = 2 * cv.fx / w;
+  m.m[0][1] = -2 * cv.skew / w;
+  m.m[0][2] = 1 - 2 * (cv.cx + 0.5f) / w;
+  m.m[1][1] = 2 * cv.fy / h;
+  m.m[1][2] = 2 * (cv.cy + 0.5f) / h - 1;
+  m.m[2][2] = (far + near) / (near - far);
+  m.m[2][3] = 2 * far * near / (near - far);
+  m.m[3][2] = -1;
+  m.m[3][3] = 0;
+  return m;
+}
+
+Mat4 opencv_view_from_world(const OpenCvCamera& cv) {
+  Mat4 flip;
+  flip.m[1][1] = -1;
+  flip.m[2][2] = -1;
+  return flip * cv.camera_from_world;
+}
+
+namespace {
+
+Result<bool> check_opencv(const OpenCvCamera& cv) {
+  const auto finite_pos = [](float v) { return std::isfinite(v) && v > 0; };
+  if (!finite_pos(cv.fx) || !finite_pos(cv.fy) || !std::isfinite(cv.cx) || !std::isfinite(cv.cy) ||
+      !std::isfinite(cv.skew))
+    return Error{"", 0, "camera: OpenCV intrinsics need finite fx, fy > 0 and finite cx, cy"};
+  if (cv.width <= 0 || cv.height <= 0 || cv.width > 16384 || cv.height > 16384)
+    return Error{"", 0, "camera: OpenCV image size out of range"};
+  const Mat4& e = cv.camera_from_world;
+  for (const auto& row : e.m)
+    for (float v : row)
+      if (!std::isfinite(v)) return Error{"", 0, "camera: OpenCV extrinsics must be finite"};
+  if (e.m[3][0] != 0 || e.m[3][1] != 0 || e.m[3][2] != 0 || e.m[3][3] != 1)
+    return Error{"", 0, "camera: OpenCV extrinsics' last row must be (0, 0, 0, 1)"};
+  if (!inverse(e)) return Error{"", 0, "camera: OpenCV extrinsics are singular"};
+  return true;
+}
+
+}  // namespace
+
+Result<bool> set_opencv(Camera& camera, const OpenCvCamera& cv) {
+  auto ok = check_opencv(cv);
+  if (!ok) return ok;
+  const Mat4 world_from_camera = *inverse(cv.camera_from_world);
+  camera.opencv = cv;
+  camera.projection = Projection::Perspective;
+  camera.eye = transform_point(world_from_camera, {0, 0, 0});
+  camera.target = transform_point(world_from_camera, {0, 0, 1});       // OpenCV looks down +z
+  camera.up = normalize(transform_vector(world_from_camera, {0, -1, 0}));  // and y is down
+  camera.fov_y_deg = 2 * std::atan(static_cast<float>(cv.height) / (2 * cv.fy)) * 180.0f / kPi;
+  return true;
+}
+
 Result<CameraMatrices> camera_matrices(const Camera& c, float aspect) {
   if (!(std::isfinite(c.near) && std::isfinite(c.far) && c.near > 0 && c.far > c.near))
     return Error{"", 0, "camera: need 0 < near < far"};
+  if (c.opencv) {
+    auto ok = check_opencv(*c.opencv);
+    if (!ok) return ok.error();
+    const Mat4 view = opencv_view_from_world(*c.opencv);
+    const Mat4 proj = opencv_projection(*c.opencv, c.near, c.far);
+    return CameraMatrices{view, proj, proj * view};
+  }
   if (!(std::isfinite(aspect) && aspect > 0)) return Error{"", 0, "camera: bad aspect ratio"};
   Mat4 proj;
   if (c.projection == Projection::Perspective) {

@@ -17,13 +17,28 @@ Result<Mat4> look_at(Vec3 eye, Vec3 target, Vec3 up);
 Mat4 perspective(float fov_y_deg, float aspect, float near, float far);
 Mat4 orthographic(float height, float aspect, float near, float far);
 
+// OpenCV intrinsics as an OpenGL-style projection (view space looking down -z, y up) for an
+// image of cam.width x cam.height, so that after the viewport transform (window y up, lower-left
+// pixel centre at (0.5, 0.5)) a point lands at window (u + 0.5, height - (v + 0.5)) for
+// OpenCV's pixel (u, v). Depth maps near..far to [-1, 1] as perspective() does.
+Mat4 opencv_projection(const OpenCvCamera& cam, float near, float far);
+// view_from_world from OpenCV extrinsics: diag(1, -1, -1, 1) * camera_from_world.
+Mat4 opencv_view_from_world(const OpenCvCamera& cam);
+// Sets camera.opencv and makes eye, target, up and fov_y_deg describe the same pinhole (target
+// one unit ahead; fov_y from fy and the image height), for code that reads those fields.
+// Errors: non-positive or non-finite intrinsics, image size out of range, extrinsics that are
+// not finite or whose last row is not (0, 0, 0, 1), or whose rotation part is singular.
+Result<bool> set_opencv(Camera& camera, const OpenCvCamera& cv);
+
 struct CameraMatrices {
   Mat4 view_from_world;
   Mat4 clip_from_view;
   Mat4 clip_from_world;
 };
 // Checks the camera (finite values, 0 < near < far, 0 < fov < 180, up not parallel) and builds
-// its matrices for an image of the given aspect ratio (width / height).
+// its matrices for an image of the given aspect ratio (width / height). With camera.opencv set,
+// the OpenCV intrinsics and extrinsics give the matrices (aspect is then width / height of the
+// OpenCV image; rendering at another size scales the picture).
 Result<CameraMatrices> camera_matrices(const Camera& camera, float aspect);
 
 }  // namespace candela::scene

@@ -70,6 +70,11 @@ struct Material {
   float reflectivity = 0.0f;
   float transparency = 0.0f;
   float ior = 1.5f;
+  Color absorption{0, 0, 0};  // Beer-Lambert coefficient per unit length inside the medium
+  // A 3D checker in object space (cells of checker_size, 0: off) alternating color and
+  // checker_color; applied by the ray tracer only.
+  float checker_size = 0.0f;
+  Color checker_color{0.1f, 0.1f, 0.1f};
   // Textures and transparency (glTF metal-roughness mapped onto the model above, OBJ map_Kd).
   TextureRef color_texture;           // multiplies color; its alpha multiplies opacity
   TextureRef normal_texture;          // tangent-space normal map
@@ -110,6 +115,18 @@ using Light = std::variant<DirectionalLight, PointLight, SpotLight>;
 
 enum class Projection : uint8_t { Perspective, Orthographic };
 
+// A pinhole camera in OpenCV's conventions (docs/cameras.md): the camera looks down +z with
+// +x right and +y down; a camera-space point (X, Y, Z) lands on pixel
+// u = fx X/Z + skew Y/Z + cx, v = fy Y/Z + cy, where the centre of the top-left pixel is
+// (0, 0) and v grows downwards. camera_from_world is the extrinsic [R | t] (x_cam = R x + t)
+// as a 4x4 with last row (0, 0, 0, 1). width and height are the image size the intrinsics
+// belong to; render at that size for OpenCV's pixels.
+struct OpenCvCamera {
+  float fx = 500, fy = 500, cx = 319.5f, cy = 239.5f, skew = 0;
+  int width = 640, height = 480;
+  Mat4 camera_from_world;
+};
+
 struct Camera {
   Vec3 eye{0, 0, 5};
   Vec3 target{0, 0, 0};
@@ -119,6 +136,9 @@ struct Camera {
   float ortho_height = 2;     // orthographic: height of the view volume in world units
   float near = 0.1f;
   float far = 100.0f;
+  // When set, replaces eye/target/up/fov in camera_matrices (eye, target, up and fov_y_deg are
+  // kept in step by scene::set_opencv for code that reads them).
+  std::optional<OpenCvCamera> opencv;
 };
 
 // A node of the scene graph: its own transform relative to its parent, an optional mesh drawn
