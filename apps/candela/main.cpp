@@ -1,5 +1,6 @@
 // The candela command line: parse arguments -> load scene -> render -> write images.
 //   candela render [SCENE.json] -o OUT.png [options]   (no scene: the built-in demo)
+//   candela draw DRAWING.svg -o OUT.png [--width W --height H]
 //   candela bench [--only mesh,fill,setup] [--threads 1,2]
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "commands.h"
+#include "draw_command.h"
 #include "core/timer.h"
 #include "io/image_file.h"
 #include "io/scene_file.h"
@@ -156,6 +158,9 @@ int main(int argc, char** argv) {
   bo.data_dir = CANDELA_DEFAULT_DATA;
   bench->add_option("--data", bo.data_dir, "folder of the shared test data (meshes/)")->capture_default_str();
 
+  DrawOptions dopt;
+  CLI::App* draw = add_draw_command(cli, dopt);
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -165,5 +170,6 @@ int main(int argc, char** argv) {
   rs.shading = shading;
   rs.progress = true;
   if (render->parsed()) return run_render(ro, rs);
+  if (draw->parsed()) return run_draw(dopt);
   return run_bench(bo);
 }

@@ -109,5 +109,22 @@ TEST(Cli, EveryOptionCombinationRenders) {
   }
 }
 
+TEST(Cli, DrawsAnSvgAtTheRequestedSize) {
+  const fs::path out = temp("drawing.png");
+  const CliRun r = run("draw " + std::string(CANDELA_GOLDEN) + "/svg/shapes.svg -o " + out.string() + " --width 300");
+  ASSERT_EQ(r.status, 0) << r.output;
+  auto img = io::read_png(out.string());
+  ASSERT_TRUE(img);
+  EXPECT_EQ(img->width, 300);
+}
+
+TEST(Cli, MalformedSvgIsExitOneNamingTheFile) {
+  const fs::path svg = temp("bad.svg");
+  std::ofstream(svg) << "<svg width='10' height='10'><rect";
+  const CliRun r = run("draw " + svg.string() + " -o " + temp("bad.png").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find(svg.string()), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace candela::test
