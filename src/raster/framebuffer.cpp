@@ -12,7 +12,10 @@
 
 namespace candela::raster {
 
-Result<Framebuffer> make_framebuffer(int width, int height, bool count_overdraw, uint32_t aovs) {
+Result<Framebuffer> make_framebuffer(int width, int height, bool count_overdraw, uint32_t aovs,
+                                     int samples) {
+  if (samples != 1 && samples != 2 && samples != 4 && samples != 8)
+    return Error{"", 0, "MSAA takes 1, 2, 4 or 8 samples, not " + std::to_string(samples)};
   if (width < 1 || height < 1)
     return Error{"", 0, "image size " + std::to_string(width) + "x" + std::to_string(height) +
                             " is empty or negative"};
@@ -32,6 +35,13 @@ Result<Framebuffer> make_framebuffer(int width, int height, bool count_overdraw,
     fb.b.resize(n);
     fb.depth.resize(n, 1.0f);
     if (count_overdraw) fb.overdraw.resize(n, 0);
+    fb.samples = samples;
+    if (samples > 1) {
+      fb.sample_r.resize(n * samples);
+      fb.sample_g.resize(n * samples);
+      fb.sample_b.resize(n * samples);
+      fb.sample_depth.resize(n * samples, 1.0f);
+    }
     AovBuffers& a = fb.aov;
     a.enabled = aovs;
     if (aovs & kAovDepth) a.depth.resize(n);
@@ -59,11 +69,26 @@ void clear(Framebuffer& fb, Color background, float depth) {
   std::fill(fb.b.begin(), fb.b.end(), background.z);
   std::fill(fb.depth.begin(), fb.depth.end(), depth);
   std::fill(fb.overdraw.begin(), fb.overdraw.end(), uint16_t{0});
+  std::fill(fb.sample_r.begin(), fb.sample_r.end(), background.x);
+  std::fill(fb.sample_g.begin(), fb.sample_g.end(), background.y);
+  std::fill(fb.sample_b.begin(), fb.sample_b.end(), background.z);
+  std::fill(fb.sample_depth.begin(), fb.sample_depth.end(), depth);
   AovBuffers& a = fb.aov;
   const auto zero = [](auto& v) { std::fill(v.begin(), v.end(), typename std::decay_t<decltype(v)>::value_type{}); };
   zero(a.depth), zero(a.distance), zero(a.mask), zero(a.object_id), zero(a.material_id);
   for (int c = 0; c < 3; ++c) zero(a.normal_world[c]), zero(a.normal_view[c]), zero(a.albedo[c]);
   zero(a.uv[0]), zero(a.uv[1]);
+}
+
+void resolve_samples(Framebuffer& fb) {
+  if (fb.samples <= 1) return;
+  const size_t n = fb.r.size(), s = static_cast<size_t>(fb.samples);
+  const float inv = 1.0f / static_cast<float>(fb.samples);
+  for (size_t i = 0; i < n; ++i) {
+    float r = 0, g = 0, b = 0;
+    for (size_t k = 0; k < s; ++k) r += fb.sample_r[i * s + k], g += fb.sample_g[i * s + k], b += fb.sample_b[i * s + k];
+    fb.r[i] = r * inv, fb.g[i] = g * inv, fb.b[i] = b * inv;
+  }
 }
 
 Image8 to_srgb8(const Framebuffer& fb) {

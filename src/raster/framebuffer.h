@@ -42,6 +42,11 @@ struct Framebuffer {
   std::vector<float> depth;       // window depth, cleared to the far value 1
   std::vector<uint16_t> overdraw; // fragments written per pixel (only with count_overdraw)
   AovBuffers aov;
+  // Multisampling: `samples` colour and depth values per pixel at slot index(x, y) * samples + s,
+  // resolved into r, g, b by averaging (resolve_samples). depth then holds the pixel-centre
+  // depth that drives the AOVs, which are never anti-aliased.
+  int samples = 1;
+  std::vector<float> sample_r, sample_g, sample_b, sample_depth;
 
   size_t index(int x, int y) const {
     const int tile = (y / kTileSize) * tiles_x + (x / kTileSize);
@@ -56,7 +61,9 @@ struct Framebuffer {
 // Refuses sizes below 1 or above kMaxImageSize, and buffers that would not fit in memory.
 // `aovs` (AovBit mask) selects the extra outputs to allocate.
 Result<Framebuffer> make_framebuffer(int width, int height, bool count_overdraw = false,
-                                     uint32_t aovs = 0);
+                                     uint32_t aovs = 0, int samples = 1);
+// The MSAA resolve: each pixel's colour is the mean of its samples (a box filter).
+void resolve_samples(Framebuffer& fb);
 void clear(Framebuffer& fb, Color background, float depth = 1.0f);
 
 // Linear colour to sRGB-encoded 8-bit RGB, top row first.

@@ -73,7 +73,8 @@ class FrameRenderer {
     const bool deferred = blend && !painter();
     std::vector<TriangleSetup>& list = deferred ? transparent_ : setups_;
     TriangleSetup& t = list.emplace_back();
-    if (!setup_triangle(a, ccw ? b : c, ccw ? c : b, num_varyings, Viewport{fb_.width, fb_.height}, t)) {
+    if (!setup_triangle(a, ccw ? b : c, ccw ? c : b, num_varyings, Viewport{fb_.width, fb_.height}, t,
+                        fb_.samples > 1 ? 1 : 0)) {
       list.pop_back();
       return;
     }
@@ -119,15 +120,22 @@ class FrameRenderer {
         draw_spans(ctx, t, spans_, c);
       }
     } else {
+      const int samples = fb_.samples;
       executor_.parallel_for(bins_.tile.size(), 1, [&](size_t begin, size_t end) {
         BlockMask blocks[kMaxBlocksPerTile];
+        std::vector<SampleMask> pixels(samples > 1 ? kTilePixels : 0);
         for (size_t tile = begin; tile < end; ++tile) {
           const int tx = static_cast<int>(tile % bins_.tiles_x) * kTileSize;
           const int ty = static_cast<int>(tile / bins_.tiles_x) * kTileSize;
           for (uint32_t idx : bins_.tile[tile]) {
             const TriangleSetup& t = setups_[idx];
-            const int n = scan_tile(t, tx, ty, blocks);
-            draw_blocks(ctx, t, blocks, n, tile_counters_[tile]);
+            if (samples > 1) {
+              const int n = scan_tile_samples(t, samples, tx, ty, pixels.data());
+              draw_sample_masks(ctx, t, pixels.data(), n, tile_counters_[tile]);
+            } else {
+              const int n = scan_tile(t, tx, ty, blocks);
+              draw_blocks(ctx, t, blocks, n, tile_counters_[tile]);
+            }
           }
         }
       });
@@ -344,6 +352,7 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   }
   frame.ctx.draws = draws;
   frame.finish();
+  resolve_samples(fb);
   if (settings.progress && total.seconds() > 1.0) std::fprintf(stderr, "\rraster: done%30s\n", "");
   stats.ms_total = total.milliseconds();
   return stats;

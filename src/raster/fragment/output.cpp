@@ -5,6 +5,7 @@
 
 #include "raster/fragment/depth_test.h"
 #include "raster/fragment/interpolate.h"
+#include "core/fixed.h"
 #include "raster/fragment/shade.h"
 #include "shading/texture.h"
 
@@ -85,20 +86,13 @@ struct PixelWriter {
     if (!a.uv[0].empty() && l.uv >= 0) a.uv[0][i] = var[l.uv], a.uv[1][i] = var[l.uv + 1];
   }
 
-  // Pixel (x, row) at framebuffer slot i, after begin_row(row).
-  void pixel(int x, int row, size_t i) {
-    Framebuffer& fb = *ctx.fb;
-    const float z = interp.depth(x);
-    if (!depth_passes(ctx.depth_func, z, fb.depth[i])) {
-      ++counters.depth_failed;
-      return;
-    }
-    float var[kMaxVaryings];
-    interp.varyings(x, var);
+  // The fragment's colour and alpha at pixel x of the current row; false when the alpha test
+  // discards it.
+  bool shade(int x, const float* var, Color& c, float& alpha, Color& tint) {
     const scene::Material& m = *draw.material;
     const VaryingLayout& l = draw.layout;
-    Color tint{1, 1, 1};
-    float alpha = m.opacity;
+    tint = {1, 1, 1};
+    alpha = m.opacity;
     if (draw.color_texture) {
       const scene::Rgba texel = sample_texture(*draw.color_texture, m.color_texture, x, var);
       tint = {texel.r, texel.g, texel.b};
@@ -106,9 +100,8 @@ struct PixelWriter {
     }
     if (draw.mask && !(alpha >= m.alpha_cutoff)) {  // alpha test, before any write
       ++counters.discarded;
-      return;
+      return false;
     }
-    Color c;
     if constexpr (kPhong) {
       const Color base = Color{var[l.base], var[l.base + 1], var[l.base + 2]} * tint;
       c = shade_phong_fragment(draw, var, base, interp.t.front_facing, ctx.lights, ctx.ambient);
@@ -121,6 +114,22 @@ struct PixelWriter {
     } else {
       c += m.emissive;
     }
+    return true;
+  }
+
+  // Pixel (x, row) at framebuffer slot i, after begin_row(row).
+  void pixel(int x, int row, size_t i) {
+    Framebuffer& fb = *ctx.fb;
+    const float z = interp.depth(x);
+    if (!depth_passes(ctx.depth_func, z, fb.depth[i])) {
+      ++counters.depth_failed;
+      return;
+    }
+    float var[kMaxVaryings];
+    interp.varyings(x, var);
+    Color c, tint;
+    float alpha;
+    if (!shade(x, var, c, alpha, tint)) return;
     if (draw.blend) {  // "over", depth tested but not written
       const float keep = 1.0f - alpha;
       c = c * alpha + Color{fb.r[i], fb.g[i], fb.b[i]} * keep;
@@ -132,6 +141,54 @@ struct PixelWriter {
     fb.r[i] = c.x;
     fb.g[i] = c.y;
     fb.b[i] = c.z;
+    if (!fb.overdraw.empty()) ++fb.overdraw[i];
+    ++counters.shaded;
+  }
+
+  // Multisampled pixel with covered-sample mask `covered`: depth per sample, one shading.
+  void pixel_multisampled(int x, int row, size_t i, unsigned covered) {
+    Framebuffer& fb = *ctx.fb;
+    const size_t ns = static_cast<size_t>(fb.samples);
+    const auto pattern = sample_pattern(fb.samples);
+    const TriangleSetup& t = interp.t;
+    const float zc = interp.depth(x);
+    float zs[kMaxSamples];
+    unsigned pass = 0;
+    for (unsigned m = covered & (kCentreBit - 1u); m != 0; m &= m - 1) {
+      const int s = __builtin_ctz(m);
+      constexpr float kInvOne = 1.0f / kSubpixelOne;
+      zs[s] = zc + t.z.a * (static_cast<float>(pattern[s].dx) * kInvOne) +
+              t.z.b * (static_cast<float>(pattern[s].dy) * kInvOne);
+      if (depth_passes(ctx.depth_func, zs[s], fb.sample_depth[i * ns + s]))
+        pass |= 1u << s;
+      else
+        ++counters.depth_failed;
+    }
+    // The centre sample decides the AOVs and the centre depth buffer, as without MSAA.
+    const bool centre = (covered & kCentreBit) && depth_passes(ctx.depth_func, zc, fb.depth[i]);
+    if (pass == 0 && !centre) return;
+    float var[kMaxVaryings];
+    interp.varyings(x, var);
+    Color c, tint;
+    float alpha;
+    if (!shade(x, var, c, alpha, tint)) return;
+    for (unsigned m = pass; m != 0; m &= m - 1) {
+      const size_t k = i * ns + static_cast<size_t>(__builtin_ctz(m));
+      Color out = c;
+      if (draw.blend)
+        out = c * alpha + Color{fb.sample_r[k], fb.sample_g[k], fb.sample_b[k]} * (1.0f - alpha);
+      else if (ctx.depth_write)
+        fb.sample_depth[k] = zs[__builtin_ctz(m)];
+      fb.sample_r[k] = out.x, fb.sample_g[k] = out.y, fb.sample_b[k] = out.z;
+    }
+    if (centre) {
+      if (draw.blend) {
+        if (!fb.aov.mask.empty()) fb.aov.mask[i] = alpha + fb.aov.mask[i] * (1.0f - alpha);
+      } else {
+        if (ctx.depth_write) fb.depth[i] = zc;
+        if (fb.aov.enabled) write_aovs(i, x, row, var, tint);
+      }
+    }
     if (!fb.overdraw.empty()) ++fb.overdraw[i];
     ++counters.shaded;
   }
@@ -167,6 +224,19 @@ void draw_blocks(const FragmentContext& ctx, const TriangleSetup& t, const Block
         for (int c = 0; c < 4; ++c)
           if (row & (1u << c)) write.pixel(bm.x + c, bm.y + r, row_base + size_t(c));
       }
+    }
+  });
+}
+
+void draw_sample_masks(const FragmentContext& ctx, const TriangleSetup& t, const SampleMask* pixels,
+                       int count, FragmentCounters& counters) {
+  with_writer(ctx, t, counters, [&](auto& write) {
+    int row = -1;
+    for (int p = 0; p < count; ++p) {
+      const SampleMask& sm = pixels[p];
+      if (sm.y != row) write.interp.begin_row(row = sm.y);
+      ++counters.covered;
+      write.pixel_multisampled(sm.x, sm.y, ctx.fb->index(sm.x, sm.y), sm.mask);
     }
   });
 }

@@ -9,6 +9,7 @@
 #include "raster/draw_state.h"
 #include "raster/framebuffer.h"
 #include "raster/pipeline.h"
+#include "raster/rasterize/multisample.h"
 #include "raster/rasterize/scan.h"
 #include "raster/rasterize/scanline.h"
 #include "shading/phong.h"
@@ -39,6 +40,10 @@ struct FragmentCounters {
 
 void draw_blocks(const FragmentContext& ctx, const TriangleSetup& t, const BlockMask* blocks,
                  int count, FragmentCounters& counters);
+// Multisampled: shades once per pixel (at its centre), tests and writes depth and colour per
+// covered sample; the pixel centre's own coverage and depth drive the (non-anti-aliased) AOVs.
+void draw_sample_masks(const FragmentContext& ctx, const TriangleSetup& t, const SampleMask* pixels,
+                       int count, FragmentCounters& counters);
 void draw_spans(const FragmentContext& ctx, const TriangleSetup& t, std::span<const Span> spans,
                 FragmentCounters& counters);
 

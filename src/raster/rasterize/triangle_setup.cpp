@@ -43,7 +43,7 @@ int64_t last_center_at_or_below(int64_t hi) { return floor_div(hi - kSubpixelHal
 }  // namespace
 
 bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2,
-                    int num_varyings, Viewport vp, TriangleSetup& out) {
+                    int num_varyings, Viewport vp, TriangleSetup& out, int margin) {
   assert(num_varyings >= 0 && num_varyings <= kMaxVaryings);
   assert(int64_t{v1.x - v0.x} * (v2.y - v0.y) - int64_t{v2.x - v0.x} * (v1.y - v0.y) > 0 &&
          "setup_triangle needs a counter-clockwise triangle with non-zero area");
@@ -52,10 +52,10 @@ bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const Window
   // Bounding box of the pixel centres the triangle can cover, clipped to the viewport.
   const int64_t xmin = std::min({v0.x, v1.x, v2.x}), xmax = std::max({v0.x, v1.x, v2.x});
   const int64_t ymin = std::min({v0.y, v1.y, v2.y}), ymax = std::max({v0.y, v1.y, v2.y});
-  const int64_t min_x = std::max<int64_t>(first_center_at_or_above(xmin), 0);
-  const int64_t min_y = std::max<int64_t>(first_center_at_or_above(ymin), 0);
-  const int64_t max_x = std::min<int64_t>(last_center_at_or_below(xmax), vp.width - 1);
-  const int64_t max_y = std::min<int64_t>(last_center_at_or_below(ymax), vp.height - 1);
+  const int64_t min_x = std::max<int64_t>(first_center_at_or_above(xmin) - margin, 0);
+  const int64_t min_y = std::max<int64_t>(first_center_at_or_above(ymin) - margin, 0);
+  const int64_t max_x = std::min<int64_t>(last_center_at_or_below(xmax) + margin, vp.width - 1);
+  const int64_t max_y = std::min<int64_t>(last_center_at_or_below(ymax) + margin, vp.height - 1);
   if (min_x > max_x || min_y > max_y) return false;
   out.min_x = static_cast<int32_t>(min_x);
   out.min_y = static_cast<int32_t>(min_y);
@@ -78,8 +78,10 @@ bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const Window
   // c is the value at the centre of the plane origin (the bounding box's lower-left pixel),
   // from the rounded gradients so that the float plane passes through vertex 0 as closely as
   // float allows.
-  out.plane_x0 = out.min_x;
-  out.plane_y0 = out.min_y;
+  // Independent of `margin`, so that multisampled and single-sampled setups of one triangle
+  // interpolate bit-identically.
+  out.plane_x0 = static_cast<int32_t>(std::clamp<int64_t>(first_center_at_or_above(xmin), 0, vp.width - 1));
+  out.plane_y0 = static_cast<int32_t>(std::clamp<int64_t>(first_center_at_or_above(ymin), 0, vp.height - 1));
   const double ref_x = v0.x * kInvOne - (out.plane_x0 + 0.5), ref_y = v0.y * kInvOne - (out.plane_y0 + 0.5);
   auto plane = [&](double f0, double f1, double f2) {
     const double d1 = f1 - f0, d2 = f2 - f0;

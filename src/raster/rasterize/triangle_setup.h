@@ -59,9 +59,11 @@ struct TriangleSetup {
 // from vertex i to vertex (i+1)%3: a = -dy, b = dx (positive inside), bias in c. The bounding box
 // holds the pixels whose centres lie within the vertices' extent, clipped to the viewport.
 // Returns false when it is empty (nothing to draw). Sets draw = 0 and front_facing = true; the
-// caller sets them.
+// caller sets them. `margin` widens the box by that many pixels on every side (before the
+// clip to the viewport): multisampling passes 1, since its samples lie within half a pixel of
+// the centres.
 bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2,
-                    int num_varyings, Viewport vp, TriangleSetup& out);
+                    int num_varyings, Viewport vp, TriangleSetup& out, int margin = 0);
 
 // Whether the centre of pixel (i, j) is covered: the reference for every rasterizer.
 inline bool covers(const TriangleSetup& t, int i, int j) {
