@@ -58,7 +58,8 @@ candela_library(io DEPS candela_scene
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/candela/*.cpp)
 add_executable(candela ${app_srcs})
 target_link_libraries(candela PRIVATE candela_raster candela_trace candela_io CLI11::CLI11)
-target_compile_definitions(candela PRIVATE CANDELA_DEFAULT_DATA="${CMAKE_SOURCE_DIR}/../shared/data")
+target_compile_definitions(candela PRIVATE CANDELA_DEFAULT_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+                                          CANDELA_DEFAULT_EXAMPLES="${CMAKE_SOURCE_DIR}/examples")
 
 enable_testing()
 add_subdirectory(tests)

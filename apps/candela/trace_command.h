@@ -1,0 +1,48 @@
+// `candela render --renderer whitted`: the ray tracer's options, its run, and its benchmark.
+// Wiring (main.cpp): add_trace_options(*render, trace_options) after the render options; in
+// run_render, once the scene is loaded and the size known,
+//   if (trace_options.renderer == "whitted") return run_trace(scene, trace_options, output, ...);
+// and run_trace_bench from `candela bench` (e.g. for --only trace).
+#pragma once
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace candela::app {
+
+struct TraceOptions {
+  std::string renderer = "raster";  // "raster" or "whitted"
+  int spp = 1;
+  std::string filter = "box";       // box or tent
+  uint64_t seed = 0;
+  int max_depth = 8;
+  float min_weight = 1.0f / 256;
+  std::string accel = "bvh";        // bvh, grid or none
+  bool tessellate = false;
+};
+
+// Adds --renderer, --spp, --filter, --seed, --max-depth, --min-weight, --accel, --tessellate.
+void add_trace_options(CLI::App& render_subcommand, TraceOptions& options);
+
+// Ray traces `scene` at width x height into output_png; --stats goes to stderr. threads <= 0:
+// all cores. Returns the exit status (0, or 1 with a message on stderr).
+int run_trace(const scene::Scene& scene, const TraceOptions& options, const std::string& output_png,
+              bool stats, int threads, int width, int height);
+
+struct TraceBenchOptions {
+  std::vector<int> threads{1, 2};
+  int frames = 3;   // measured runs per figure (median reported)
+  int warmup = 1;
+  std::string data_dir;       // holds meshes/stanford-bunny.obj
+  std::string whitted_scene;  // empty: examples/whitted.json of this source tree
+};
+
+// BVH build of the bunny, primary and incoherent Mrays/s (ray_bench.h), and the Whitted example
+// at 1920x1080 with 1 and 4 samples per pixel, at each thread count. Prints a table; returns 0,
+// or 1 when the data is missing.
+int run_trace_bench(const TraceBenchOptions& options);
+
+}  // namespace candela::app

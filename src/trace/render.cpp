@@ -1,0 +1,95 @@
+// The ray tracer's frame loop (see render.h): build the trace scene, then one parallel_for over
+// tiles; each tile owns its pixels and its ray counters, summed in tile order afterwards.
+#include "trace/render.h"
+
+#include <atomic>
+#include <cstdio>
+#include <string>
+
+#include "core/fixed.h"
+#include "core/timer.h"
+#include "shading/color.h"
+#include "trace/camera_rays.h"
+
+namespace candela::trace {
+
+Result<TraceStats> render_trace(const scene::Scene& scene, const TraceSettings& settings, int width,
+                                int height, TraceImage& image) {
+  if (width < 1 || height < 1 || width > kMaxImageSize || height > kMaxImageSize)
+    return Error{"", 0, "image size " + std::to_string(width) + "x" + std::to_string(height) +
+                            " must be between 1 and " + std::to_string(kMaxImageSize) + " per side"};
+  if (settings.spp < 1 || settings.spp > kMaxSpp)
+    return Error{"", 0, "--spp must be between 1 and " + std::to_string(kMaxSpp)};
+  if (settings.max_depth < 0 || settings.max_depth > kMaxTraceDepth)
+    return Error{"", 0, "--max-depth must be between 0 and " + std::to_string(kMaxTraceDepth)};
+  auto camera = make_camera_rays(scene.camera, width, height);
+  if (!camera) return camera.error();
+
+  parallel::Executor executor(settings.threads);
+  TraceStats stats;
+  stats.threads = executor.threads();
+  Stopwatch build_time;
+  auto ts = build_trace_scene(scene, settings.accel, settings.tessellate, executor);
+  if (!ts) return ts.error();
+  stats.ms_build = build_time.milliseconds();
+  stats.build = ts->stats;
+
+  image.width = width;
+  image.height = height;
+  image.pixels.assign(size_t(width) * height, Color{});
+  const int tiles_x = (width + kTraceTile - 1) / kTraceTile;
+  const int tiles_y = (height + kTraceTile - 1) / kTraceTile;
+  const size_t tiles = size_t(tiles_x) * tiles_y;
+  std::vector<RayCounts> tile_counts(tiles);
+  const WhittedSettings ws{settings.max_depth, settings.min_weight};
+  const uint32_t spp = static_cast<uint32_t>(settings.spp);
+  const float inv_spp = 1.0f / static_cast<float>(spp);
+  std::atomic<size_t> done{0};
+  Stopwatch render_time;
+  executor.parallel_for(tiles, 1, [&](size_t begin, size_t end) {
+    WhittedScratch scratch;
+    for (size_t t = begin; t < end; ++t) {
+      RayCounts& counts = tile_counts[t];
+      const int x0 = static_cast<int>(t % tiles_x) * kTraceTile;
+      const int r0 = static_cast<int>(t / tiles_x) * kTraceTile;
+      for (int row = r0; row < std::min(r0 + kTraceTile, height); ++row) {
+        const int y = height - 1 - row;  // window y is up, rows run down
+        for (int x = x0; x < std::min(x0 + kTraceTile, width); ++x) {
+          Color sum;
+          for (uint32_t i = 0; i < spp; ++i) {
+            const Vec2 off = pixel_sample_offset(static_cast<uint32_t>(x), static_cast<uint32_t>(y), i,
+                                                 spp, settings.seed, settings.filter);
+            const Ray ray = camera_ray(*camera, static_cast<float>(x) + 0.5f + off.x,
+                                       static_cast<float>(y) + 0.5f + off.y);
+            ++counts.primary;
+            sum += whitted_radiance(*ts, ws, ray, 0, 1.0f, counts, scratch);
+          }
+          image.pixels[size_t(row) * width + x] = sum * inv_spp;
+        }
+      }
+      const size_t n = ++done;
+      if (settings.progress && tiles >= 64 && n % (tiles / 20) == 0)
+        std::fprintf(stderr, "\rtrace: %3zu%%", n * 100 / tiles);
+    }
+  });
+  if (settings.progress && tiles >= 64) std::fprintf(stderr, "\rtrace: 100%%\n");
+  stats.ms_render = render_time.milliseconds();
+  for (const RayCounts& c : tile_counts) stats.rays.add(c);
+  return stats;
+}
+
+Image8 to_srgb8(const TraceImage& image) {
+  Image8 out;
+  out.width = image.width;
+  out.height = image.height;
+  out.channels = 3;
+  out.pixels.resize(size_t(image.width) * image.height * 3);
+  for (size_t i = 0; i < image.pixels.size(); ++i) {
+    out.pixels[3 * i] = shading::srgb8_from_linear(image.pixels[i].x);
+    out.pixels[3 * i + 1] = shading::srgb8_from_linear(image.pixels[i].y);
+    out.pixels[3 * i + 2] = shading::srgb8_from_linear(image.pixels[i].z);
+  }
+  return out;
+}
+
+}  // namespace candela::trace

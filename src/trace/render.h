@@ -1,0 +1,57 @@
+// The ray tracer's frame: in a Scene and TraceSettings, out a linear-colour image (top row
+// first) and what the frame did (TraceStats). The image is cut into kTraceTile-pixel square
+// tiles rendered in parallel; each pixel's samples depend only on (pixel, sample index, seed),
+// so the picture is bit-identical for any thread count. One sample per pixel goes through the
+// pixel centre, like the rasterizer; more are stratified, jittered and filtered
+// (sampling/pixel_samples.h).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "core/image.h"
+#include "core/result.h"
+#include "scene/scene.h"
+#include "trace/integrators/whitted.h"
+#include "trace/sampling/pixel_samples.h"
+#include "trace/trace_scene.h"
+
+namespace candela::trace {
+
+constexpr int kTraceTile = 16;
+constexpr int kMaxSpp = 4096;
+
+struct TraceSettings {
+  int threads = 0;  // 0: all cores
+  int spp = 1;
+  PixelFilter filter = PixelFilter::Box;
+  uint64_t seed = 0;
+  int max_depth = 8;
+  float min_weight = 1.0f / 256;
+  AccelKind accel = AccelKind::Bvh;
+  bool tessellate = false;  // intersect the triangles of spheres, planes and cubes
+  bool progress = false;    // progress on stderr
+};
+
+struct TraceImage {
+  int width = 0, height = 0;
+  std::vector<Color> pixels;  // linear, row-major, top row first
+  Color at(int x, int row) const { return pixels[size_t(row) * width + x]; }
+};
+
+struct TraceStats {
+  RayCounts rays;
+  SceneBuildStats build;
+  double ms_build = 0, ms_render = 0;
+  int threads = 0;
+  double mrays_per_s() const { return ms_render > 0 ? rays.total() / (ms_render * 1e3) : 0; }
+};
+
+// Errors: a bad camera, a size out of range, spp or max_depth out of range, an index of
+// refraction of 0 or below.
+Result<TraceStats> render_trace(const scene::Scene& scene, const TraceSettings& settings, int width,
+                                int height, TraceImage& image);
+
+// Linear colour to 8-bit sRGB, top row first (as the rasterizer's output).
+Image8 to_srgb8(const TraceImage& image);
+
+}  // namespace candela::trace

@@ -1,0 +1,77 @@
+// The scene prepared for ray queries: in a scene::Scene (flattened into instances), out one
+// acceleration structure per mesh that some instance uses (built once however many instances
+// share it), the instances with their object_from_world matrices, and a top-level BVH over the
+// instances' world boxes. Spheres, planes and cubes are intersected exactly through their
+// AnalyticShape unless `tessellate` asks for their triangles. A ray is intersected with an
+// instance in its object space: origin and direction go through object_from_world (the
+// direction is not renormalised, so t is the same in both spaces); the hit point comes back
+// through world_from_object with its error bound, normals through the inverse transpose.
+#pragma once
+#include <vector>
+
+#include "core/result.h"
+#include "parallel/parallel_for.h"
+#include "scene/scene.h"
+#include "shading/phong.h"
+#include "trace/accel/mesh_accel.h"
+#include "trace/ray.h"
+
+namespace candela::trace {
+
+struct TraceInstance {
+  Mat4 world_from_object, object_from_world, normal_from_object;
+  scene::MeshId mesh = 0;
+  scene::MaterialId material = 0;
+  uint32_t accel = kNoHit;  // index into TraceScene::meshes; kNoHit for an analytic shape
+  scene::AnalyticShape shape;
+};
+
+struct SceneBuildStats {
+  size_t instances = 0, instances_analytic = 0;
+  size_t instances_dropped = 0;  // singular or non-finite transforms
+  size_t edges_cut = 0;          // scene-graph cycles and dangling references
+  size_t meshes_built = 0, triangles = 0, triangles_invalid = 0, triangles_degenerate = 0;
+  size_t nodes = 0, leaves = 0;  // over every mesh's BVH and the top level
+  double sah_cost = 0;           // of the largest mesh's BVH
+  double ms_meshes = 0, ms_top = 0;
+};
+
+struct TraceScene {
+  const scene::Scene* scene = nullptr;
+  AccelKind accel = AccelKind::Bvh;
+  std::vector<MeshAccel> meshes;
+  std::vector<TraceInstance> instances;
+  Bvh top;  // over instances; leaves index top.order
+  std::vector<shading::ShadingLight> lights;  // world space
+  SceneBuildStats stats;
+};
+
+// Errors: a material whose index of refraction is 0 or below (named in the message).
+Result<TraceScene> build_trace_scene(const scene::Scene& scene, AccelKind accel, bool tessellate,
+                                     parallel::Executor& executor);
+
+struct SceneHit {
+  float t = kInfinity;
+  uint32_t instance = kNoHit;
+  uint32_t triangle = kNoHit;  // kNoHit for analytic shapes
+  float b0 = 0, b1 = 0, b2 = 0;
+};
+
+// The nearest hit with 0 < t < ray.t_max; ties in t go to the smaller (instance, triangle).
+bool intersect(const TraceScene& s, const Ray& ray, SceneHit& hit);
+// Whether anything lies at 0 < t < ray.t_max (shadow rays: any hit, early exit).
+bool occluded(const TraceScene& s, const Ray& ray);
+
+// What shading needs at a hit, in world space.
+struct SurfacePoint {
+  Vec3 p, p_error;      // point and its absolute error bound per axis
+  Vec3 ng;              // unit geometric normal (winding / outward)
+  Vec3 ns;              // unit shading normal (interpolated), same orientation as ng
+  Vec3 p_object;        // for object-space textures
+  Vec2 uv;
+  Color vertex_color{1, 1, 1};
+  scene::MaterialId material = 0;
+};
+SurfacePoint surface_point(const TraceScene& s, const Ray& ray, const SceneHit& hit);
+
+}  // namespace candela::trace
