@@ -14,6 +14,7 @@
 #include <random>
 
 #include "commands.h"
+#include "trace_command.h"
 #include "core/timer.h"
 #include "io/obj.h"
 #include "raster/frame_memory.h"
@@ -208,6 +209,7 @@ int run_bench(const BenchOptions& o) {
   if (wanted("mesh")) rc |= bench_mesh(o);
   if (wanted("fill")) rc |= bench_fill(o);
   if (wanted("setup")) rc |= bench_setup(o);
+  if (wanted("trace")) rc |= run_trace_bench({o.threads, o.frames, o.warmup, o.data_dir, ""});
   return rc;
 }
 

@@ -5,9 +5,9 @@
 //   opacity = baseColorFactor.a; kd = 1 and ka = 1 for every material (the Phong model has no
 //   environment light, so a metal keeps its base colour as diffuse instead of going black).
 // - Specular: F0 = lerp(0.04, baseColor, metallic) (the glTF BRDF's reflectance at normal
-//   incidence); ks = max component of F0, specular_color = F0 / ks. Shininess from roughness by
-//   the Blinn-Phong equivalent of the GGX lobe: alpha = roughness^2, shininess = 2 / alpha^2 - 2,
-//   clamped to [1, 4096]. reflectivity = metallic * (1 - roughness) for the ray tracer, which
+//   incidence); specular_color = F0 / max(F0). Shininess from roughness by the Blinn-Phong
+//   equivalent of the GGX lobe: alpha = roughness^2, shininess = 2 / alpha^2 - 2, clamped to
+//   [1, 4096]; ks = max(F0) times the normalised lobe's peak (n + 8) / (8 pi), at most 1. reflectivity = metallic * (1 - roughness) for the ray tracer, which
 //   also reads metallic and roughness. metallicRoughnessTexture and occlusionTexture are not used.
 // - emissive = emissiveFactor (* KHR_materials_emissive_strength), emissive_texture (sRGB);
 //   normal_texture = normalTexture (linear); alphaMode / alphaCutoff / doubleSided -> alpha_mode,
@@ -132,10 +132,14 @@ scene::Material convert_material(MaterialContext& ctx, const tinygltf::Material&
   m.ka = 1;
   m.kd = 1;
   const Color f0 = lerp(Color{0.04f, 0.04f, 0.04f}, base, m.metallic);
-  m.ks = std::max({f0.x, f0.y, f0.z});
-  m.specular_color = m.ks > 0 ? f0 / m.ks : Color{1, 1, 1};
+  const float f0_max = std::max({f0.x, f0.y, f0.z});
+  m.specular_color = f0_max > 0 ? f0 / f0_max : Color{1, 1, 1};
   const float alpha = std::max(m.roughness * m.roughness, 1e-3f);
   m.shininess = std::clamp(2.0f / (alpha * alpha) - 2.0f, 1.0f, 4096.0f);
+  // Our Phong lobe peaks at ks; the energy-normalised Blinn-Phong lobe peaks at
+  // (n + 8) / (8 pi), far below 1 for rough surfaces: scale by it (at most 1), or a rough metal
+  // gets a full-strength lobe as wide as its diffuse term and washes out.
+  m.ks = f0_max * std::min(1.0f, (m.shininess + 8) / (8 * kPi));
   m.blinn = true;
   m.reflectivity = m.metallic * (1 - m.roughness);
   if (g.emissiveFactor.size() == 3)

@@ -126,5 +126,40 @@ TEST(Cli, MalformedSvgIsExitOneNamingTheFile) {
   EXPECT_NE(r.output.find(svg.string()), std::string::npos) << r.output;
 }
 
+TEST(Cli, AntiAliasingModesRender) {
+  for (const char* aa : {"msaa2", "msaa4", "msaa8", "ssaa2", "ssaa3"}) {
+    const CliRun r = run("render -o " + temp("aa.png").string() + " --width 64 --height 36 --aa " + aa);
+    EXPECT_EQ(r.status, 0) << aa << "\n" << r.output;
+  }
+  EXPECT_EQ(run("render --aa msaa3").status, 2);
+  EXPECT_EQ(run("render --aa msaa4 --rasterizer scanline -o " + temp("aa.png").string()).status, 2);
+}
+
+TEST(Cli, AovsGoToOneExrOrToSeparateFiles) {
+  const fs::path exr = temp("aov.exr");
+  fs::remove(exr);
+  CliRun r = run("render -o " + temp("a.png").string() + " --width 48 --height 32 --aov all --aov-out " + exr.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_GT(fs::file_size(exr), 1000u);
+  const fs::path prefix = temp("aovs");
+  r = run("render -o " + temp("a.png").string() + " --width 48 --height 32 --aov depth,id,mask --aov-out " + prefix.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* f : {"_depth.npy", "_id.npy", "_id.png", "_mask.png"})
+    EXPECT_TRUE(fs::exists(prefix.string() + f)) << f;
+  EXPECT_EQ(run("render --aov nonsense -o " + temp("a.png").string()).status, 1);
+}
+
+TEST(Cli, ViewsRenderEveryCameraFromOneLoad) {
+  const fs::path views = temp("views.json");
+  std::ofstream(views) << R"({"views": [{"eye": [0, 2, 8]}, {"eye": [5, 2, 5]}, {"eye": [-5, 3, 5]}]})";
+  const fs::path out = temp("view.png");
+  const CliRun r = run("render -o " + out.string() + " --width 40 --height 30 --views " + views.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("3 rendered"), std::string::npos) << r.output;
+  for (const char* f : {"view_000.png", "view_001.png", "view_002.png"}) EXPECT_TRUE(fs::exists(temp(f))) << f;
+  std::ofstream(views) << R"({"views": [{"eye": [0, 5, 0], "up": [0, 1, 0]}]})";
+  EXPECT_EQ(run("render -o " + out.string() + " --views " + views.string()).status, 1);
+}
+
 }  // namespace
 }  // namespace candela::test
