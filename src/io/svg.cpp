@@ -406,7 +406,8 @@ std::string parse_path_data(const char* d, PathBuilder& b) {
       if (!ok) return "bad or missing number for '" + std::string(1, cmd) + "' at offset " + std::to_string(sc.p - d);
       sc.skip_sep();
     }
-    const Vec2d p{o.x + a[argc - 2], o.y + a[argc - 1]};
+    // The end point of the segment (H and V, with one argument, build theirs below).
+    const Vec2d p = argc >= 2 ? Vec2d{o.x + a[argc - 2], o.y + a[argc - 1]} : b.cur;
     const Vec2d reflected = (last_kind == up || (up == 'S' && last_kind == 'C') || (up == 'T' && last_kind == 'Q'))
                                 ? b.cur * 2 - last_ctrl : b.cur;
     char kind = up;
