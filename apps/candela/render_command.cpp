@@ -31,6 +31,7 @@ void print_stats(const raster::RasterStats& s, const io::LoadStats& load, int th
                "           %zu clipped, %zu rejected by clipping, %zu produced by clipping\n"
                "raster:    %zu triangles set up, %zu tile bins    %8.2f ms (%d threads)\n"
                "fragment:  %zu covered, %zu failed the depth test, %zu discarded (alpha), %zu shaded\n"
+               "edges:     %zu drawn, %zu pixels\n"
                "total:     %.2f ms\n",
                load.meshes_loaded, load.triangles_loaded, load.faces_dropped, load.warnings.size(),
                s.instances - s.instances_culled, s.instances_inside, s.instances_intersecting,
@@ -38,7 +39,7 @@ void print_stats(const raster::RasterStats& s, const io::LoadStats& load, int th
                s.triangles_invalid, s.triangles_degenerate, s.triangles_culled, s.triangles_clipped,
                s.triangles_clip_rejected, s.triangles_from_clipping, s.triangles_rasterized,
                s.tile_bins, s.ms_raster, threads, s.fragments_covered, s.depth_failures,
-               s.fragments_discarded, s.fragments_shaded, s.ms_total);
+               s.fragments_discarded, s.fragments_shaded, s.edges_drawn, s.edge_pixels, s.ms_total);
 }
 
 int fail(const Error& e) {
@@ -93,6 +94,10 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
   render->add_option("--aa", o.aa, "anti-aliasing: none, msaa2, msaa4, msaa8, ssaa2, ssaa3, ssaa4")
       ->check(CLI::IsMember({"none", "msaa2", "msaa4", "msaa8", "ssaa2", "ssaa3", "ssaa4"}))
       ->capture_default_str();
+  render->add_flag_callback("--wireframe", [&o] { o.raster.edges = raster::EdgeMode::Wireframe; },
+                            "draw every triangle edge as a 3D line instead of the surfaces");
+  render->add_flag_callback("--edges", [&o] { o.raster.edges = raster::EdgeMode::Overlay; },
+                            "draw the visible triangle edges over the shaded surfaces");
   render->add_option("--depth", o.depth_path, "also write the depth buffer as a grey PNG");
   render->add_option("--aov", o.aovs, "extra outputs: depth, distance, normal, normal_view, id, material_id, mask, albedo, uv, all")
       ->delimiter(',');

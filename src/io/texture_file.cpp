@@ -36,11 +36,11 @@ Result<scene::Texture> decode(const uint8_t* data, size_t size, const std::strin
     return Error{name, 0, "image is " + std::to_string(w) + "x" + std::to_string(h) +
                               " but declares " + std::to_string(expected_w) + "x" +
                               std::to_string(expected_h)};
-  scene::MipLevel level{w, h, std::vector<scene::Rgba>(size_t(w) * size_t(h))};
+  scene::MipLevel level{w, h, std::vector<scene::Texel>(size_t(w) * size_t(h))};
   const auto store = [&](auto* pixels, auto to_linear, float scale) {
     for (int y = 0; y < h; ++y) {
       const auto* row = pixels + size_t(h - 1 - y) * size_t(w) * 4;  // file rows top to bottom
-      scene::Rgba* out = level.texels.data() + size_t(y) * size_t(w);
+      scene::Texel* out = level.texels.data() + size_t(y) * size_t(w);
       for (int x = 0; x < w; ++x, row += 4)
         out[x] = {to_linear(row[0]), to_linear(row[1]), to_linear(row[2]), float(row[3]) * scale};
     }
@@ -94,7 +94,7 @@ Result<scene::Texture> load_texture(const std::string& path, bool srgb) {
 scene::Texture missing_texture(const std::string& name) {
   scene::Texture t;
   t.name = name;
-  t.levels.push_back(scene::MipLevel{1, 1, {scene::Rgba{1, 0, 1, 1}}});
+  t.levels.push_back(scene::MipLevel{1, 1, {scene::Texel{1, 0, 1, 1}}});
   return t;
 }
 

@@ -21,6 +21,7 @@
 #include "raster/rasterize/bin.h"
 #include "raster/rasterize/scan.h"
 #include "raster/rasterize/scanline.h"
+#include "raster/wireframe.h"
 #include "scene/camera.h"
 
 namespace candela::raster {
@@ -210,6 +211,12 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   const std::vector<shading::ShadingLight> lights =
       shading::prepare_lights(scene.lights, cam->view_from_world);
   clear(fb, scene.image.background);
+  if (settings.edges == EdgeMode::Wireframe) {
+    const WireframeStats w = draw_wireframe(scene, *cam, fb, false, settings.edge_color);
+    stats.edges_drawn = w.edges, stats.edge_pixels = w.pixels;
+    stats.ms_total = total.milliseconds();
+    return stats;
+  }
   const scene::FlattenResult flat = scene::flatten(scene);
   const Frustum frustum = frustum_planes(cam->clip_from_world);
   const Viewport viewport{fb.width, fb.height};
@@ -353,6 +360,10 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   frame.ctx.draws = draws;
   frame.finish();
   resolve_samples(fb);
+  if (settings.edges == EdgeMode::Overlay) {
+    const WireframeStats w = draw_wireframe(scene, *cam, fb, true, settings.edge_color);
+    stats.edges_drawn = w.edges, stats.edge_pixels = w.pixels;
+  }
   if (settings.progress && total.seconds() > 1.0) std::fprintf(stderr, "\rraster: done%30s\n", "");
   stats.ms_total = total.milliseconds();
   return stats;

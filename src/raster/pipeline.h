@@ -21,6 +21,9 @@ namespace candela::raster {
 enum class RasterizerKind : uint8_t { Tiled, Scanline };
 enum class DepthFunc : uint8_t { Less, LessEqual, Greater, GreaterEqual, Equal, Always };
 enum class HiddenSurface : uint8_t { ZBuffer, Painter };
+// Triangle edges as lines: none, instead of the surfaces (every edge), or over the shaded
+// surfaces, depth-tested against them (the visible edges).
+enum class EdgeMode : uint8_t { None, Wireframe, Overlay };
 
 struct RasterSettings {
   int threads = 0;  // 0: all cores
@@ -30,6 +33,8 @@ struct RasterSettings {
   DepthFunc depth_func = DepthFunc::Less;
   HiddenSurface hidden_surface = HiddenSurface::ZBuffer;
   std::optional<scene::ShadingMode> shading;  // overrides every material's shading frequency
+  EdgeMode edges = EdgeMode::None;
+  Color edge_color{1, 1, 1};
   bool count_overdraw = false;  // count fragments per pixel (watertightness tests, --overdraw)
   bool progress = false;        // progress on stderr for long renders
 };
@@ -50,6 +55,7 @@ struct RasterStats {
   size_t depth_failures = 0;
   size_t fragments_discarded = 0;    // alpha test (MASK materials)
   size_t fragments_shaded = 0;
+  size_t edges_drawn = 0, edge_pixels = 0;  // --wireframe / --edges
   double ms_vertex = 0, ms_geometry = 0, ms_raster = 0, ms_total = 0;
 };
 

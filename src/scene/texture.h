@@ -13,13 +13,13 @@ namespace candela::scene {
 
 using TextureId = uint32_t;
 
-struct Rgba {
+struct Texel {
   float r = 0, g = 0, b = 0, a = 1;
 };
 
 struct MipLevel {
   int width = 0, height = 0;
-  std::vector<Rgba> texels;  // width * height, row-major
+  std::vector<Texel> texels;  // width * height, row-major
 };
 
 struct Texture {

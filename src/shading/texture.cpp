@@ -15,7 +15,7 @@
 namespace candela::shading {
 namespace {
 
-constexpr scene::Rgba kMagenta{1, 0, 1, 1};
+constexpr scene::Texel kMagenta{1, 0, 1, 1};
 // Texel coordinates beyond this are clamped before conversion to integers (no overflow);
 // repeating textures lose all precision far before that anyway.
 constexpr double kMaxCoord = 1e9;
@@ -38,11 +38,11 @@ int64_t floor_index(double x) {
   return static_cast<int64_t>(std::floor(std::clamp(x, -kMaxCoord, kMaxCoord)));
 }
 
-const scene::Rgba& texel(const scene::MipLevel& l, int64_t i, int64_t j) {
+const scene::Texel& texel(const scene::MipLevel& l, int64_t i, int64_t j) {
   return l.texels[static_cast<size_t>(j) * static_cast<size_t>(l.width) + static_cast<size_t>(i)];
 }
 
-scene::Rgba mix(const scene::Rgba& a, const scene::Rgba& b, float t) {
+scene::Texel mix(const scene::Texel& a, const scene::Texel& b, float t) {
   return {a.r + (b.r - a.r) * t, a.g + (b.g - a.g) * t, a.b + (b.b - a.b) * t,
           a.a + (b.a - a.a) * t};
 }
@@ -52,21 +52,21 @@ bool level_ok(const scene::MipLevel& l) {
          l.texels.size() == static_cast<size_t>(l.width) * static_cast<size_t>(l.height);
 }
 
-scene::Rgba sample_nearest(const scene::MipLevel& l, const scene::TextureRef& ref, Vec2 uv) {
+scene::Texel sample_nearest(const scene::MipLevel& l, const scene::TextureRef& ref, Vec2 uv) {
   const int64_t i = wrap_index(floor_index(double(uv.x) * l.width), l.width, ref.wrap_s);
   const int64_t j = wrap_index(floor_index(double(uv.y) * l.height), l.height, ref.wrap_t);
   return texel(l, i, j);
 }
 
-scene::Rgba sample_bilinear(const scene::MipLevel& l, const scene::TextureRef& ref, Vec2 uv) {
+scene::Texel sample_bilinear(const scene::MipLevel& l, const scene::TextureRef& ref, Vec2 uv) {
   const double x = double(uv.x) * l.width - 0.5, y = double(uv.y) * l.height - 0.5;
   const int64_t i0 = floor_index(x), j0 = floor_index(y);
   const float fx = static_cast<float>(std::clamp(x, -kMaxCoord, kMaxCoord) - double(i0));
   const float fy = static_cast<float>(std::clamp(y, -kMaxCoord, kMaxCoord) - double(j0));
   const int64_t xa = wrap_index(i0, l.width, ref.wrap_s), xb = wrap_index(i0 + 1, l.width, ref.wrap_s);
   const int64_t ya = wrap_index(j0, l.height, ref.wrap_t), yb = wrap_index(j0 + 1, l.height, ref.wrap_t);
-  const scene::Rgba lo = mix(texel(l, xa, ya), texel(l, xb, ya), fx);
-  const scene::Rgba hi = mix(texel(l, xa, yb), texel(l, xb, yb), fx);
+  const scene::Texel lo = mix(texel(l, xa, ya), texel(l, xb, ya), fx);
+  const scene::Texel hi = mix(texel(l, xa, yb), texel(l, xb, yb), fx);
   return mix(lo, hi, fy);
 }
 
@@ -88,7 +88,7 @@ float texture_lod(const scene::Texture& tex, Vec2 duv_dx, Vec2 duv_dy) {
   return std::log2(rho);
 }
 
-scene::Rgba sample(const scene::Texture& tex, const scene::TextureRef& ref, Vec2 uv, float lod) {
+scene::Texel sample(const scene::Texture& tex, const scene::TextureRef& ref, Vec2 uv, float lod) {
   if (tex.levels.empty() || !level_ok(tex.levels[0])) return kMagenta;
   if (!std::isfinite(uv.x)) uv.x = 0;
   if (!std::isfinite(uv.y)) uv.y = 0;
@@ -107,7 +107,7 @@ scene::Rgba sample(const scene::Texture& tex, const scene::TextureRef& ref, Vec2
   const float lambda = std::isfinite(lod) ? std::clamp(lod, 0.0f, top) : (lod > 0 ? top : 0.0f);
   const size_t l0 = static_cast<size_t>(std::floor(lambda));
   const float f = lambda - static_cast<float>(l0);
-  const scene::Rgba a = sample_bilinear(tex.levels[l0], ref, uv);
+  const scene::Texel a = sample_bilinear(tex.levels[l0], ref, uv);
   if (f <= 0 || l0 + 1 >= usable) return a;
   return mix(a, sample_bilinear(tex.levels[l0 + 1], ref, uv), f);
 }
@@ -130,10 +130,10 @@ void build_mipmaps(scene::Texture& tex) {
       for (int i = 0; i < dst.width; ++i) {
         const int x0 = src.width == 1 ? 0 : 2 * i;
         const int x1 = src.width == 1 ? 0 : (i == dst.width - 1 ? src.width - 1 : 2 * i + 1);
-        scene::Rgba sum{0, 0, 0, 0};
+        scene::Texel sum{0, 0, 0, 0};
         for (int y = y0; y <= y1; ++y)
           for (int x = x0; x <= x1; ++x) {
-            const scene::Rgba& t = texel(src, x, y);
+            const scene::Texel& t = texel(src, x, y);
             sum.r += t.r, sum.g += t.g, sum.b += t.b, sum.a += t.a;
           }
         const float n = static_cast<float>((y1 - y0 + 1) * (x1 - x0 + 1));

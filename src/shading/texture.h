@@ -18,7 +18,7 @@ float texture_lod(const scene::Texture& tex, Vec2 duv_dx, Vec2 duv_dy);
 
 // Samples `tex` at uv with the reference's wrap modes and filter; lod is ignored unless the
 // filter is Trilinear. A texture with no levels samples as magenta (the missing-texture colour).
-scene::Rgba sample(const scene::Texture& tex, const scene::TextureRef& ref, Vec2 uv, float lod);
+scene::Texel sample(const scene::Texture& tex, const scene::TextureRef& ref, Vec2 uv, float lod);
 
 // Builds levels[1..] from levels[0] by 2x2 box filtering (odd sizes: the last row/column is
 // averaged in), down to 1x1.

@@ -103,7 +103,8 @@ TEST(Cli, UnwritableOutputIsExitOne) {
 TEST(Cli, EveryOptionCombinationRenders) {
   for (const char* opts : {"--rasterizer scanline", "--hidden-surface painter", "--cull none",
                            "--cull front --front-face cw", "--shading flat", "--shading gouraud",
-                           "--shading unlit", "--depth-func lequal", "--threads 1", "--threads 3"}) {
+                           "--shading unlit", "--depth-func lequal", "--threads 1", "--threads 3",
+                           "--wireframe", "--edges", "--edges --aa msaa4"}) {
     const CliRun r = run(std::string("render -o ") + temp("opt.png").string() + " --width 64 --height 36 " + opts);
     EXPECT_EQ(r.status, 0) << opts << "\n" << r.output;
   }

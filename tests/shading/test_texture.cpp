@@ -31,7 +31,7 @@ scene::TextureRef ref(scene::Filter f, scene::Wrap s = scene::Wrap::Repeat,
 }
 
 TEST(Texture, NoLevelsIsMagenta) {
-  const scene::Rgba c = sample(scene::Texture{}, ref(scene::Filter::Trilinear), {0.5f, 0.5f}, 0);
+  const scene::Texel c = sample(scene::Texture{}, ref(scene::Filter::Trilinear), {0.5f, 0.5f}, 0);
   EXPECT_EQ(c.r, 1);
   EXPECT_EQ(c.g, 0);
   EXPECT_EQ(c.b, 1);
@@ -100,7 +100,7 @@ TEST(Texture, TrilinearSelectsTheLevel) {
   build_mipmaps(t);
   ASSERT_EQ(t.levels.size(), 4u);
   for (size_t k = 0; k < t.levels.size(); ++k)
-    for (scene::Rgba& c : t.levels[k].texels) c = {float(k), 0, 0, 1};
+    for (scene::Texel& c : t.levels[k].texels) c = {float(k), 0, 0, 1};
   const scene::TextureRef r = ref(scene::Filter::Trilinear);
   EXPECT_NEAR(sample(t, r, {0.3f, 0.3f}, 0).r, 0.0f, 1e-6f);
   EXPECT_NEAR(sample(t, r, {0.3f, 0.3f}, 2).r, 2.0f, 1e-6f);

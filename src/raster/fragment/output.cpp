@@ -36,7 +36,7 @@ struct PixelWriter {
     return r;
   }
 
-  scene::Rgba sample_texture(const scene::Texture& tex, const scene::TextureRef& ref, int x,
+  scene::Texel sample_texture(const scene::Texture& tex, const scene::TextureRef& ref, int x,
                              const float* var) const {
     const Uv t = texture_coordinates(x, var, ref);
     return shading::sample(tex, ref, t.uv, shading::texture_lod(tex, t.dx, t.dy));
@@ -94,7 +94,7 @@ struct PixelWriter {
     tint = {1, 1, 1};
     alpha = m.opacity;
     if (draw.color_texture) {
-      const scene::Rgba texel = sample_texture(*draw.color_texture, m.color_texture, x, var);
+      const scene::Texel texel = sample_texture(*draw.color_texture, m.color_texture, x, var);
       tint = {texel.r, texel.g, texel.b};
       alpha *= texel.a;
     }
@@ -109,7 +109,7 @@ struct PixelWriter {
       c = Color{var[l.color], var[l.color + 1], var[l.color + 2]} * tint;
     }
     if (draw.emissive_texture) {
-      const scene::Rgba e = sample_texture(*draw.emissive_texture, m.emissive_texture, x, var);
+      const scene::Texel e = sample_texture(*draw.emissive_texture, m.emissive_texture, x, var);
       c += m.emissive * Color{e.r, e.g, e.b};
     } else {
       c += m.emissive;

@@ -1,0 +1,68 @@
+// Wireframes: every unique edge drawn once, clipped in homogeneous space (no wrap-around for
+// edges through the eye plane), and --edges hides the edges behind the surfaces.
+#include <gtest/gtest.h>
+
+#include "raster/pipeline.h"
+#include "scene/shapes.h"
+
+namespace candela::raster {
+namespace {
+
+scene::Scene cube_scene() {
+  scene::Scene sc;
+  sc.materials = {scene::Material{}};
+  sc.meshes = {scene::make_cube(1)};
+  sc.nodes.push_back({"cube", rotate_euler_xyz({25, 35, 0}), 0, 0, {}});
+  sc.roots = {0};
+  sc.image.background = {0, 0, 0};
+  sc.lights.push_back(scene::DirectionalLight{});
+  return sc;
+}
+
+RasterStats draw(const scene::Scene& sc, EdgeMode mode, Framebuffer* out = nullptr, int w = 128, int h = 96) {
+  RasterSettings rs;
+  rs.edges = mode;
+  auto fb = make_framebuffer(w, h);
+  auto st = render(sc, rs, *fb);
+  EXPECT_TRUE(st);
+  if (out) *out = std::move(*fb);
+  return *st;
+}
+
+TEST(Wireframe, TheLectureCubeHasEighteenUniqueEdges) {
+  // 12 cube edges and 6 face diagonals: shared edges are drawn once.
+  const RasterStats st = draw(cube_scene(), EdgeMode::Wireframe);
+  EXPECT_EQ(st.edges_drawn, 18u);
+  EXPECT_GT(st.edge_pixels, 200u);
+  EXPECT_EQ(st.fragments_shaded, 0u);
+}
+
+TEST(Wireframe, EdgesModeHidesTheEdgesBehindTheCube) {
+  const RasterStats all = draw(cube_scene(), EdgeMode::Wireframe);
+  const RasterStats visible = draw(cube_scene(), EdgeMode::Overlay);
+  EXPECT_GT(visible.fragments_shaded, 0u);
+  EXPECT_GT(visible.edge_pixels, all.edge_pixels / 3);
+  EXPECT_LT(visible.edge_pixels, all.edge_pixels);
+}
+
+TEST(Wireframe, GroundGridThroughTheCameraStaysBelowTheHorizon) {
+  scene::Scene sc;
+  sc.materials = {scene::Material{}};
+  sc.meshes = {scene::make_plane(400, 400, 20)};
+  sc.nodes.push_back({"ground", {}, 0, 0, {}});
+  sc.roots = {0};
+  sc.camera.eye = {0.3f, 1, 0.7f};
+  sc.camera.target = {0.3f, 1, -10};
+  sc.camera.fov_y_deg = 60;
+  sc.camera.near = 0.05f;
+  sc.camera.far = 1000;
+  sc.image.background = {0, 0, 0};
+  Framebuffer fb;
+  const RasterStats st = draw(sc, EdgeMode::Wireframe, &fb, 160, 120);
+  EXPECT_GT(st.edge_pixels, 500u);
+  for (int y = fb.height / 2 + 1; y < fb.height; ++y)
+    for (int x = 0; x < fb.width; ++x) ASSERT_EQ(fb.color(x, y), (Color{0, 0, 0})) << x << "," << y;
+}
+
+}  // namespace
+}  // namespace candela::raster
