@@ -55,6 +55,7 @@ struct DrawState {
   bool mask = false;          // alpha-tested against material->alpha_cutoff
   const scene::Texture* color_texture = nullptr;
   const scene::Texture* emissive_texture = nullptr;
+  const scene::Texture* normal_texture = nullptr;  // Phong only: needs the per-pixel normal
   uint32_t node = 0;
   uint32_t material_index = 0;
 };

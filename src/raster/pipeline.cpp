@@ -265,9 +265,10 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
     };
     draw.color_texture = texture_of(draw.material->color_texture);
     draw.emissive_texture = texture_of(draw.material->emissive_texture);
+    if (draw.shading == scene::ShadingMode::Phong) draw.normal_texture = texture_of(draw.material->normal_texture);
     const uint32_t aovs = fb.aov.enabled;
     LayoutNeeds needs;
-    needs.textured = draw.color_texture || draw.emissive_texture;
+    needs.textured = draw.color_texture || draw.emissive_texture || draw.normal_texture;
     needs.geometry = (aovs & (kAovDepth | kAovDistance | kAovNormalWorld | kAovNormalView)) != 0;
     needs.albedo = (aovs & kAovAlbedo) != 0;
     needs.uv = (aovs & kAovUv) != 0;

@@ -104,7 +104,16 @@ struct PixelWriter {
     }
     if constexpr (kPhong) {
       const Color base = Color{var[l.base], var[l.base + 1], var[l.base + 2]} * tint;
-      c = shade_phong_fragment(draw, var, base, interp.t.front_facing, ctx.lights, ctx.ambient);
+      Vec3 n = fragment_normal(draw, var, interp.t.front_facing);
+      if (draw.normal_texture) {
+        const Uv t = texture_coordinates(x, var, m.normal_texture);
+        const scene::Texel texel = shading::sample(*draw.normal_texture, m.normal_texture, t.uv,
+                                                   shading::texture_lod(*draw.normal_texture, t.dx, t.dy));
+        Vec3 dp_dx, dp_dy;
+        for (int k = 0; k < 3; ++k) interp.derivatives(x, l.position + k, var[l.position + k], dp_dx[k], dp_dy[k]);
+        n = perturb_normal(n, dp_dx, dp_dy, t.dx, t.dy, {texel.r, texel.g, texel.b});
+      }
+      c = shade_phong_fragment(draw, var, base, n, ctx.lights, ctx.ambient);
     } else {
       c = Color{var[l.color], var[l.color + 1], var[l.color + 2]} * tint;
     }

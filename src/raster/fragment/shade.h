@@ -2,6 +2,8 @@
 // colour-carrying modes return the interpolated colour; Phong renormalises the interpolated
 // normal and evaluates the Phong model per pixel. Also the face colour of flat shading.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <span>
 
 #include "raster/draw_state.h"
@@ -10,17 +12,38 @@
 
 namespace candela::raster {
 
-// Per-pixel Phong from the interpolated position and normal; `base` is the interpolated base
-// colour already multiplied by any colour texture.
-inline Color shade_phong_fragment(const DrawState& d, const float* var, Color base, bool front_facing,
-                                  std::span<const shading::ShadingLight> lights, Color ambient) {
+// The interpolated view-space normal, renormalised, flipped for the back of a two-sided surface,
+// facing the viewer when degenerate.
+inline Vec3 fragment_normal(const DrawState& d, const float* var, bool front_facing) {
   const VaryingLayout& l = d.layout;
   const Vec3 p{var[l.position], var[l.position + 1], var[l.position + 2]};
   Vec3 n = normalize(Vec3{var[l.normal], var[l.normal + 1], var[l.normal + 2]});
-  const Vec3 v = view_direction(p, d.orthographic);
-  if (!front_facing) n = -n;  // the back side of a two-sided surface
-  if (!(dot(n, n) > 0.5f)) n = v;
-  return shading::phong(*d.material, base, p, n, v, lights, ambient);
+  if (!front_facing) n = -n;
+  if (!(dot(n, n) > 0.5f)) n = view_direction(p, d.orthographic);
+  return n;
+}
+
+// Normal mapping without stored tangents: the tangent frame from the screen-space derivatives
+// of position and uv (the "cotangent frame" of Schueler 2006 / Mikkelsen's surface gradient),
+// the tangent-space texel in [0, 1]^3 mapped to [-1, 1]^3.
+inline Vec3 perturb_normal(Vec3 n, Vec3 dp_dx, Vec3 dp_dy, Vec2 duv_dx, Vec2 duv_dy, Vec3 texel) {
+  const Vec3 dp2perp = cross(dp_dy, n), dp1perp = cross(n, dp_dx);
+  const Vec3 t = dp2perp * duv_dx.x + dp1perp * duv_dy.x;
+  const Vec3 b = dp2perp * duv_dx.y + dp1perp * duv_dy.y;
+  const float scale2 = std::max(dot(t, t), dot(b, b));
+  if (!(scale2 > 0)) return n;  // no uv variation: no frame
+  const float inv = 1.0f / std::sqrt(scale2);
+  const Vec3 m = normalize(t * (inv * (2 * texel.x - 1)) + b * (inv * (2 * texel.y - 1)) + n * (2 * texel.z - 1));
+  return dot(m, m) > 0.5f ? m : n;
+}
+
+// Per-pixel Phong at the interpolated position with shading normal n; `base` is the
+// interpolated base colour already multiplied by any colour texture.
+inline Color shade_phong_fragment(const DrawState& d, const float* var, Color base, Vec3 n,
+                                  std::span<const shading::ShadingLight> lights, Color ambient) {
+  const VaryingLayout& l = d.layout;
+  const Vec3 p{var[l.position], var[l.position + 1], var[l.position + 2]};
+  return shading::phong(*d.material, base, p, n, view_direction(p, d.orthographic), lights, ambient);
 }
 
 // One normal per face (from the view-space corners), lit at the centroid. The normal faces the
