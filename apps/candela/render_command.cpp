@@ -151,9 +151,9 @@ int run_render(RenderOptions o) {
     cameras = std::move(views).value();
   }
   const int width = o.width.value_or(scene.image.width), height = o.height.value_or(scene.image.height);
-  if (o.trace.renderer == "whitted") {
+  if (o.trace.renderer != "raster") {
     if (cameras.size() > 1 || aovs || !o.depth_path.empty() || o.aa != "none") {
-      std::fprintf(stderr, "candela: --views, --aov, --depth and --aa are rasterizer options (the ray tracer uses --spp)\n");
+      std::fprintf(stderr, "candela: --views, --aov, --depth and --aa are rasterizer options (the ray tracers use --spp)\n");
       return 2;
     }
     return run_trace(scene, o.trace, o.output, o.stats, o.raster.threads, width, height);

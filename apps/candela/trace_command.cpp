@@ -8,17 +8,24 @@
 #include <map>
 
 #include "core/timer.h"
+#include "io/exr_file.h"
 #include "io/image_file.h"
 #include "io/obj.h"
 #include "io/scene_file.h"
 #include "trace/ray_bench.h"
 #include "trace/render.h"
+#include "trace/integrators/photon_map.h"
+#include "trace/render_gi.h"
+#include "shading/color.h"
+#include "shading/dither.h"
+#include "shading/tone_map.h"
 
 namespace candela::app {
 
 void add_trace_options(CLI::App& r, TraceOptions& o) {
-  r.add_option("--renderer", o.renderer, "raster (default) or whitted (recursive ray tracing)")
-      ->check(CLI::IsMember({"raster", "whitted"}))
+  r.add_option("--renderer", o.renderer,
+                "raster (default), whitted (recursive ray tracing), path (path tracing) or photon (photon mapping)")
+      ->check(CLI::IsMember({"raster", "whitted", "path", "photon"}))
       ->capture_default_str();
   r.add_option("--spp", o.spp, "ray tracer: samples per pixel (stratified, jittered)")
       ->check(CLI::Range(1, trace::kMaxSpp));
@@ -33,6 +40,21 @@ void add_trace_options(CLI::App& r, TraceOptions& o) {
       ->check(CLI::IsMember({"bvh", "grid", "none"}));
   r.add_flag("--tessellate", o.tessellate,
              "ray tracer: intersect the triangles of spheres, planes and cubes, not the exact shapes");
+  r.add_option("--time", o.time_budget, "path/photon: render progressively for this long (30s, 2m, 500ms)");
+  r.add_option("--write-every", o.write_every_s, "path/photon with --time: seconds between image writes");
+  r.add_option("--hdr", o.hdr_path, "path/photon: also write the raw linear radiance as EXR");
+  r.add_option("--exposure", o.exposure, "path/photon: exposure in EV (times 2^EV) before tone mapping");
+  r.add_option("--tonemap", o.tonemap, "path/photon: clamp (default), reinhard or filmic")
+      ->check(CLI::IsMember({"clamp", "none", "reinhard", "filmic"}));
+  r.add_option("--dither", o.dither, "path/photon: 8-bit quantisation: none, ordered (Bayer) or floyd-steinberg")
+      ->check(CLI::IsMember({"none", "round", "ordered", "bayer", "floyd-steinberg", "fs"}));
+  r.add_option("--photons", o.photons, "photon: photons emitted for the global map")->check(CLI::Range(0, 100000000));
+  r.add_option("--caustic-photons", o.caustic_photons, "photon: photons emitted for the caustic map")
+      ->check(CLI::Range(0, 100000000));
+  r.add_option("--k-nearest", o.k_nearest, "photon: photons per radiance estimate")->check(CLI::Range(1, 10000));
+  r.add_option("--gather", o.gather, "photon: final-gather rays per sample (0: show the global map)")
+      ->check(CLI::Range(0, 4096));
+  r.add_option("--photon-radius", o.photon_radius, "photon: maximum search radius (0: 5% of the scene radius)");
 }
 
 namespace {
@@ -93,10 +115,147 @@ double median_ms(const TraceBenchOptions& o, F&& run) {
   return median(ms);
 }
 
+trace::GiSettings gi_settings_from(const TraceOptions& o, int threads) {
+  trace::GiSettings g;
+  g.method = o.renderer == "photon" ? trace::GiMethod::Photon : trace::GiMethod::Path;
+  g.threads = threads;
+  g.spp = o.spp;
+  g.seed = o.seed;
+  g.filter = o.filter == "tent" ? trace::PixelFilter::Tent : trace::PixelFilter::Box;
+  g.path.max_depth = o.max_depth == 8 ? 16 : o.max_depth;  // GI default depth 16
+  g.accel = o.accel == "grid" ? trace::AccelKind::Grid : o.accel == "none" ? trace::AccelKind::None : trace::AccelKind::Bvh;
+  g.photon.global_photons = o.photons;
+  g.photon.caustic_photons = o.caustic_photons;
+  g.photon.k_nearest = o.k_nearest;
+  g.photon.gather_rays = o.gather;
+  g.photon.max_radius = o.photon_radius;
+  g.progress = true;
+  return g;
+}
+
+// "30s", "2m", "500ms", "1h" or plain seconds; negative when unreadable.
+double parse_seconds(const std::string& t) {
+  size_t pos = 0;
+  double v = -1;
+  try {
+    v = std::stod(t, &pos);
+  } catch (...) {
+    return -1;
+  }
+  const std::string unit = t.substr(pos);
+  if (unit.empty() || unit == "s") return v;
+  if (unit == "ms") return v / 1e3;
+  if (unit == "m" || unit == "min") return v * 60;
+  if (unit == "h") return v * 3600;
+  return -1;
+}
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+Result<bool> write_gi_image(const trace::GiAccumulator& acc, const TraceOptions& o, const std::string& path) {
+  trace::TraceImage img;
+  acc.to_image(img);
+  if (ends_with(path, ".exr") || !o.hdr_path.empty()) {
+    std::vector<io::ExrChannel> ch{{"R", {}}, {"G", {}}, {"B", {}}};
+    for (const Color& c : img.pixels) ch[0].values.push_back(c.x), ch[1].values.push_back(c.y), ch[2].values.push_back(c.z);
+    const std::string exr = ends_with(path, ".exr") ? path : o.hdr_path;
+    if (auto w = io::write_exr(exr, img.width, img.height, ch); !w) return w.error();
+    if (ends_with(path, ".exr")) return true;
+  }
+  shading::ToneCurve curve = shading::ToneCurve::Clamp;
+  shading::Dither dither = shading::Dither::Round;
+  shading::parse_tone_curve(o.tonemap, curve);
+  shading::parse_dither(o.dither, dither);
+  std::vector<float> encoded(img.pixels.size() * 3);
+  for (size_t i = 0; i < img.pixels.size(); ++i) {
+    const Color d = shading::tone_map(img.pixels[i], curve, o.exposure);
+    encoded[3 * i] = shading::srgb_from_linear(d.x);
+    encoded[3 * i + 1] = shading::srgb_from_linear(d.y);
+    encoded[3 * i + 2] = shading::srgb_from_linear(d.z);
+  }
+  Image8 out;
+  out.width = img.width, out.height = img.height, out.channels = 3;
+  out.pixels = shading::quantize8(encoded, img.width, img.height, 3, dither);
+  return io::write_png(path, out);
+}
+
+void print_gi_stats(const trace::GiStats& s) {
+  std::fprintf(stderr,
+               "scene:     %zu instances (%zu analytic), %zu triangles   build %.2f ms\n"
+               "photons:   %zu global, %zu caustic stored   %.2f ms\n"
+               "rays:      %llu camera, %llu bounce/gather, %llu shadow = %llu\n"
+               "render:    %llu samples in %.2f ms on %d threads: %.3f Msamples/s, %.2f Mrays/s\n"
+               "variance:  mean per-pixel variance of the luminance estimate %.3g (std error %.3g)\n",
+               s.build.instances, s.build.instances_analytic, s.build.triangles, s.ms_build, s.photons_global,
+               s.photons_caustic, s.ms_photons, static_cast<unsigned long long>(s.rays.camera),
+               static_cast<unsigned long long>(s.rays.bounce), static_cast<unsigned long long>(s.rays.shadow),
+               static_cast<unsigned long long>(s.rays.total()), static_cast<unsigned long long>(s.samples), s.ms_render,
+               s.threads, s.samples_per_s() / 1e6, s.ms_render > 0 ? s.rays.total() / (s.ms_render * 1e3) : 0,
+               s.mean_variance, std::sqrt(s.mean_variance));
+  if (s.rays.nonfinite)
+    std::fprintf(stderr, "warning:   %llu non-finite samples replaced by black\n",
+                 static_cast<unsigned long long>(s.rays.nonfinite));
+}
+
+int run_gi(const scene::Scene& scene, const TraceOptions& o, const std::string& output, bool stats, int threads,
+           int width, int height) {
+  const trace::GiSettings g = gi_settings_from(o, threads);
+  const auto fail = [](const Error& e) {
+    std::fprintf(stderr, "candela: %s\n", e.to_string().c_str());
+    return 1;
+  };
+  trace::GiAccumulator acc;
+  trace::GiStats st;
+  if (o.time_budget.empty()) {
+    trace::TraceImage img;
+    auto r = trace::render_gi(scene, g, width, height, img, &acc);
+    if (!r) return fail(r.error());
+    st = *r;
+  } else {
+    const double budget = parse_seconds(o.time_budget);
+    if (!(budget > 0)) {
+      std::fprintf(stderr, "candela: --time: expected a duration such as 30s, 2m or 500ms, got \"%s\"\n",
+                   o.time_budget.c_str());
+      return 2;
+    }
+    parallel::Executor ex(threads);
+    auto prepared = trace::prepare_gi(scene, g, width, height, ex);
+    if (!prepared) return fail(prepared.error());
+    const std::unique_ptr<trace::GiFrame>& frame = *prepared;
+    st.threads = ex.threads();
+    st.build = frame->trace.stats;
+    st.ms_build = frame->ms_build;
+    st.ms_photons = frame->ms_photons;
+    if (frame->photons) st.photons_global = frame->photons->global.size(), st.photons_caustic = frame->photons->caustic.size();
+    trace::GiSettings pass = g;
+    pass.progress = false;
+    const uint32_t batch = static_cast<uint32_t>(std::max(4, o.spp));
+    Stopwatch sw, since_write;
+    while (sw.milliseconds() < budget * 1e3) {
+      st.rays.add(trace::render_gi_pass(*frame, pass, batch, acc, ex));
+      std::fprintf(stderr, "\rgi: %u spp, %.1f s", acc.samples, sw.milliseconds() / 1e3);
+      if (since_write.milliseconds() >= o.write_every_s * 1e3) {
+        if (auto w = write_gi_image(acc, o, output); !w) return fail(w.error());
+        since_write = Stopwatch{};
+      }
+    }
+    std::fprintf(stderr, "\n");
+    st.ms_render = sw.milliseconds();
+    st.samples = uint64_t{acc.samples} * uint64_t(width) * uint64_t(height);
+    st.mean_variance = acc.mean_variance();
+  }
+  if (auto w = write_gi_image(acc, o, output); !w) return fail(w.error());
+  if (stats) print_gi_stats(st);
+  return 0;
+}
+
 }  // namespace
 
 int run_trace(const scene::Scene& scene, const TraceOptions& o, const std::string& output_png,
               bool stats, int threads, int width, int height) {
+  if (o.renderer == "path" || o.renderer == "photon") return run_gi(scene, o, output_png, stats, threads, width, height);
   trace::TraceSettings s = settings_from(o, threads);
   s.progress = true;
   trace::TraceImage image;

@@ -14,7 +14,7 @@
 namespace candela::app {
 
 struct TraceOptions {
-  std::string renderer = "raster";  // "raster" or "whitted"
+  std::string renderer = "raster";  // "raster", "whitted", "path" or "photon"
   int spp = 1;
   std::string filter = "box";       // box or tent
   uint64_t seed = 0;
@@ -22,9 +22,21 @@ struct TraceOptions {
   float min_weight = 1.0f / 256;
   std::string accel = "bvh";        // bvh, grid or none
   bool tessellate = false;
+  // Global illumination (path, photon; docs/global-illumination.md).
+  std::string time_budget;          // --time: progressive rendering until it runs out ("30s")
+  double write_every_s = 10;        // progressive: image writes this often
+  std::string hdr_path;             // --hdr: raw linear radiance as EXR
+  float exposure = 0;               // EV
+  std::string tonemap = "clamp";    // clamp, reinhard, filmic
+  std::string dither = "none";      // none, ordered, floyd-steinberg
+  int photons = 200000, caustic_photons = 200000, k_nearest = 100, gather = 1;
+  float photon_radius = 0;
 };
 
-// Adds --renderer, --spp, --filter, --seed, --max-depth, --min-weight, --accel, --tessellate.
+// Adds --renderer, --spp, --filter, --seed, --max-depth, --min-weight, --accel, --tessellate and
+// the GI options --time, --write-every, --hdr, --exposure, --tonemap, --dither, --photons,
+// --caustic-photons, --k-nearest, --gather, --photon-radius.
+// Wiring: run_render calls run_trace for every renderer other than "raster".
 void add_trace_options(CLI::App& render_subcommand, TraceOptions& options);
 
 // Ray traces `scene` at width x height into output_png; --stats goes to stderr. threads <= 0:
@@ -44,5 +56,6 @@ struct TraceBenchOptions {
 // at 1920x1080 with 1 and 4 samples per pixel, at each thread count. Prints a table; returns 0,
 // or 1 when the data is missing.
 int run_trace_bench(const TraceBenchOptions& options);
+
 
 }  // namespace candela::app

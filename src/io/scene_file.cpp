@@ -348,13 +348,24 @@ Result<scene::ShadingMode> shading_mode(const Json& v, const std::string& path) 
   return fail(path, "expected \"flat\", \"gouraud\", \"phong\" or \"unlit\", got \"" + s + "\"");
 }
 
+Result<scene::BsdfKind> bsdf_kind(const Json& v, const std::string& path) {
+  CANDELA_TRY(const std::string s, string_value(v, path));
+  if (s == "auto") return scene::BsdfKind::Auto;
+  if (s == "diffuse") return scene::BsdfKind::Diffuse;
+  if (s == "glossy") return scene::BsdfKind::Glossy;
+  if (s == "mirror") return scene::BsdfKind::Mirror;
+  if (s == "dielectric") return scene::BsdfKind::Dielectric;
+  return fail(path, "expected \"auto\", \"diffuse\", \"glossy\", \"mirror\" or \"dielectric\", got \"" +
+                        s + "\"");
+}
+
 Result<scene::Material> parse_material(Context& c, const Json& j, const std::string& path,
                                        const std::string& name) {
   CANDELA_TRY(const Json* o, object_at(j, path));
   c.check_keys(*o, path,
                {"color", "specular", "ka", "kd", "ks", "shininess", "blinn", "shading", "two_sided",
                 "reflectivity", "transparency", "ior", "absorption", "checker_size",
-                "checker_color"});
+                "checker_color", "emissive", "bsdf"});
   scene::Material m;
   m.name = name;
   CANDELA_CHECK(read_key(*o, path, "color", m.color, color));
@@ -372,6 +383,8 @@ Result<scene::Material> parse_material(Context& c, const Json& j, const std::str
   CANDELA_CHECK(read_key(*o, path, "absorption", m.absorption, color));
   CANDELA_CHECK(read_key(*o, path, "checker_size", m.checker_size, nonneg));
   CANDELA_CHECK(read_key(*o, path, "checker_color", m.checker_color, color));
+  CANDELA_CHECK(read_key(*o, path, "emissive", m.emissive, color));
+  CANDELA_CHECK(read_key(*o, path, "bsdf", m.bsdf, bsdf_kind));
   return m;
 }
 
@@ -672,7 +685,7 @@ Result<scene::Scene> parse(const std::string& text, const std::string& source,
   c.base_dir = base_dir;
   c.stats = stats;
   c.scene.materials.push_back(scene::Material{});  // index 0: the default
-  c.check_keys(root, "", {"image", "camera", "ambient", "lights", "materials", "nodes"});
+  c.check_keys(root, "", {"image", "camera", "ambient", "environment", "lights", "materials", "nodes"});
 
   const auto with_file = [&](Error e) {
     e.file = source;
@@ -686,6 +699,11 @@ Result<scene::Scene> parse(const std::string& text, const std::string& source,
     auto r = color(*v, "ambient");
     if (!r) return with_file(r.error());
     c.scene.ambient_light = *r;
+  }
+  if (const Json* v = member(root, "environment")) {
+    auto r = color(*v, "environment");
+    if (!r) return with_file(r.error());
+    c.scene.environment = *r;
   }
   if (const Json* v = member(root, "lights")) {
     if (!v->is_array()) return with_file(fail("lights", "expected an array"));

@@ -53,6 +53,11 @@ enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
 // Shading frequency of the Phong model (issue: flat, Gouraud, Phong), or no lighting at all.
 enum class ShadingMode : uint8_t { Flat, Gouraud, Phong, Unlit };
 
+// How the global-illumination renderers (path, photon, radiosity; docs/global-illumination.md)
+// scatter light at a surface. Auto derives the lobes from the Phong/Whitted fields: transparency
+// -> dielectric, reflectivity -> mirror, ks -> normalized Phong gloss, the rest Lambertian.
+enum class BsdfKind : uint8_t { Auto, Diffuse, Glossy, Mirror, Dielectric };
+
 // The Phong reflection model's coefficients, shared by the rasterizer and the ray tracer:
 // I = ka*Ia*C + sum_lights (kd*max(0,N.L)*C + ks*max(0,R.V or N.H)^shininess*S) * light.
 struct Material {
@@ -84,6 +89,9 @@ struct Material {
   AlphaMode alpha_mode = AlphaMode::Opaque;
   float alpha_cutoff = 0.5f;          // Mask: fragments with alpha below are discarded
   float metallic = 0.0f, roughness = 1.0f;  // used by the ray tracer's reflection
+  // Global illumination: the scattering model; emissive (above) makes any surface an area light
+  // emitting that radiance from its front side (both sides when two_sided).
+  BsdfKind bsdf = BsdfKind::Auto;
 };
 
 // Light sources. Intensity is linear radiance-like units times colour. Point and spot lights fall
@@ -167,6 +175,9 @@ struct Scene {
   std::vector<Mesh> meshes;
   std::vector<Node> nodes;
   std::vector<NodeId> roots;
+  // Global illumination: the radiance arriving from every direction that hits nothing (a
+  // uniform environment); unset, such rays bring black. The Phong renderers ignore it.
+  std::optional<Color> environment;
 };
 
 // One mesh drawn once: the result of flattening the graph.

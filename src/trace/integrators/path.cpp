@@ -1,0 +1,99 @@
+// Path tracer with next-event estimation and MIS (see path.h).
+#include "trace/integrators/path.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "trace/bsdf.h"
+#include "trace/integrators/whitted.h"
+#include "trace/ray_offset.h"
+
+namespace candela::trace {
+namespace {
+
+float max3(Color c) { return std::max(c.x, std::max(c.y, c.z)); }
+
+float power_heuristic(float a, float b) {
+  const float a2 = a * a, b2 = b * b;
+  return a2 + b2 > 0 ? a2 / (a2 + b2) : 0;
+}
+
+}  // namespace
+
+Color direct_light(const GiScene& g, const SurfacePoint& sp, const Bsdf& b, Vec3 wo, SampleRng& rng,
+                   PathCounts& counts, bool mis) {
+  const float u0 = rng.next(), u1 = rng.next(), u2 = rng.next();
+  LightSample ls;
+  if (!sample_light(g.lights, sp.p, u0, u1, u2, ls)) return {};
+  const float cos_i = dot(ls.wi, b.n);
+  if (cos_i <= 0) return {};
+  const Color f = bsdf_eval(b, wo, ls.wi);
+  if (!(max3(f) > 0)) return {};
+  Ray shadow;
+  shadow.o = offset_ray_origin(sp.p, sp.p_error, b.ng, ls.wi);
+  if (std::isfinite(ls.dist)) {
+    shadow.d = ls.point - shadow.o;
+    shadow.t_max = 1 - 1e-4f;  // stop just short of the light's surface
+  } else {
+    shadow.d = ls.wi;
+  }
+  ++counts.shadow;
+  if (occluded(*g.trace, shadow)) return {};
+  const float w = ls.delta || !mis ? 1.0f : power_heuristic(ls.pdf, bsdf_pdf(b, wo, ls.wi));
+  return f * ls.li * (cos_i * w / ls.pdf);
+}
+
+Color path_radiance(const GiScene& g, const PathSettings& settings, Ray ray, SampleRng& rng,
+                    PathCounts& counts) {
+  const TraceScene& s = *g.trace;
+  Color L, beta{1, 1, 1};
+  bool specular = true;  // the last bounce was a delta lobe (or the camera): no MIS on emission
+  float prev_pdf = 0;
+  Vec3 prev_p;
+  ++counts.camera;
+  for (int depth = 0;; ++depth) {
+    SceneHit hit;
+    if (!intersect(s, ray, hit)) {
+      L += beta * g.environment;
+      break;
+    }
+    const SurfacePoint sp = surface_point(s, ray, hit);
+    const scene::Material& m = s.scene->materials[sp.material];
+    const Vec3 wo = -normalize(ray.d);
+    if (const uint32_t a = g.lights.area_of_instance[hit.instance]; a != kNoHit) {
+      const AreaLight& light = g.lights.area[a];
+      const Color le = area_emission(light, sp.ng, wo);
+      if (max3(le) > 0) {
+        const float w = specular ? 1.0f : power_heuristic(prev_pdf, light_pdf(g.lights, light, prev_p, sp.p, sp.ng));
+        L += beta * le * w;
+      }
+    }
+    if (depth >= settings.max_depth) break;
+    const Bsdf b = make_bsdf(m, base_color(m, sp), sp.ng, sp.ns, wo);
+    if (b.black()) break;
+    if (b.has_smooth()) L += beta * direct_light(g, sp, b, wo, rng, counts, true);
+    const float ul = rng.next(), u1 = rng.next(), u2 = rng.next();
+    const std::optional<BsdfSample> bs = bsdf_sample(b, wo, ul, u1, u2);
+    if (!bs) break;
+    beta = beta * bs->weight;
+    specular = bs->delta;
+    prev_pdf = bs->pdf;
+    prev_p = sp.p;
+    ray.o = offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi);
+    ray.d = bs->wi;
+    ray.t_max = kInfinity;
+    ++counts.bounce;
+    if (depth + 1 >= settings.rr_depth) {
+      const float q = std::min(0.95f, max3(beta));
+      if (!(rng.next() < q)) break;
+      beta = beta / q;
+    }
+  }
+  if (!is_finite(L)) {
+    ++counts.nonfinite;
+    return {};
+  }
+  return L;
+}
+
+}  // namespace candela::trace

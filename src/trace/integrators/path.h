@@ -1,0 +1,49 @@
+// Unidirectional path tracing (Kajiya 1986, "The rendering equation"; pbrt-v3 section 14.5).
+// In: a camera ray, the prepared scene and its lights, a per-sample random stream. Out: one
+// estimate of the radiance along the ray. At every vertex with a non-delta lobe one light is
+// sampled (next-event estimation) and the BSDF is sampled for the next direction; emission found
+// by either strategy is weighted by the power heuristic (Veach and Guibas 1995, "Optimally
+// combining sampling techniques"), so each light path is counted once. Delta lights and delta
+// lobes take their full weight. Paths end at max_depth bounces, on escape (environment
+// radiance), or by Russian roulette after rr_depth bounces (survival = max throughput, <= 0.95).
+#pragma once
+#include <cstdint>
+
+#include "trace/light_sampler.h"
+#include "trace/sampling/rng.h"
+#include "trace/trace_scene.h"
+
+namespace candela::trace {
+
+struct PathSettings {
+  int max_depth = 16;
+  int rr_depth = 3;
+};
+
+struct PathCounts {
+  uint64_t camera = 0, bounce = 0, shadow = 0;
+  uint64_t nonfinite = 0;  // estimates replaced by black (should stay 0)
+  uint64_t total() const { return camera + bounce + shadow; }
+  void add(const PathCounts& o) {
+    camera += o.camera, bounce += o.bounce, shadow += o.shadow, nonfinite += o.nonfinite;
+  }
+};
+
+// What every GI integrator reads: the scene prepared for rays, its lights and the environment.
+struct GiScene {
+  const TraceScene* trace = nullptr;
+  LightSet lights;
+  Color environment;  // radiance of escaping rays (black when the scene sets none)
+};
+
+Color path_radiance(const GiScene& g, const PathSettings& settings, Ray ray, SampleRng& rng,
+                    PathCounts& counts);
+
+// Direct lighting at a surface by one light sample with MIS against the BSDF (shared with the
+// photon mapper): the NEE term of the path tracer.
+struct Bsdf;
+struct SurfacePoint;
+Color direct_light(const GiScene& g, const SurfacePoint& sp, const Bsdf& b, Vec3 wo, SampleRng& rng,
+                   PathCounts& counts, bool mis);
+
+}  // namespace candela::trace

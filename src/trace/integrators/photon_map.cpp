@@ -1,0 +1,215 @@
+// Jensen's two-pass photon mapping (see photon_map.h).
+#include "trace/integrators/photon_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "trace/bsdf.h"
+#include "trace/integrators/whitted.h"
+#include "trace/ray_offset.h"
+#include "trace/render_gi.h"
+
+namespace candela::trace {
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+constexpr int kGatherDeltaBounces = 4;  // delta bounces a final-gather ray may follow
+
+float max3(Color c) { return std::max(c.x, std::max(c.y, c.z)); }
+
+// Traces photons [begin, end) of one emission; caustic: store only L S+ D paths.
+void trace_photons(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, uint64_t seed, float inv_n,
+                   float scene_radius, Vec3 center, size_t begin, size_t end, bool caustic,
+                   std::vector<Photon>& out) {
+  for (size_t i = begin; i < end; ++i) {
+    SampleRng rng = SampleRng::make(static_cast<uint32_t>(i), map_id, static_cast<uint32_t>(i >> 32), seed);
+    const float u0 = rng.next(), u1 = rng.next(), u2 = rng.next(), u3 = rng.next(), u4 = rng.next();
+    const EmittedPhoton e = emit_photon(g.lights, u0, u1, u2, u3, u4, scene_radius, center);
+    Color power = e.power * inv_n;
+    if (!(max3(power) > 0)) continue;
+    Ray ray;
+    ray.o = e.p + e.n * (1e-5f * std::max(1.0f, length(e.p)));
+    ray.d = e.d;
+    bool specular_only = true;
+    for (int bounce = 0; bounce < ps.max_bounces; ++bounce) {
+      SceneHit hit;
+      if (!intersect(*g.trace, ray, hit)) break;
+      const SurfacePoint sp = surface_point(*g.trace, ray, hit);
+      const scene::Material& m = g.trace->scene->materials[sp.material];
+      const Vec3 wo = -normalize(ray.d);
+      const Bsdf b = make_bsdf(m, base_color(m, sp), sp.ng, sp.ns, wo);
+      if (b.black()) break;
+      if (b.has_smooth()) {
+        if (!caustic || (bounce > 0 && specular_only)) out.push_back({sp.p, wo, power});
+        if (caustic) break;
+      }
+      const float ul = rng.next(), v1 = rng.next(), v2 = rng.next();
+      const std::optional<BsdfSample> bs = bsdf_sample(b, wo, ul, v1, v2);
+      if (!bs) break;
+      specular_only = specular_only && bs->delta;
+      if (caustic && !specular_only) break;
+      const float q = std::min(1.0f, max3(bs->weight));
+      if (!(rng.next() < q)) break;
+      power = power * bs->weight / q;
+      ray.o = offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi);
+      ray.d = bs->wi;
+      ray.t_max = kInfinity;
+    }
+  }
+}
+
+PhotonKdTree shoot(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, uint64_t seed, int count,
+                   float scene_radius, Vec3 center, bool caustic, parallel::Executor& ex) {
+  constexpr size_t kChunk = 4096;
+  const size_t n = static_cast<size_t>(std::max(0, count));
+  const size_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<std::vector<Photon>> parts(chunks);
+  const float inv_n = n ? 1.0f / static_cast<float>(n) : 0;
+  ex.parallel_for(chunks, 1, [&](size_t b, size_t e) {
+    for (size_t c = b; c < e; ++c)
+      trace_photons(g, ps, map_id, seed, inv_n, scene_radius, center, c * kChunk, std::min(n, (c + 1) * kChunk),
+                    caustic, parts[c]);
+  });
+  std::vector<Photon> all;
+  for (auto& p : parts) all.insert(all.end(), p.begin(), p.end());
+  return build_photon_kdtree(std::move(all));
+}
+
+}  // namespace
+
+PhotonMaps build_photon_maps(const GiScene& g, const PhotonSettings& ps, const PathSettings&, uint64_t seed,
+                             parallel::Executor& ex) {
+  Bounds3 box;  // of the instances' world-space box corners (directional photons start outside it)
+  for (const TraceInstance& ti : g.trace->instances) {
+    Bounds3 ob;
+    if (ti.accel != kNoHit) {
+      ob = g.trace->meshes[ti.accel].bounds;
+    } else {
+      const Vec3 h = ti.shape.kind == scene::AnalyticKind::Sphere ? Vec3{1, 1, 1} * ti.shape.size.x : ti.shape.size * 0.5f;
+      ob.extend(-h), ob.extend(h);
+    }
+    if (ob.empty()) continue;
+    for (int c = 0; c < 8; ++c)
+      box.extend(transform_point(ti.world_from_object, Vec3{c & 1 ? ob.hi.x : ob.lo.x, c & 2 ? ob.hi.y : ob.lo.y,
+                                                            c & 4 ? ob.hi.z : ob.lo.z}));
+  }
+  if (box.empty()) box.extend({-1, -1, -1}), box.extend({1, 1, 1});
+  const Vec3 center = (box.lo + box.hi) * 0.5f;
+  const float radius = 0.5f * length(box.hi - box.lo);
+  PhotonMaps maps;
+  maps.radius = ps.max_radius > 0 ? ps.max_radius : 0.05f * radius;
+  maps.global = shoot(g, ps, 1, seed, ps.global_photons, radius, center, false, ex);
+  maps.caustic = shoot(g, ps, 2, seed, ps.caustic_photons, radius, center, true, ex);
+  return maps;
+}
+
+Color photon_estimate(const PhotonKdTree& map, const PhotonSettings& ps, float radius, const Bsdf& b, Vec3 p,
+                      Vec3 wo) {
+  if (map.size() == 0) return {};
+  thread_local std::vector<PhotonNeighbour> found;
+  float max_d2 = radius * radius;
+  nearest_photons(map, p, static_cast<size_t>(std::max(1, ps.k_nearest)), max_d2, found);
+  if (found.empty()) return {};
+  float r2 = 0;
+  for (const PhotonNeighbour& f : found) r2 = std::max(r2, f.d2);
+  if (found.size() < static_cast<size_t>(ps.k_nearest)) r2 = radius * radius;
+  if (!(r2 > 0)) return {};
+  const float r = std::sqrt(r2);
+  Color sum;
+  for (const PhotonNeighbour& f : found) {
+    const Photon& ph = map.photons[f.index];
+    if (dot(ph.wi, b.ng) <= 0) continue;  // arrived at the other side
+    // Disc check (Jensen 2001, section 7.1): photons off the tangent plane lie on another surface.
+    if (std::fabs(dot(ph.p - p, b.ng)) > 0.1f * r) continue;
+    const float w = 1 - std::sqrt(f.d2) / r;  // cone filter, k = 1
+    sum += bsdf_eval(b, wo, ph.wi) * ph.power * w;
+  }
+  return sum * (1 / ((1 - 2.0f / 3.0f) * kPi * r2));
+}
+
+Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSettings& ps, const PathSettings& path,
+                      Ray ray, SampleRng& rng, PathCounts& counts) {
+  const TraceScene& s = *g.trace;
+  Color L, beta{1, 1, 1};
+  ++counts.camera;
+  for (int depth = 0; depth <= path.max_depth; ++depth) {
+    SceneHit hit;
+    if (!intersect(s, ray, hit)) {
+      L += beta * g.environment;
+      break;
+    }
+    const SurfacePoint sp = surface_point(s, ray, hit);
+    const scene::Material& m = s.scene->materials[sp.material];
+    const Vec3 wo = -normalize(ray.d);
+    if (const uint32_t a = g.lights.area_of_instance[hit.instance]; a != kNoHit)
+      L += beta * area_emission(g.lights.area[a], sp.ng, wo);
+    const Bsdf b = make_bsdf(m, base_color(m, sp), sp.ng, sp.ns, wo);
+    if (b.black()) break;
+    if (b.has_smooth()) {
+      const float p_smooth = b.p_diffuse + b.p_glossy;
+      Color here = direct_light(g, sp, b, wo, rng, counts, false);
+      here += photon_estimate(maps.caustic, ps, maps.radius, b, sp.p, wo);
+      if (ps.gather_rays <= 0) {
+        here = photon_estimate(maps.global, ps, maps.radius, b, sp.p, wo);  // the map alone
+      } else {
+        for (int k = 0; k < ps.gather_rays; ++k) {
+          // A gather ray from the non-delta lobes only (rescaled so that u covers them).
+          const float ul = rng.next() * p_smooth, u1 = rng.next(), u2 = rng.next();
+          const std::optional<BsdfSample> bs = bsdf_sample(b, wo, ul, u1, u2);
+          if (!bs || bs->delta) continue;
+          Color w = bs->weight * p_smooth;  // the lobe pick was forced into the smooth lobes
+          Ray gr{offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi), bs->wi, kInfinity};
+          for (int d = 0; d <= kGatherDeltaBounces; ++d) {
+            SceneHit gh;
+            ++counts.bounce;
+            if (!intersect(s, gr, gh)) {
+              here += w * g.environment * (1.0f / static_cast<float>(ps.gather_rays));
+              break;
+            }
+            const SurfacePoint gp = surface_point(s, gr, gh);
+            const scene::Material& gm = s.scene->materials[gp.material];
+            const Vec3 gwo = -normalize(gr.d);
+            const Bsdf gb = make_bsdf(gm, base_color(gm, gp), gp.ng, gp.ns, gwo);
+            if (gb.black()) break;
+            if (gb.has_smooth()) {
+              here += w * photon_estimate(maps.global, ps, maps.radius, gb, gp.p, gwo) *
+                      (1.0f / static_cast<float>(ps.gather_rays));
+              break;
+            }
+            const std::optional<BsdfSample> gs = bsdf_sample(gb, gwo, rng.next(), rng.next(), rng.next());
+            if (!gs) break;
+            w = w * gs->weight;
+            gr = Ray{offset_ray_origin(gp.p, gp.p_error, gb.ng, gs->wi), gs->wi, kInfinity};
+          }
+        }
+      }
+      L += beta * here;
+      // Delta lobes of a mixed material continue the camera path; smooth ones were gathered.
+      if (p_smooth >= 1) break;
+      const float ul = p_smooth + rng.next() * (1 - p_smooth);
+      const std::optional<BsdfSample> bs = bsdf_sample(b, wo, ul, rng.next(), rng.next());
+      if (!bs) break;
+      beta = beta * bs->weight * (1 - p_smooth);
+      ray = Ray{offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi), bs->wi, kInfinity};
+      ++counts.bounce;
+      continue;
+    }
+    const std::optional<BsdfSample> bs = bsdf_sample(b, wo, rng.next(), rng.next(), rng.next());
+    if (!bs) break;
+    beta = beta * bs->weight;
+    ray = Ray{offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi), bs->wi, kInfinity};
+    ++counts.bounce;
+    if (depth >= path.rr_depth) {
+      const float q = std::min(0.95f, max3(beta));
+      if (!(rng.next() < q)) break;
+      beta = beta / q;
+    }
+  }
+  if (!is_finite(L)) {
+    ++counts.nonfinite;
+    return {};
+  }
+  return L;
+}
+
+}  // namespace candela::trace

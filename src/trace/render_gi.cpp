@@ -1,0 +1,177 @@
+// The GI frame loop (see render_gi.h): prepare the scene, lights and photon maps once, then
+// passes of parallel tiles; each tile writes only its own pixels and counters.
+#include "trace/render_gi.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <string>
+
+#include "core/fixed.h"
+#include "core/timer.h"
+#include "trace/integrators/photon_map.h"
+#include "trace/sampling/rng.h"
+
+namespace candela::trace {
+namespace {
+
+constexpr uint64_t kPathSalt = 0x70a7f00dull;
+
+float luminance(Color c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+
+}  // namespace
+
+GiFrame::GiFrame() = default;
+GiFrame::~GiFrame() = default;
+
+void GiAccumulator::to_image(TraceImage& image) const {
+  image.width = width;
+  image.height = height;
+  image.pixels.resize(sum.size());
+  for (size_t i = 0; i < sum.size(); ++i) image.pixels[i] = mean(i);
+}
+
+double GiAccumulator::mean_variance() const {
+  if (samples < 2 || sum.empty()) return 0;
+  const double n = samples;
+  double total = 0;
+  for (size_t i = 0; i < sum.size(); ++i) {
+    const double m = luminance(sum[i]) / n;
+    const double var = std::max(0.0, (sum_sq[i] / n - m * m) * n / (n - 1));
+    total += var / n;  // variance of the pixel's mean
+  }
+  return total / static_cast<double>(sum.size());
+}
+
+double GiStats::samples_per_s() const {
+  return ms_render > 0 ? static_cast<double>(samples) * 1e3 / ms_render : 0;
+}
+
+Result<std::unique_ptr<GiFrame>> prepare_gi(const scene::Scene& scene, const GiSettings& settings, int width, int height,
+                           parallel::Executor& executor) {
+  if (width < 1 || height < 1 || width > kMaxImageSize || height > kMaxImageSize)
+    return Error{"", 0, "image size " + std::to_string(width) + "x" + std::to_string(height) +
+                            " must be between 1 and " + std::to_string(kMaxImageSize) + " per side"};
+  if (settings.spp < 1 || settings.spp > (1 << 20))
+    return Error{"", 0, "--spp must be between 1 and " + std::to_string(1 << 20)};
+  if (settings.path.max_depth < 0 || settings.path.max_depth > kMaxTraceDepth)
+    return Error{"", 0, "--max-depth must be between 0 and " + std::to_string(kMaxTraceDepth)};
+  auto camera = make_camera_rays(scene.camera, width, height);
+  if (!camera) return camera.error();
+  auto frame = std::make_unique<GiFrame>();
+  GiFrame& f = *frame;
+  f.camera = *camera;
+  f.width = width, f.height = height;
+  Stopwatch sw;
+  auto ts = build_trace_scene(scene, settings.accel, false, executor);
+  if (!ts) return ts.error();
+  f.trace = std::move(ts).value();
+  f.scene.trace = &f.trace;
+  f.scene.lights = build_light_set(f.trace);
+  f.scene.environment = scene.environment.value_or(Color{});
+  f.ms_build = sw.milliseconds();
+  if (settings.method == GiMethod::Photon) {
+    Stopwatch ps;
+    f.photons = std::make_unique<PhotonMaps>(
+        build_photon_maps(f.scene, settings.photon, settings.path, settings.seed, executor));
+    f.ms_photons = ps.milliseconds();
+  }
+  return frame;
+}
+
+PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t count, GiAccumulator& acc,
+                          parallel::Executor& executor) {
+  const int width = f.width, height = f.height;
+  if (acc.width != width || acc.height != height || acc.sum.size() != size_t(width) * height) {
+    acc.width = width, acc.height = height, acc.samples = 0;
+    acc.sum.assign(size_t(width) * height, Color{});
+    acc.sum_sq.assign(size_t(width) * height, 0.0);
+  }
+  const uint32_t first = acc.samples;
+  const int tiles_x = (width + kTraceTile - 1) / kTraceTile;
+  const int tiles_y = (height + kTraceTile - 1) / kTraceTile;
+  const size_t tiles = size_t(tiles_x) * tiles_y;
+  std::vector<PathCounts> tile_counts(tiles);
+  // The pass's pixel positions: stratified over its own samples, decorrelated between passes.
+  const uint64_t pass_seed = mix64(settings.seed ^ (uint64_t{first} << 32));
+  uint32_t side = 1;
+  while ((side + 1) * (side + 1) <= count) ++side;
+  const bool stratified = count > 1 && side * side == count;
+  std::atomic<size_t> done{0};
+  executor.parallel_for(tiles, 1, [&](size_t begin, size_t end) {
+    for (size_t t = begin; t < end; ++t) {
+      PathCounts& counts = tile_counts[t];
+      const int x0 = static_cast<int>(t % tiles_x) * kTraceTile;
+      const int r0 = static_cast<int>(t / tiles_x) * kTraceTile;
+      for (int row = r0; row < std::min(r0 + kTraceTile, height); ++row) {
+        const int y = height - 1 - row;
+        for (int x = x0; x < std::min(x0 + kTraceTile, width); ++x) {
+          const uint32_t ux = static_cast<uint32_t>(x), uy = static_cast<uint32_t>(y);
+          Color sum;
+          double sum_sq = 0;
+          for (uint32_t i = 0; i < count; ++i) {
+            SampleRng rng = SampleRng::make(ux, uy, first + i, settings.seed ^ kPathSalt);
+            // Stratified when the pass fills a square grid (a partly filled grid would leave part
+            // of the pixel unsampled: biased at edges); otherwise uniform jitter.
+            Vec2 off;
+            if (stratified) {
+              off = pixel_sample_offset(ux, uy, i, count, pass_seed, settings.filter);
+            } else {
+              off = {rng.next(), rng.next()};
+              off = settings.filter == PixelFilter::Tent ? Vec2{sample_tent(off.x), sample_tent(off.y)}
+                                                         : Vec2{off.x - 0.5f, off.y - 0.5f};
+            }
+            const Ray ray = camera_ray(f.camera, static_cast<float>(x) + 0.5f + off.x,
+                                       static_cast<float>(y) + 0.5f + off.y);
+            const Color c = settings.method == GiMethod::Photon
+                                ? photon_radiance(f.scene, *f.photons, settings.photon, settings.path, ray, rng, counts)
+                                : path_radiance(f.scene, settings.path, ray, rng, counts);
+            sum += c;
+            const double l = luminance(c);
+            sum_sq += l * l;
+          }
+          const size_t idx = size_t(row) * width + x;
+          acc.sum[idx] += sum;
+          acc.sum_sq[idx] += sum_sq;
+        }
+      }
+      const size_t n = ++done;
+      if (settings.progress && tiles >= 64 && n % (tiles / 20) == 0)
+        std::fprintf(stderr, "\rgi: %3zu%%", n * 100 / tiles);
+    }
+  });
+  if (settings.progress && tiles >= 64) std::fprintf(stderr, "\rgi: 100%%\n");
+  acc.samples += count;
+  PathCounts total;
+  for (const PathCounts& c : tile_counts) total.add(c);
+  return total;
+}
+
+Result<GiStats> render_gi(const scene::Scene& scene, const GiSettings& settings, int width, int height,
+                          TraceImage& image, GiAccumulator* acc_out) {
+  parallel::Executor executor(settings.threads);
+  auto prepared = prepare_gi(scene, settings, width, height, executor);
+  if (!prepared) return prepared.error();
+  const std::unique_ptr<GiFrame>& frame = *prepared;
+  GiStats stats;
+  stats.threads = executor.threads();
+  stats.build = frame->trace.stats;
+  stats.ms_build = frame->ms_build;
+  stats.ms_photons = frame->ms_photons;
+  if (frame->photons) {
+    stats.photons_global = frame->photons->global.size();
+    stats.photons_caustic = frame->photons->caustic.size();
+  }
+  GiAccumulator local;
+  GiAccumulator& acc = acc_out ? *acc_out : local;
+  acc = GiAccumulator{};
+  Stopwatch sw;
+  stats.rays = render_gi_pass(*frame, settings, static_cast<uint32_t>(settings.spp), acc, executor);
+  stats.ms_render = sw.milliseconds();
+  stats.samples = static_cast<uint64_t>(settings.spp) * static_cast<uint64_t>(width) * static_cast<uint64_t>(height);
+  stats.mean_variance = acc.mean_variance();
+  acc.to_image(image);
+  return stats;
+}
+
+}  // namespace candela::trace
