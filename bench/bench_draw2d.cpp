@@ -80,7 +80,7 @@ void BM_LinesArea(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
-BENCHMARK(BM_LinesArea)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LinesArea)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 // 1000 random triangles and a 60-vertex star per iteration; items = pixels covered (so
 // items/s reads as pixels/s).

@@ -3,6 +3,8 @@
 // missing meshes, deep nesting) gives a clean error that names the line or the JSON path.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 #include <fstream>
 
@@ -112,7 +114,11 @@ TEST(SceneFile, EveryExampleLoads) {
     ASSERT_TRUE(r) << r.error().to_string();
     EXPECT_TRUE(stats.warnings.empty()) << stats.warnings.front();
     EXPECT_FALSE(scene::flatten(*r).instances.empty());
-    EXPECT_FALSE(r->lights.empty());
+    // Lit by light sources, or by emissive surfaces (the Cornell boxes' area light).
+    const bool emitters = std::any_of(r->materials.begin(), r->materials.end(), [](const scene::Material& m) {
+      return m.emissive.x > 0 || m.emissive.y > 0 || m.emissive.z > 0;
+    });
+    EXPECT_TRUE(!r->lights.empty() || emitters);
     ++count;
   }
   EXPECT_GE(count, 4u);

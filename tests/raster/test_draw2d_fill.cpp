@@ -1,7 +1,8 @@
 // Tests of draw2d fills: the scanline fill against the reference crossing/winding tests, the
 // pentagram and nested contours under even-odd and nonzero, adjacent polygons covering every
 // pixel exactly once, agreement with the 3D rasterizer's top-left rule, area coverage, huge and
-// NaN coordinates, a million-vertex polygon, and flood fill on a maze.
+// NaN coordinates, a million-vertex polygon, the exact cell accumulation of convex rings against
+// the clipped area and the sampled fill, and flood fill on a maze.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +11,9 @@
 #include <vector>
 
 #include "core/fixed.h"
+#include "raster/draw2d/coverage_accumulate.h"
 #include "raster/draw2d/coverage_fill.h"
+#include "raster/draw2d/polygon_clip.h"
 #include "raster/draw2d/flood_fill.h"
 #include "raster/draw2d/polygon_fill.h"
 #include "raster/rasterize/triangle_setup.h"
@@ -186,6 +189,40 @@ TEST(Draw2dCoverage, HugeNanAndMillionVertexInputsAreSafe) {
   size_t pixels = 0;
   scanline_fill({circle}, FillRule::EvenOdd, PixelRect{0, 0, 512, 512}, fs, [&](int, int x0, int x1) { pixels += x1 - x0; });
   EXPECT_NEAR(double(pixels), 3.14159265358979 * 200 * 200, 400);
+}
+
+TEST(Draw2dAccumulate, ConvexRingsAreExactAndAgreeWithTheSampledFill) {
+  // Rotated rectangles partly outside an offset clip: the total is the exact clipped area, each
+  // pixel is within the sampled fill's error of coverage_fill, and the row buffers end zeroed.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> pos(-10, 60), len(0.5, 40), ang(0, 6.283185307179586), wid(0.3, 6);
+  const PixelRect clip{3, 2, 51, 42};
+  CoverageScratch acc, ref;
+  for (int t = 0; t < 200; ++t) {
+    const Vec2d c{pos(rng), pos(rng)};
+    const double l = len(rng), w = wid(rng), a = ang(rng);
+    const Vec2d d{std::cos(a) * l * 0.5, std::sin(a) * l * 0.5}, n{-std::sin(a) * w * 0.5, std::cos(a) * w * 0.5};
+    const Ring r{c - d + n, c + d + n, c + d - n, c - d - n};
+    std::vector<float> got(64 * 64, 0.0f), want(64 * 64, 0.0f);
+    accumulate_fill(r.data(), r.size(), clip, acc, [&](int y, int x0, int x1, const float* k) {
+      ASSERT_TRUE(y >= clip.y0 && y < clip.y1 && x0 >= clip.x0 && x1 <= clip.x1);
+      for (int x = x0; x < x1; ++x) got[size_t(y) * 64 + x] = k[x - x0];
+    });
+    coverage_fill({r}, FillRule::NonZero, clip, ref, [&](int y, int x0, int x1, const float* k) {
+      for (int x = x0; x < x1; ++x) want[size_t(y) * 64 + x] = k[x - x0];
+    });
+    double total = 0;
+    for (size_t i = 0; i < got.size(); ++i) {
+      total += got[i];
+      EXPECT_NEAR(got[i], want[i], 0.1) << "case " << t << " pixel " << i;
+    }
+    const Ring inside = clip_polygon_rect(r, ClipRect{double(clip.x0), double(clip.y0), double(clip.x1), double(clip.y1)});
+    EXPECT_NEAR(total, inside.size() >= 3 ? std::fabs(signed_area(inside)) : 0.0, 1e-3) << "case " << t;
+    for (float v : acc.area) ASSERT_EQ(v, 0.0f);
+    for (float v : acc.delta) ASSERT_EQ(v, 0.0f);
+  }
+  const Ring bad{{0, 0}, {std::nan(""), 5}, {5, 5}};
+  accumulate_fill(bad.data(), bad.size(), clip, acc, [](int, int, int, const float*) { ADD_FAILURE(); });
 }
 
 Grid32 maze_from(const std::vector<const char*>& rows) {

@@ -126,6 +126,41 @@ TEST(Draw2dAaLines, WuSumsToOnePerColumnAndAreaLineToItsArea) {
   EXPECT_NEAR(total, len * 1.0, 0.01 * len);
 }
 
+TEST(Draw2dAaLines, WuClipsLikeTheUnclippedLineAndAreaLinesSurviveHugeEnds) {
+  // Wu: the pixels inside a small clip are those of the same line drawn with a large clip.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-20, 84);
+  const PixelRect small{10, 12, 40, 50}, large{-100, -100, 200, 200};
+  for (int t = 0; t < 200; ++t) {
+    const Vec2d a{u(rng), u(rng)}, b{u(rng), u(rng)};
+    std::vector<float> full(300 * 300, 0.0f), part(300 * 300, 0.0f);
+    wu_line(a, b, large, [&](int x, int y, float k) { full[size_t(y + 100) * 300 + x + 100] += k; });
+    wu_line(a, b, small, [&](int x, int y, float k) {
+      EXPECT_TRUE(x >= small.x0 && x < small.x1 && y >= small.y0 && y < small.y1);
+      part[size_t(y + 100) * 300 + x + 100] += k;
+    });
+    for (int y = small.y0; y < small.y1; ++y)
+      for (int x = small.x0; x < small.x1; ++x)
+        EXPECT_NEAR(part[size_t(y + 100) * 300 + x + 100], full[size_t(y + 100) * 300 + x + 100], 1e-4) << t;
+  }
+  // Area line: a horizontal 1-wide line exactly covering row 10, with ends at +-1e30.
+  auto c = make_canvas(32, 32);
+  ASSERT_TRUE(c.ok());
+  CoverageScratch scratch;
+  draw_line_area(*c, {-1e30, 10.5}, {1e30, 10.5}, 1.0, LinearRgba{1, 1, 1, 1}, scratch);
+  double total = 0;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      total += c->at(x, y).a;
+      if (y == 10) {
+        EXPECT_NEAR(c->at(x, y).a, 1.0, 1e-5);
+      }
+    }
+  EXPECT_NEAR(total, 32.0, 1e-3);
+  draw_line_area(*c, {std::nan(""), 1}, {5, 5}, 1.0, LinearRgba{1, 0, 0, 1}, scratch);
+  EXPECT_NEAR(c->at(3, 3).r, 0.0, 0.0);
+}
+
 TEST(Draw2dLine3d, ClipsToTheViewVolumeAndInterpolatesDepth) {
   std::vector<double> zs;
   const bool drawn = draw_clip_space_line(Vec4{-2, 0, -0.5f, 1}, Vec4{2, 0, 0.5f, 1}, 100, 50,

@@ -9,18 +9,6 @@
 #include "shading/color.h"
 
 namespace candela::raster::draw2d {
-namespace {
-
-inline void over(LinearRgba& d, const LinearRgba& s, float k) {
-  const float sa = s.a * k, inv = 1 - sa;
-  d.r = s.r * k + d.r * inv;
-  d.g = s.g * k + d.g * inv;
-  d.b = s.b * k + d.b * inv;
-  d.a = sa + d.a * inv;
-}
-
-}  // namespace
-
 Result<Canvas> make_canvas(int width, int height, LinearRgba background) {
   if (width < 1 || height < 1 || width > kMaxImageSize || height > kMaxImageSize)
     return Error{"", 0, "cannot make a " + std::to_string(width) + "x" + std::to_string(height) +
@@ -51,7 +39,7 @@ void blend_row(Canvas& c, int y, int x_begin, int x_end, const float* coverage, 
   LinearRgba* row = &c.pixels[size_t(y) * c.width];
   for (int x = x0; x < x1; ++x) {
     const float k = coverage[x - x_begin];
-    if (k > 0) over(row[x], paint, k);
+    if (k > 0) blend_over(row[x], paint, k);
   }
 }
 
@@ -63,12 +51,7 @@ void blend_span(Canvas& c, int y, int x_begin, int x_end, const LinearRgba& pain
     std::fill(row + std::max(x0, 0), row + std::max(x1, x0), paint);
     return;
   }
-  for (int x = x0; x < x1; ++x) over(row[x], paint, 1);
-}
-
-void blend_pixel(Canvas& c, int x, int y, float coverage, const LinearRgba& paint) {
-  if (x < c.scissor.x0 || x >= c.scissor.x1 || y < c.scissor.y0 || y >= c.scissor.y1) return;
-  over(c.at(x, y), paint, std::clamp(coverage, 0.0f, 1.0f));
+  for (int x = x0; x < x1; ++x) blend_over(row[x], paint, 1);
 }
 
 Image8 to_image8(const Canvas& c) {

@@ -39,8 +39,22 @@ LinearRgba linear_paint(const scene::Rgba& srgb);
 void blend_row(Canvas& c, int y, int x_begin, int x_end, const float* coverage, const LinearRgba& paint);
 // The same with coverage 1 (aliased spans).
 void blend_span(Canvas& c, int y, int x_begin, int x_end, const LinearRgba& paint);
-// One pixel with coverage in [0, 1] (lines); outside the scissor: nothing.
-void blend_pixel(Canvas& c, int x, int y, float coverage, const LinearRgba& paint);
+
+// Source-over of s * k onto d (premultiplied, linear light).
+inline void blend_over(LinearRgba& d, const LinearRgba& s, float k) {
+  const float sa = s.a * k, inv = 1 - sa;
+  d.r = s.r * k + d.r * inv;
+  d.g = s.g * k + d.g * inv;
+  d.b = s.b * k + d.b * inv;
+  d.a = sa + d.a * inv;
+}
+
+// One pixel with coverage in [0, 1] (lines); outside the scissor: nothing. Inline: the per-pixel
+// call of Wu lines.
+inline void blend_pixel(Canvas& c, int x, int y, float coverage, const LinearRgba& paint) {
+  if (x < c.scissor.x0 || x >= c.scissor.x1 || y < c.scissor.y0 || y >= c.scissor.y1) return;
+  blend_over(c.at(x, y), paint, coverage < 0 ? 0.0f : coverage > 1 ? 1.0f : coverage);
+}
 
 // 8-bit sRGB RGBA with straight alpha (colour un-premultiplied before encoding).
 Image8 to_image8(const Canvas& c);

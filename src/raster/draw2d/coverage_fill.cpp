@@ -1,4 +1,5 @@
-// Area-coverage fill (see coverage_fill.h): sub-scanline sampling in y, exact intervals in x.
+// Area-coverage fill (see coverage_fill.h): sub-scanline sampling in y, exact intervals in x,
+// with a bucketed edge table and an x-sorted active edge list.
 #include "raster/draw2d/coverage_fill.h"
 
 #include <algorithm>
@@ -7,6 +8,16 @@
 #include "raster/draw2d/polygon_clip.h"
 
 namespace candela::raster::draw2d {
+namespace {
+
+bool all_inside(const Polygon& p, const ClipRect& keep) {
+  for (const Ring& ring : p)
+    for (const Vec2d& v : ring)
+      if (!(v.x >= keep.x0 && v.x <= keep.x1 && v.y >= keep.y0 && v.y <= keep.y1)) return false;
+  return true;
+}
+
+}  // namespace
 
 size_t coverage_fill(const Polygon& polygon, FillRule rule, const PixelRect& clip,
                      CoverageScratch& s, const CoverageRowFn& row) {
@@ -15,12 +26,17 @@ size_t coverage_fill(const Polygon& polygon, FillRule rule, const PixelRect& cli
   const ClipRect guard{clip.x0 - 2.0, clip.y0 - 2.0, clip.x1 + 2.0, clip.y1 + 2.0};
   const ClipRect keep{clip.x0 - kFillKeepMargin, clip.y0 - kFillKeepMargin, clip.x1 + kFillKeepMargin,
                       clip.y1 + kFillKeepMargin};
-  const Polygon rings = clip_rings_rect(polygon, guard, keep, &dropped);
+  // Ordinary input (everything within `keep`) is used in place: clip_rings_rect would copy it
+  // unchanged.
+  Polygon clipped;
+  const bool in_place = all_inside(polygon, keep);
+  if (!in_place) clipped = clip_rings_rect(polygon, guard, keep, &dropped);
+  const Polygon& rings = in_place ? polygon : clipped;
   s.edges.clear();
   double y_min = 1e300, y_max = -1e300;
   for (const Ring& ring : rings) {
     for (size_t k = 0, n = ring.size(); k < n; ++k) {
-      Vec2d a = ring[k], b = ring[(k + 1) % n];
+      Vec2d a = ring[k], b = ring[k + 1 == n ? 0 : k + 1];
       if (a.y == b.y) continue;
       int dir = 1;
       if (a.y > b.y) {
@@ -33,15 +49,35 @@ size_t coverage_fill(const Polygon& polygon, FillRule rule, const PixelRect& cli
     }
   }
   if (s.edges.empty()) return dropped;
-  std::sort(s.edges.begin(), s.edges.end(),
-            [](const CoverageScratch::Edge& a, const CoverageScratch::Edge& b) { return a.y0 < b.y0; });
-  const int width = clip.x1 - clip.x0;
-  s.area.assign(size_t(width) + 2, 0.0f);
-  s.delta.assign(size_t(width) + 2, 0.0f);
-  s.coverage.resize(size_t(width) + 2);
-  s.active.clear();
   const int j0 = std::max(clip.y0, static_cast<int>(std::floor(y_min)));
   const int j1 = std::min(clip.y1, static_cast<int>(std::ceil(y_max)));
+  if (j0 >= j1) return dropped;
+  // Edge table: counting sort of the edges by first pixel row (rows above j0 count as j0;
+  // edges starting at or below j1 are never needed), then by y0 within a row.
+  const size_t rows = size_t(j1 - j0);
+  s.row_start.assign(rows + 1, 0);
+  auto bucket = [&](const CoverageScratch::Edge& e) {
+    return static_cast<size_t>(std::max(0.0, std::floor(e.y0) - j0));
+  };
+  for (const auto& e : s.edges)
+    if (e.y0 < j1) ++s.row_start[bucket(e) + 1];
+  for (size_t r = 0; r < rows; ++r) s.row_start[r + 1] += s.row_start[r];
+  s.order.resize(s.row_start[rows]);
+  for (uint32_t k = 0; k < s.edges.size(); ++k)
+    if (s.edges[k].y0 < j1) s.order[s.row_start[bucket(s.edges[k])]++] = k;
+  // row_start[r] now holds the end of bucket r; shift back to starts.
+  for (size_t r = rows; r > 0; --r) s.row_start[r] = s.row_start[r - 1];
+  s.row_start[0] = 0;
+  for (size_t r = 0; r < rows; ++r) {
+    if (s.row_start[r + 1] - s.row_start[r] > 1)
+      std::sort(s.order.begin() + s.row_start[r], s.order.begin() + s.row_start[r + 1],
+                [&](uint32_t a, uint32_t b) { return s.edges[a].y0 < s.edges[b].y0; });
+  }
+  const int width = clip.x1 - clip.x0;
+  if (s.area.size() < size_t(width) + 2) s.area.resize(size_t(width) + 2, 0.0f);
+  if (s.delta.size() < size_t(width) + 2) s.delta.resize(size_t(width) + 2, 0.0f);
+  if (s.coverage.size() < size_t(width) + 2) s.coverage.resize(size_t(width) + 2);
+  s.crossings.clear();
   const double x_lo = clip.x0, x_hi = clip.x1;
   constexpr float kWeight = 1.0f / kCoverageSubScanlines;
   size_t next = 0;
@@ -49,17 +85,28 @@ size_t coverage_fill(const Polygon& polygon, FillRule rule, const PixelRect& cli
     int touched_lo = width, touched_hi = -1;  // pixel range (relative to clip.x0) written
     for (int sub = 0; sub < kCoverageSubScanlines; ++sub) {
       const double y = j + (sub + 0.5) / kCoverageSubScanlines;
-      while (next < s.edges.size() && s.edges[next].y0 <= y) s.active.push_back(uint32_t(next++));
-      std::erase_if(s.active, [&](uint32_t k) { return s.edges[k].y1 <= y; });
-      s.crossings.clear();
-      for (uint32_t k : s.active) {
+      // Advance the active edges to y, dropping finished ones, then add the new ones.
+      size_t kept = 0;
+      for (size_t k = 0; k < s.crossings.size(); ++k) {
+        const auto& e = s.edges[s.crossings[k].edge];
+        if (e.y1 <= y) continue;
+        s.crossings[kept] = s.crossings[k];
+        s.crossings[kept++].x = e.x0 + (y - e.y0) * e.slope;
+      }
+      s.crossings.resize(kept);
+      while (next < s.order.size() && s.edges[s.order[next]].y0 <= y) {
+        const uint32_t k = s.order[next++];
         const auto& e = s.edges[k];
-        if (e.y0 > y) continue;  // (sorted by y0, so only when several start within this row)
-        s.crossings.push_back({e.x0 + (y - e.y0) * e.slope, e.dir});
+        if (e.y1 > y) s.crossings.push_back({e.x0 + (y - e.y0) * e.slope, e.dir, k});
+      }
+      // Insertion sort: the order of the previous sample row is nearly right.
+      for (size_t k = 1; k < s.crossings.size(); ++k) {
+        const CoverageScratch::Crossing c = s.crossings[k];
+        size_t m = k;
+        for (; m > 0 && s.crossings[m - 1].x > c.x; --m) s.crossings[m] = s.crossings[m - 1];
+        s.crossings[m] = c;
       }
       if (s.crossings.size() < 2) continue;
-      std::sort(s.crossings.begin(), s.crossings.end(),
-                [](const CoverageScratch::Crossing& a, const CoverageScratch::Crossing& b) { return a.x < b.x; });
       int winding = 0;
       bool inside = false;
       double start = 0;

@@ -10,7 +10,13 @@
 // pixel's area per crossing edge); both fill rules are exact at self-intersections and overlaps,
 // unlike signed-area accumulation. Rings reaching beyond kFillKeepMargin are first clipped to
 // the clip rectangle grown by 2 pixels (polygon_clip.h), so huge coordinates are safe.
+// Cost: the edge table is bucketed by first pixel row (counting sort, O(edges + rows)); the
+// active edge list carries each edge's crossing and stays sorted by x, re-sorted by insertion
+// at each sample row, which is linear while edges cross rarely (the classic AET), so a stroke
+// made of thousands of overlapping pieces costs O(sample rows * active edges), not a full sort
+// per sample row.
 #pragma once
+#include <cstdint>
 #include <functional>
 #include <vector>
 
@@ -25,14 +31,15 @@ struct CoverageScratch {
     double x0, y0, slope, y1;  // x at y is x0 + (y - y0) * slope, for y0 <= y < y1
     int dir;
   };
-  struct Crossing {
+  struct Crossing {  // an active edge and where it crosses the current sample row
     double x;
     int dir;
+    uint32_t edge;
   };
   std::vector<Edge> edges;
-  std::vector<uint32_t> active;
-  std::vector<Crossing> crossings;
-  std::vector<float> area, delta, coverage;
+  std::vector<uint32_t> order, row_start;  // edges bucketed by their first pixel row
+  std::vector<Crossing> crossings;          // the active edge list, kept sorted by x
+  std::vector<float> area, delta, coverage;  // area and delta stay all zero between calls
 };
 
 using CoverageRowFn = std::function<void(int y, int x_begin, int x_end, const float* coverage)>;

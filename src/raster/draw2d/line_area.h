@@ -1,9 +1,10 @@
 // Anti-aliased lines by area averaging: each pixel is shaded by the fraction of its area that
 // the ideal line, a rectangle of the given width around the segment (butt ends), covers.
 // In: a segment in pixel space, width, paint; out: blended into the canvas (scissored). The
-// rectangle goes through the area-coverage fill (coverage_fill.h: exact across rows, 16 samples
-// down), so the total intensity of a line is its area whatever its slope, unlike Wu's method
-// (line_wu.h). Thick aliased lines are the same rectangle through the scanline fill.
+// rectangle's coverage is computed exactly by signed-area accumulation (coverage_accumulate.h:
+// a convex ring, so no overlap), so the total intensity of a line is its area whatever its
+// slope, unlike Wu's method (line_wu.h). The scratch's row buffers are reused; nothing is
+// allocated per line. Thick aliased lines are the same rectangle through the scanline fill.
 #pragma once
 #include "raster/draw2d/canvas.h"
 #include "raster/draw2d/coverage_fill.h"
