@@ -12,7 +12,9 @@
 namespace candela::raster {
 namespace {
 
-template <bool kPhong>
+// kPlain: a colour-carrying draw with nothing per pixel but depth and colour (no textures,
+// alpha, blending, emission or AOVs): the fill-rate path, free of the branches it skips.
+template <bool kPhong, bool kPlain = false>
 struct PixelWriter {
   const FragmentContext& ctx;
   const DrawState& draw;
@@ -88,7 +90,7 @@ struct PixelWriter {
 
   // The fragment's colour and alpha at pixel x of the current row; false when the alpha test
   // discards it.
-  bool shade(int x, const float* var, Color& c, float& alpha, Color& tint) {
+  [[gnu::always_inline]] bool shade(int x, const float* var, Color& c, float& alpha, Color& tint) {
     const scene::Material& m = *draw.material;
     const VaryingLayout& l = draw.layout;
     tint = {1, 1, 1};
@@ -127,7 +129,7 @@ struct PixelWriter {
   }
 
   // Pixel (x, row) at framebuffer slot i, after begin_row(row).
-  void pixel(int x, int row, size_t i) {
+  [[gnu::always_inline]] void pixel(int x, int row, size_t i) {
     Framebuffer& fb = *ctx.fb;
     const float z = interp.depth(x);
     if (!depth_passes(ctx.depth_func, z, fb.depth[i])) {
@@ -136,6 +138,14 @@ struct PixelWriter {
     }
     float var[kMaxVaryings];
     interp.varyings(x, var);
+    if constexpr (kPlain) {
+      if (ctx.depth_write) fb.depth[i] = z;
+      const int k = draw.layout.color;
+      fb.r[i] = var[k], fb.g[i] = var[k + 1], fb.b[i] = var[k + 2];
+      if (!fb.overdraw.empty()) ++fb.overdraw[i];
+      ++counters.shaded;
+      return;
+    }
     Color c, tint;
     float alpha;
     if (!shade(x, var, c, alpha, tint)) return;
@@ -207,8 +217,14 @@ template <class Visit>
 void with_writer(const FragmentContext& ctx, const TriangleSetup& t, FragmentCounters& counters,
                  Visit&& visit) {
   const DrawState& draw = ctx.draws[t.draw];
+  const scene::Material& m = *draw.material;
+  const bool plain = !draw.color_texture && !draw.emissive_texture && !draw.mask && !draw.blend &&
+                     m.opacity == 1 && m.emissive == Color{} && !ctx.fb->aov.enabled;
   if (draw.shading == scene::ShadingMode::Phong) {
     PixelWriter<true> w{ctx, draw, counters, {t}};
+    visit(w);
+  } else if (plain) {
+    PixelWriter<false, true> w{ctx, draw, counters, {t}};
     visit(w);
   } else {
     PixelWriter<false> w{ctx, draw, counters, {t}};
