@@ -49,7 +49,7 @@ candela_library(parallel DEPS candela_core TBB::tbb)
 candela_library(scene DEPS candela_core)
 candela_library(shading DEPS candela_scene)
 candela_library(raster DEPS candela_shading candela_parallel)
-candela_library(trace DEPS candela_shading candela_parallel)
+candela_library(trace DEPS candela_shading candela_parallel candela_raster)
 candela_library(io DEPS candela_scene
                 PRIVATE_DEPS nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader PkgConfig::STB
                              pugixml::pugixml TinyGLTF::TinyGLTF tinyexr::tinyexr ZLIB::ZLIB

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
 
   BenchOptions bo;
   auto* bench = cli.add_subcommand("bench", "benchmarks: mesh (bunny), fill, setup (rasterizer); trace (ray tracer)");
-  bench->add_option("--only", bo.only, "benchmarks to run: mesh, fill, setup, trace")->delimiter(',');
+  bench->add_option("--only", bo.only, "benchmarks to run: mesh, fill, setup, trace; trace-verify (opt-in)")->delimiter(',');
   bench->add_option("--threads", bo.threads, "thread counts")->delimiter(',')->check(CLI::PositiveNumber);
   bench->add_option("--frames", bo.frames, "measured frames (median reported)")->check(CLI::PositiveNumber);
   bench->add_option("--warmup", bo.warmup, "frames before measuring")->check(CLI::NonNegativeNumber);

@@ -15,6 +15,8 @@
 #include "trace/ray_bench.h"
 #include "trace/render.h"
 #include "trace/integrators/photon_map.h"
+#include "trace/integrators/radiosity.h"
+#include "trace/radiosity_file.h"
 #include "trace/render_gi.h"
 #include "shading/color.h"
 #include "shading/dither.h"
@@ -24,8 +26,9 @@ namespace candela::app {
 
 void add_trace_options(CLI::App& r, TraceOptions& o) {
   r.add_option("--renderer", o.renderer,
-                "raster (default), whitted (recursive ray tracing), path (path tracing) or photon (photon mapping)")
-      ->check(CLI::IsMember({"raster", "whitted", "path", "photon"}))
+                "raster (default), whitted (recursive ray tracing), path (path tracing), photon (photon mapping) "
+                "or radiosity (progressive refinement, hemicube form factors)")
+      ->check(CLI::IsMember({"raster", "whitted", "path", "photon", "radiosity"}))
       ->capture_default_str();
   r.add_option("--spp", o.spp, "ray tracer: samples per pixel (stratified, jittered)")
       ->check(CLI::Range(1, trace::kMaxSpp));
@@ -55,6 +58,17 @@ void add_trace_options(CLI::App& r, TraceOptions& o) {
   r.add_option("--gather", o.gather, "photon: final-gather rays per sample (0: show the global map)")
       ->check(CLI::Range(0, 4096));
   r.add_option("--photon-radius", o.photon_radius, "photon: maximum search radius (0: 5% of the scene radius)");
+  r.add_option("--patch-area", o.patch_area, "radiosity: maximum patch area in world units^2 (default 0.0005: 4360 patches on the Cornell box)")
+      ->check(CLI::PositiveNumber);
+  r.add_option("--hemicube", o.hemicube_res, "radiosity: hemicube face resolution in pixels (even)")
+      ->check(CLI::Range(2, 4096));
+  r.add_option("--unshot", o.radiosity_threshold,
+               "radiosity: stop when the unshot power is below this fraction of the emitted power")
+      ->check(CLI::Range(0.0f, 1.0f));
+  r.add_option("--max-shots", o.max_shots, "radiosity: at most this many shots (0: 50 x the patch count)");
+  r.add_flag("--radiosity-ambient", o.radiosity_ambient, "radiosity: add the ambient term (unshot energy) for display");
+  r.add_option("--save-radiosity", o.save_radiosity, "radiosity: write the solution (patch geometry + radiance per vertex)");
+  r.add_option("--load-radiosity", o.load_radiosity, "radiosity: draw a saved solution instead of solving");
 }
 
 namespace {
@@ -251,10 +265,65 @@ int run_gi(const scene::Scene& scene, const TraceOptions& o, const std::string& 
   return 0;
 }
 
+int run_radiosity(const scene::Scene& scene, const TraceOptions& o, const std::string& output, bool stats,
+                  int threads, int width, int height) {
+  const auto fail = [](const Error& e) {
+    std::fprintf(stderr, "candela: %s\n", e.to_string().c_str());
+    return 1;
+  };
+  trace::RadiositySolution sol;
+  trace::RadiosityStats st;
+  const bool loaded = !o.load_radiosity.empty();
+  if (loaded) {
+    auto l = trace::load_radiosity(o.load_radiosity);
+    if (!l) return fail(l.error());
+    sol = std::move(l).value();
+  } else {
+    trace::RadiositySettings rs;
+    rs.max_patch_area = o.patch_area;
+    rs.hemicube_res = o.hemicube_res;
+    rs.threshold = o.radiosity_threshold;
+    rs.max_shots = o.max_shots;
+    rs.ambient = o.radiosity_ambient;
+    rs.threads = threads;
+    auto r = trace::solve_radiosity(scene, rs, &st);
+    if (!r) return fail(r.error());
+    sol = std::move(r).value();
+  }
+  if (!o.save_radiosity.empty())
+    if (auto w = trace::save_radiosity(o.save_radiosity, sol); !w) return fail(w.error());
+  trace::TraceImage img;
+  double ms_draw = 0;
+  if (auto d = trace::draw_radiosity(sol, scene, width, height, threads, img, &ms_draw); !d) return fail(d.error());
+  trace::GiAccumulator acc;
+  acc.width = width, acc.height = height, acc.samples = 1;
+  acc.sum = img.pixels;
+  acc.sum_sq.assign(img.pixels.size(), 0);
+  if (auto w = write_gi_image(acc, o, output); !w) return fail(w.error());
+  if (stats) {
+    size_t vertices = 0, triangles = 0;
+    for (const scene::Mesh& m : sol.surfaces) vertices += m.vertex_count(), triangles += m.triangle_count();
+    if (loaded)
+      std::fprintf(stderr, "radiosity: loaded %s: %zu surfaces, %zu patches, %zu vertices\n", o.load_radiosity.c_str(),
+                   sol.surfaces.size(), triangles, vertices);
+    else
+      std::fprintf(stderr,
+                   "radiosity: %zu patches (max area %g), %zu surfaces, %zu vertices   subdivide %.2f ms\n"
+                   "solve:     %zu shots, %zu hemicube renders (%d px)  %.2f ms\n"
+                   "unshot:    %.4g of the emitted power (threshold %g)   ambient %.4g %.4g %.4g\n",
+                   st.patches, o.patch_area, st.surfaces, st.vertices, st.ms_subdivide, st.shots, st.hemicube_renders,
+                   o.hemicube_res, st.ms_solve, st.unshot_fraction(), o.radiosity_threshold, st.ambient.x,
+                   st.ambient.y, st.ambient.z);
+    std::fprintf(stderr, "draw:      %dx%d Gouraud in %.2f ms\n", width, height, ms_draw);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int run_trace(const scene::Scene& scene, const TraceOptions& o, const std::string& output_png,
               bool stats, int threads, int width, int height) {
+  if (o.renderer == "radiosity") return run_radiosity(scene, o, output_png, stats, threads, width, height);
   if (o.renderer == "path" || o.renderer == "photon") return run_gi(scene, o, output_png, stats, threads, width, height);
   trace::TraceSettings s = settings_from(o, threads);
   s.progress = true;
@@ -327,6 +396,24 @@ int run_trace_bench(const TraceBenchOptions& o) {
                 median(incoherent), w1, w4);
   }
   return 0;
+}
+
+int run_trace_verify(const std::string& data_dir, int threads) {
+  const std::string bunny = data_dir + "/meshes/stanford-bunny.obj";
+  scene::Scene sc;
+  sc.materials.push_back({});
+  if (auto r = io::add_obj(sc, bunny, scene::kNone, nullptr); !r || sc.meshes.empty()) {
+    std::fprintf(stderr, "bench: cannot load %s\n", bunny.c_str());
+    return 1;
+  }
+  parallel::Executor ex(threads);
+  const trace::AccelAgreement a = trace::verify_accels(sc.meshes[0], 100000, 1, ex);
+  std::printf("trace verify: %llu rays on the bunny, %llu hit; BVH %.0f ms, grid %.0f ms, brute force %.0f ms\n"
+              "  nearest (t, triangle) mismatches %llu, any-hit mismatches %llu: %s\n",
+              (unsigned long long)a.rays, (unsigned long long)a.hits, a.ms[0], a.ms[1], a.ms[2],
+              (unsigned long long)a.nearest_mismatches, (unsigned long long)a.any_mismatches,
+              a.nearest_mismatches + a.any_mismatches == 0 ? "all agree" : "MISMATCH");
+  return a.nearest_mismatches + a.any_mismatches == 0 ? 0 : 1;
 }
 
 }  // namespace candela::app

@@ -14,7 +14,7 @@
 namespace candela::app {
 
 struct TraceOptions {
-  std::string renderer = "raster";  // "raster", "whitted", "path" or "photon"
+  std::string renderer = "raster";  // "raster", "whitted", "path", "photon" or "radiosity"
   int spp = 1;
   std::string filter = "box";       // box or tent
   uint64_t seed = 0;
@@ -31,11 +31,19 @@ struct TraceOptions {
   std::string dither = "none";      // none, ordered, floyd-steinberg
   int photons = 200000, caustic_photons = 200000, k_nearest = 100, gather = 1;
   float photon_radius = 0;
+  // Radiosity (--renderer radiosity; docs/global-illumination.md).
+  float patch_area = 0.0005f;       // --patch-area: maximum patch area, world units^2
+  int hemicube_res = 128;           // --hemicube: pixels along a full hemicube face
+  float radiosity_threshold = 0.05f;  // --unshot: stop below this fraction of the emitted power
+  size_t max_shots = 0;             // --max-shots (0: 50 x patches)
+  bool radiosity_ambient = false;   // --radiosity-ambient: add the ambient term for display
+  std::string save_radiosity, load_radiosity;  // --save-radiosity / --load-radiosity FILE
 };
 
 // Adds --renderer, --spp, --filter, --seed, --max-depth, --min-weight, --accel, --tessellate and
 // the GI options --time, --write-every, --hdr, --exposure, --tonemap, --dither, --photons,
-// --caustic-photons, --k-nearest, --gather, --photon-radius.
+// --caustic-photons, --k-nearest, --gather, --photon-radius, and radiosity's --patch-area,
+// --hemicube, --unshot, --max-shots, --radiosity-ambient, --save-radiosity, --load-radiosity.
 // Wiring: run_render calls run_trace for every renderer other than "raster".
 void add_trace_options(CLI::App& render_subcommand, TraceOptions& options);
 
@@ -56,6 +64,10 @@ struct TraceBenchOptions {
 // at 1920x1080 with 1 and 4 samples per pixel, at each thread count. Prints a table; returns 0,
 // or 1 when the data is missing.
 int run_trace_bench(const TraceBenchOptions& options);
+
+// `candela bench --only trace-verify` (opt-in, about a minute): BVH, grid and brute force on
+// 100,000 seeded random rays on the bunny (ray_bench.h, verify_accels). Returns 0 when all agree.
+int run_trace_verify(const std::string& data_dir, int threads);
 
 
 }  // namespace candela::app

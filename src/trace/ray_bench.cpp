@@ -2,7 +2,9 @@
 // counts are per row and summed afterwards.
 #include "trace/ray_bench.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/timer.h"
 #include "trace/sampling/rng.h"
@@ -112,6 +114,73 @@ RayBenchResult bench_incoherent(const MeshAccel& m, const PrimaryHits& hits, par
   r.ms = sw.milliseconds();
   for (size_t y = 0; y < row_rays.size(); ++y) r.rays += row_rays[y], r.hits += row_hits[y];
   return r;
+}
+
+AccelAgreement verify_accels(const scene::Mesh& mesh, uint64_t rays, uint32_t seed,
+                             parallel::Executor& ex) {
+  const MeshAccel accel[3] = {build_mesh_accel(mesh, AccelKind::Bvh, ex),
+                              build_mesh_accel(mesh, AccelKind::Grid, ex),
+                              build_mesh_accel(mesh, AccelKind::None, ex)};
+  const Vec3 c = accel[0].bounds.center(), e = accel[0].bounds.diagonal() * 0.6f;
+  const auto make_ray = [&](uint64_t i) {
+    SampleRng rng = SampleRng::make(static_cast<uint32_t>(i), static_cast<uint32_t>(i >> 32), 0, seed);
+    const auto point = [&] {
+      const float x = 2 * rng.next() - 1, y = 2 * rng.next() - 1, z = 2 * rng.next() - 1;
+      return c + Vec3{x * e.x, y * e.y, z * e.z};
+    };
+    const Vec3 o = point();
+    Vec3 d = point() - o;
+    if (i % 2) {  // uniform direction
+      const float z = 1 - 2 * rng.next(), phi = 2 * kPi * rng.next();
+      const float r = std::sqrt(std::max(0.0f, 1 - z * z));
+      d = {r * std::cos(phi), r * std::sin(phi), z};
+    }
+    if (!(dot(d, d) > 0)) d = {0, 0, 1};
+    return std::pair{o, normalize(d)};
+  };
+  // Results per ray and structure, then compared.
+  struct Answer {
+    float t;
+    uint32_t triangle;
+    bool any;
+  };
+  std::vector<Answer> answers[3];
+  AccelAgreement out;
+  out.rays = rays;
+  for (int k = 0; k < 3; ++k) {
+    answers[k].resize(rays);
+    Stopwatch sw;
+    ex.parallel_for(rays, 256, [&](size_t lo, size_t hi) {
+      for (size_t i = lo; i < hi; ++i) {
+        const auto [o, d] = make_ray(i);
+        const MeshRay r = make_mesh_ray(o, d);
+        MeshHit h;
+        const bool found = intersect_mesh(accel[k], r, h);
+        const float t_max = found ? h.tri.t * 1.5f : 1.0f;
+        answers[k][i] = {found ? h.tri.t : kInfinity, found ? h.triangle : kNoHit,
+                         occluded_mesh(accel[k], r, t_max)};
+      }
+    });
+    out.ms[k] = sw.milliseconds();
+  }
+  for (size_t i = 0; i < rays; ++i) {
+    const Answer& b = answers[0][i];
+    out.hits += b.triangle != kNoHit;
+    for (int k = 1; k < 3; ++k) {
+      const Answer& a = answers[k][i];
+      // The any-hit bound comes from each structure's own nearest hit, so compare it only
+      // where the nearest hits agree.
+      if (a.t != b.t || a.triangle != b.triangle) {
+        ++out.nearest_mismatches;
+        break;
+      }
+      if (a.any != b.any) {
+        ++out.any_mismatches;
+        break;
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace candela::trace

@@ -9,6 +9,10 @@
 //   incoherent: for every primary hit, 8 cosine-weighted any-hit rays about the geometric
 //     normal (facing the camera) from the hit point, over t in [1e-4 D, 0.1 D], D the box
 //     diagonal. Directions come from SampleRng(pixel, ray index), so runs repeat exactly.
+//   verify (the full agreement check, too slow for a test): seeded random rays between
+//     random points of the mesh's box enlarged by 1.2 (odd rays: a random direction instead), so
+//     they start inside and outside, graze and miss; BVH, grid and brute force must return the
+//     same nearest (t, triangle) and the same any-hit answer (t_max 1.5 t of the hit, else 1).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -34,5 +38,14 @@ struct RayBenchResult {
 // Traces the primary rays; fills `hits` when given (untimed bookkeeping is cheap: two stores).
 RayBenchResult bench_primary(const MeshAccel& m, parallel::Executor& ex, PrimaryHits* hits);
 RayBenchResult bench_incoherent(const MeshAccel& m, const PrimaryHits& hits, parallel::Executor& ex);
+
+struct AccelAgreement {
+  uint64_t rays = 0, hits = 0;
+  uint64_t nearest_mismatches = 0;  // rays where some structure's (hit?, t, triangle) differs
+  uint64_t any_mismatches = 0;      // rays where some structure's any-hit answer differs
+  double ms[3] = {0, 0, 0};         // nearest + any-hit query time: BVH, grid, brute force
+};
+AccelAgreement verify_accels(const scene::Mesh& mesh, uint64_t rays, uint32_t seed,
+                             parallel::Executor& ex);
 
 }  // namespace candela::trace

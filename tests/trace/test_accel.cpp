@@ -110,6 +110,25 @@ TEST(Bvh, SameTreeForAnyThreadCountAndBoundedDepth) {
   EXPECT_GT(a.build.sah_cost, 1.0);
 }
 
+TEST(Bvh, PairNodesMirrorTheTree) {
+  EXPECT_EQ(sizeof(PairNode), 64u);
+  parallel::Executor ex(1);
+  const MeshAccel a = build_mesh_accel(scene::make_uv_sphere(1, 32, 16), AccelKind::Bvh, ex);
+  EXPECT_EQ(a.pair.nodes.size(), a.build.nodes - a.build.leaves);  // one per interior node
+  EXPECT_EQ(a.coords.size(), 9 * a.size());
+  // A single triangle is a root leaf: no pair nodes, and it is still hit.
+  scene::Mesh one;
+  one.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  one.indices = {0, 1, 2};
+  const MeshAccel b = build_mesh_accel(one, AccelKind::Bvh, ex);
+  EXPECT_TRUE(b.pair.nodes.empty());
+  EXPECT_EQ(b.pair.root_count, 1u);
+  MeshHit h;
+  EXPECT_TRUE(intersect_mesh(b, make_mesh_ray({0.2f, 0.2f, 1}, {0, 0, -1}), h));
+  EXPECT_TRUE(occluded_mesh(b, make_mesh_ray({0.2f, 0.2f, 1}, {0, 0, -1}), 2));
+  EXPECT_FALSE(occluded_mesh(b, make_mesh_ray({0.2f, 0.2f, 1}, {0, 0, -1}), 0.5f));
+}
+
 TEST(Bvh, ManyIdenticalTrianglesStayShallow) {
   scene::Mesh m;
   m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};

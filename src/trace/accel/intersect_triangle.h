@@ -3,7 +3,9 @@
 // the 2D edge functions U, V, W of the sheared triangle are then evaluated in float and, when
 // one is exactly zero, again in double, so an edge shared by two triangles gives both the same
 // value of opposite sign: a ray never slips between them. Both faces are hit. A hit needs
-// 0 < t < t_max. U, V, W / det are the barycentrics of p0, p1, p2.
+// 0 < t < t_max. U, V, W / det are the barycentrics of p0, p1, p2. The triangle may come as
+// three Vec3 or as nine packed floats (p0 p1 p2, x y z each: the accelerators' leaf layout,
+// read at the ray's permuted axes directly); both give bit-identical results.
 #pragma once
 #include <cmath>
 
@@ -17,6 +19,7 @@ struct TriangleRay {
   Vec3 o;
   int kx = 0, ky = 1, kz = 2;
   float sx = 0, sy = 0, sz = 1;
+  float ox = 0, oy = 0, oz = 0;  // o[kx], o[ky], o[kz]
 };
 
 inline TriangleRay make_triangle_ray(Vec3 o, Vec3 d) {
@@ -30,6 +33,7 @@ inline TriangleRay make_triangle_ray(Vec3 o, Vec3 d) {
   r.sx = d[r.kx] / d[r.kz];
   r.sy = d[r.ky] / d[r.kz];
   r.sz = 1.0f / d[r.kz];
+  r.ox = o[r.kx], r.oy = o[r.ky], r.oz = o[r.kz];
   return r;
 }
 
@@ -38,17 +42,19 @@ struct TriangleHit {
   float b0 = 0, b1 = 0, b2 = 0;
 };
 
-[[gnu::always_inline]] inline bool intersect_triangle(const TriangleRay& r, Vec3 p0, Vec3 p1, Vec3 p2, float t_max,
-                               TriangleHit& hit) {
-  const Vec3 a = p0 - r.o, b = p1 - r.o, c = p2 - r.o;
-  const float az0 = a[r.kz], bz0 = b[r.kz], cz0 = c[r.kz];
-  const float ax = a[r.kx] - r.sx * az0, ay = a[r.ky] - r.sy * az0;
-  const float bx = b[r.kx] - r.sx * bz0, by = b[r.ky] - r.sy * bz0;
-  const float cx = c[r.kx] - r.sx * cz0, cy = c[r.ky] - r.sy * cz0;
+// The test on the triangle's vertices relative to the origin, in the ray's axis order
+// (a = p0 - o etc.: x, y along kx, ky; z along kz).
+[[gnu::always_inline]] inline bool intersect_sheared(const TriangleRay& r, float ax0, float ay0,
+                                                     float az0, float bx0, float by0, float bz0,
+                                                     float cx0, float cy0, float cz0, float t_max,
+                                                     TriangleHit& hit) {
+  const float ax = ax0 - r.sx * az0, ay = ay0 - r.sy * az0;
+  const float bx = bx0 - r.sx * bz0, by = by0 - r.sy * bz0;
+  const float cx = cx0 - r.sx * cz0, cy = cy0 - r.sy * cz0;
   float u = cx * by - cy * bx;
   float v = ax * cy - ay * cx;
   float w = bx * ay - by * ax;
-  if (u == 0 || v == 0 || w == 0) {
+  if (u == 0 || v == 0 || w == 0) [[unlikely]] {
     // The edge function is on the edge in float: decide it exactly enough in double.
     u = static_cast<float>(double(cx) * by - double(cy) * bx);
     v = static_cast<float>(double(ax) * cy - double(ay) * cx);
@@ -67,6 +73,22 @@ struct TriangleHit {
   hit.b1 = v * inv;
   hit.b2 = w * inv;
   return true;
+}
+
+[[gnu::always_inline]] inline bool intersect_triangle(const TriangleRay& r, Vec3 p0, Vec3 p1, Vec3 p2, float t_max,
+                               TriangleHit& hit) {
+  const Vec3 a = p0 - r.o, b = p1 - r.o, c = p2 - r.o;
+  return intersect_sheared(r, a[r.kx], a[r.ky], a[r.kz], b[r.kx], b[r.ky], b[r.kz], c[r.kx],
+                           c[r.ky], c[r.kz], t_max, hit);
+}
+
+// p: nine floats, p0 p1 p2 with x y z each.
+[[gnu::always_inline]] inline bool intersect_triangle(const TriangleRay& r, const float* p,
+                                                      float t_max, TriangleHit& hit) {
+  const int x = r.kx, y = r.ky, z = r.kz;
+  return intersect_sheared(r, p[x] - r.ox, p[y] - r.oy, p[z] - r.oz, p[3 + x] - r.ox,
+                           p[3 + y] - r.oy, p[3 + z] - r.oz, p[6 + x] - r.ox, p[6 + y] - r.oy,
+                           p[6 + z] - r.oz, t_max, hit);
 }
 
 }  // namespace candela::trace

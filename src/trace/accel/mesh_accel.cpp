@@ -1,4 +1,8 @@
 // Per-mesh acceleration (see mesh_accel.h): validation, build and the three query loops.
+// Nearest hit walks the 32-byte nodes (bvh.h: near child first by the split axis sign, which
+// measured faster for coherent camera rays). Any hit walks the pair nodes with a fixed stack:
+// both children are slab-tested from one cache line, leaf children are intersected on the spot
+// (the walk ends at the first hit), and of two interior children the nearer is taken first.
 #include "trace/accel/mesh_accel.h"
 
 #include "core/timer.h"
@@ -43,12 +47,18 @@ MeshAccel build_mesh_accel(const scene::Mesh& mesh, AccelKind kind, parallel::Ex
     for (uint32_t i = 0; i < kept.size(); ++i) m.bvh.order[i] = i;
   }
   m.vertices.resize(3 * kept.size());
+  m.coords.resize(9 * kept.size());
   m.triangles.resize(kept.size());
   for (size_t i = 0; i < kept.size(); ++i) {
     const uint32_t t = kept[m.bvh.order[i]];
     m.triangles[i] = t;
-    for (int k = 0; k < 3; ++k) m.vertices[3 * i + k] = mesh.positions[mesh.indices[3 * t + k]];
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 p = mesh.positions[mesh.indices[3 * t + k]];
+      m.vertices[3 * i + k] = p;
+      m.coords[9 * i + 3 * k] = p.x, m.coords[9 * i + 3 * k + 1] = p.y, m.coords[9 * i + 3 * k + 2] = p.z;
+    }
   }
+  if (kind == AccelKind::Bvh) m.pair = make_pair_bvh(m.bvh);
   if (kind == AccelKind::Grid) {
     Stopwatch sw;
     m.grid = build_grid(m.vertices);
@@ -60,17 +70,19 @@ MeshAccel build_mesh_accel(const scene::Mesh& mesh, AccelKind kind, parallel::Ex
 
 namespace {
 
-// Tests triangles [first, first + count) of m, keeping the nearest (ties: smaller index).
-inline bool test_range(const MeshAccel& m, const MeshRay& r, const uint32_t* ids, uint32_t first,
-                       uint32_t count, MeshHit& hit) {
+// Tests triangles [first, first + count) of m (or those listed in ids), keeping the nearest
+// (ties: smaller index).
+[[gnu::always_inline]] inline bool test_range(const MeshAccel& m, const TriangleRay& r,
+                                              const uint32_t* ids, uint32_t first, uint32_t count,
+                                              MeshHit& hit) {
   bool found = false;
-  const Vec3* v = m.vertices.data();
+  const float* p = m.coords.data();
   // A tie at the current t is a hit only for a smaller triangle index; test just beyond it.
   float bound = std::nextafter(hit.tri.t, kInfinity);
   for (uint32_t k = 0; k < count; ++k) {
     const uint32_t i = ids ? ids[k] : first + k;
     TriangleHit h;
-    if (!intersect_triangle(r.tri, v[3 * i], v[3 * i + 1], v[3 * i + 2], bound, h)) continue;
+    if (!intersect_triangle(r, p + 9 * size_t(i), bound, h)) continue;
     if (h.t < hit.tri.t || m.triangles[i] < hit.triangle) {
       hit.tri = h;
       hit.triangle = m.triangles[i];
@@ -82,57 +94,97 @@ inline bool test_range(const MeshAccel& m, const MeshRay& r, const uint32_t* ids
   return found;
 }
 
+[[gnu::always_inline]] inline bool any_in_range(const MeshAccel& m, const TriangleRay& r,
+                                                const uint32_t* ids, uint32_t first,
+                                                uint32_t count, float t_max) {
+  const float* p = m.coords.data();
+  for (uint32_t k = 0; k < count; ++k) {
+    const uint32_t i = ids ? ids[k] : first + k;
+    TriangleHit h;
+    if (intersect_triangle(r, p + 9 * size_t(i), t_max, h)) return true;
+  }
+  return false;
+}
+
+bool any_in_bvh(const MeshAccel& m, const MeshRay& r, float t_max) {
+  const PairBvh& bvh = m.pair;
+  if (bvh.nodes.empty()) return any_in_range(m, r.tri, nullptr, 0, bvh.root_count, t_max);
+  const PairNode* nodes = bvh.nodes.data();
+  const PairRay pr = r.box;
+  uint32_t stack[kMaxBvhDepth];
+  int sp = 0;
+  uint32_t i = 0;
+  for (;;) {
+    const PairNode& n = nodes[i];
+    float t0, t1;
+    const unsigned mask = hit_pair(n, pr, t_max, t0, t1);
+    unsigned inner = 0;
+    if (mask & 1) {
+      if (n.count[0] == 0)
+        inner |= 1;
+      else if (any_in_range(m, r.tri, nullptr, n.child[0], n.count[0], t_max))
+        return true;
+    }
+    if (mask & 2) {
+      if (n.count[1] == 0)
+        inner |= 2;
+      else if (any_in_range(m, r.tri, nullptr, n.child[1], n.count[1], t_max))
+        return true;
+    }
+    if (inner == 3) {
+      const unsigned near = t1 < t0;
+      stack[sp++] = n.child[near ^ 1];
+      i = n.child[near];
+    } else if (inner != 0) {
+      i = n.child[inner >> 1];
+    } else {
+      if (sp == 0) return false;
+      i = stack[--sp];
+    }
+  }
+}
+
 }  // namespace
 
 bool intersect_mesh(const MeshAccel& m, const MeshRay& r, MeshHit& hit) {
-  bool found = false;
   switch (m.kind) {
-    case AccelKind::Bvh:
-      traverse(m.bvh, r.box, hit.tri.t, [&](uint32_t first, uint32_t count) {
-        found |= test_range(m, r, nullptr, first, count, hit);
+    case AccelKind::Bvh: {
+      bool found = false;
+      traverse(m.bvh, r.node, hit.tri.t, [&](uint32_t first, uint32_t count) {
+        found |= test_range(m, r.tri, nullptr, first, count, hit);
         return false;
       });
-      break;
-    case AccelKind::Grid:
+      return found;
+    }
+    case AccelKind::Grid: {
+      bool found = false;
       walk_grid(m.grid, r.o, r.d, hit.tri.t, [&](const uint32_t* items, uint32_t count) {
-        found |= test_range(m, r, items, 0, count, hit);
+        found |= test_range(m, r.tri, items, 0, count, hit);
         return false;
       });
-      break;
+      return found;
+    }
     case AccelKind::None:
-      found = test_range(m, r, nullptr, 0, static_cast<uint32_t>(m.size()), hit);
-      break;
+      return test_range(m, r.tri, nullptr, 0, static_cast<uint32_t>(m.size()), hit);
   }
-  return found;
+  return false;
 }
 
 bool occluded_mesh(const MeshAccel& m, const MeshRay& r, float t_max) {
-  const Vec3* v = m.vertices.data();
-  const auto any = [&](const uint32_t* ids, uint32_t first, uint32_t count) {
-    for (uint32_t k = 0; k < count; ++k) {
-      const uint32_t i = ids ? ids[k] : first + k;
-      TriangleHit h;
-      if (intersect_triangle(r.tri, v[3 * i], v[3 * i + 1], v[3 * i + 2], t_max, h)) return true;
-    }
-    return false;
-  };
-  bool hit = false;
   switch (m.kind) {
     case AccelKind::Bvh:
-      traverse(m.bvh, r.box, t_max, [&](uint32_t first, uint32_t count) {
-        return hit = any(nullptr, first, count);
-      });
-      break;
-    case AccelKind::Grid:
+      return any_in_bvh(m, r, t_max);
+    case AccelKind::Grid: {
+      bool hit = false;
       walk_grid(m.grid, r.o, r.d, t_max, [&](const uint32_t* items, uint32_t count) {
-        return hit = any(items, 0, count);
+        return hit = any_in_range(m, r.tri, items, 0, count, t_max);
       });
-      break;
+      return hit;
+    }
     case AccelKind::None:
-      hit = any(nullptr, 0, static_cast<uint32_t>(m.size()));
-      break;
+      return any_in_range(m, r.tri, nullptr, 0, static_cast<uint32_t>(m.size()), t_max);
   }
-  return hit;
+  return false;
 }
 
 }  // namespace candela::trace

@@ -2,7 +2,9 @@
 // it. In: a scene::Mesh and the structure to use. Out: the mesh's valid triangles (finite
 // vertices, indices in range, non-zero area; the rest are dropped and counted) as vertex
 // triples in the structure's order, with their original triangle indices, and a BVH, a uniform
-// grid or nothing (brute force). Nearest-hit queries break ties in t by the smaller triangle
+// grid or nothing (brute force); any-hit queries walk the BVH as pair nodes (pair_bvh.h), and
+// every structure reads the triangles from one packed array (nine floats each, in leaf order).
+// Nearest-hit queries break ties in t by the smaller triangle
 // index, so all three structures return the same (t, triangle) for every ray.
 #pragma once
 #include <cstdint>
@@ -14,6 +16,7 @@
 #include "trace/accel/bvh_build.h"
 #include "trace/accel/grid.h"
 #include "trace/accel/intersect_triangle.h"
+#include "trace/accel/pair_bvh.h"
 
 namespace candela::trace {
 
@@ -22,8 +25,10 @@ enum class AccelKind : uint8_t { Bvh, Grid, None };
 struct MeshAccel {
   AccelKind kind = AccelKind::Bvh;
   std::vector<Vec3> vertices;       // three per kept triangle
+  std::vector<float> coords;        // the same vertices packed, nine floats per triangle
   std::vector<uint32_t> triangles;  // original triangle index of each kept triangle
   Bvh bvh;
+  PairBvh pair;                     // bvh as pair nodes, which any-hit queries walk
   Grid grid;
   BvhBuildStats build;
   Bounds3 bounds;
@@ -36,11 +41,15 @@ MeshAccel build_mesh_accel(const scene::Mesh& mesh, AccelKind kind, parallel::Ex
 
 // An object-space ray prepared for both box and triangle tests.
 struct MeshRay {
-  BoxRay box;
+  BoxRay node;   // for the 32-byte nodes
+  PairRay box;   // for the pair nodes
   TriangleRay tri;
   Vec3 o, d;
 };
-inline MeshRay make_mesh_ray(Vec3 o, Vec3 d) { return {make_box_ray(o, d), make_triangle_ray(o, d), o, d}; }
+inline MeshRay make_mesh_ray(Vec3 o, Vec3 d) {
+  const BoxRay b = make_box_ray(o, d);
+  return {b, make_pair_ray(b), make_triangle_ray(o, d), o, d};
+}
 
 struct MeshHit {
   TriangleHit tri;                // tri.t is the bound on input
