@@ -15,6 +15,9 @@ namespace candela::raster {
 //   normal (3)    view space; Phong, or AOVs that need the normal
 //   base (3)      material colour times vertex colour; Phong, or the albedo AOV
 //   uv (2)        when a texture is sampled, or the uv AOV
+//   object (3)    object-space position, when the material has a checker (shading/checker.h);
+//                 the colour and base varyings then hold the vertex colour alone, and the
+//                 checker's colour multiplies them per pixel
 struct VaryingLayout {
   int count = 3;
   int color = 0;      // lit (Flat, Gouraud) or base (Unlit) colour; -1 in Phong
@@ -22,10 +25,11 @@ struct VaryingLayout {
   int normal = -1;    // Phong: view-space normal
   int base = -1;      // Phong: base colour (material times vertex colour)
   int uv = -1;        // texture coordinates, when a texture is used
+  int object_position = -1;  // object space, for the procedural checker
 };
 
 struct LayoutNeeds {
-  bool textured = false, geometry = false, albedo = false, uv = false;
+  bool textured = false, geometry = false, albedo = false, uv = false, checker = false;
 };
 
 inline VaryingLayout make_layout(scene::ShadingMode mode, LayoutNeeds needs) {
@@ -42,6 +46,7 @@ inline VaryingLayout make_layout(scene::ShadingMode mode, LayoutNeeds needs) {
   l.normal = phong || needs.geometry ? take(3) : -1;
   l.base = phong || needs.albedo ? take(3) : -1;
   l.uv = needs.textured || needs.uv ? take(2) : -1;
+  l.object_position = needs.checker ? take(3) : -1;
   return l;
 }
 

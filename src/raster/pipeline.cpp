@@ -272,6 +272,7 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
     needs.geometry = (aovs & (kAovDepth | kAovDistance | kAovNormalWorld | kAovNormalView)) != 0;
     needs.albedo = (aovs & kAovAlbedo) != 0;
     needs.uv = (aovs & kAovUv) != 0;
+    needs.checker = draw.material->checker_size > 0;
     draw.layout = make_layout(draw.shading, needs);
     draw.material_index = inst.material;
     draw.num_varyings = draw.layout.count;

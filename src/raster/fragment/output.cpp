@@ -7,6 +7,7 @@
 #include "raster/fragment/interpolate.h"
 #include "core/fixed.h"
 #include "raster/fragment/shade.h"
+#include "shading/checker.h"
 #include "shading/texture.h"
 
 namespace candela::raster {
@@ -99,6 +100,10 @@ struct PixelWriter {
       const scene::Texel texel = sample_texture(*draw.color_texture, m.color_texture, x, var);
       tint = {texel.r, texel.g, texel.b};
       alpha *= texel.a;
+    }
+    if (l.object_position >= 0) {
+      const int k = l.object_position;
+      tint = tint * shading::checker_color(m, {var[k], var[k + 1], var[k + 2]});
     }
     if (draw.mask && !(alpha >= m.alpha_cutoff)) {  // alpha test, before any write
       ++counters.discarded;
@@ -219,6 +224,7 @@ void with_writer(const FragmentContext& ctx, const TriangleSetup& t, FragmentCou
   const DrawState& draw = ctx.draws[t.draw];
   const scene::Material& m = *draw.material;
   const bool plain = !draw.color_texture && !draw.emissive_texture && !draw.mask && !draw.blend &&
+                     draw.layout.object_position < 0 &&
                      m.opacity == 1 && m.emissive == Color{} && !ctx.fb->aov.enabled;
   if (draw.shading == scene::ShadingMode::Phong) {
     PixelWriter<true> w{ctx, draw, counters, {t}};

@@ -26,7 +26,9 @@ void transform_vertices(const scene::Mesh& mesh, const VertexTransformInput& in,
       cv.pos = in.clip_from_object * Vec4{p.x, p.y, p.z, 1};
       const Vec3 p_view = transform_point(in.view_from_object, p);
       out.p_view[i] = p_view;
-      const Color base = has_colors ? mat.color * mesh.colors[i] : mat.color;
+      // With a checker the material's colours are chosen per pixel: carry the vertex colour.
+      const Color material_color = draw.layout.object_position >= 0 ? Color{1, 1, 1} : mat.color;
+      const Color base = has_colors ? material_color * mesh.colors[i] : material_color;
       // A missing or zero-length normal faces the viewer rather than shading black.
       Vec3 n_view = has_normals ? normalize(transform_vector(in.normal_view_from_object, mesh.normals[i]))
                                 : Vec3{};
@@ -46,6 +48,7 @@ void transform_vertices(const scene::Mesh& mesh, const VertexTransformInput& in,
       } else {
         put(l.color, base);  // Unlit; Flat replaces it with the face colour during assembly
       }
+      put(l.object_position, p);
       if (l.uv >= 0) {
         const Vec2 uv = has_uvs ? mesh.uvs[i] : Vec2{};
         cv.var[l.uv] = uv.x, cv.var[l.uv + 1] = uv.y;

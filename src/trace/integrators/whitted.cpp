@@ -1,4 +1,5 @@
 // Whitted integrator (see whitted.h).
+#include "shading/checker.h"
 #include "trace/integrators/whitted.h"
 
 #include <cmath>
@@ -15,14 +16,7 @@ void RayCounts::add(const RayCounts& o) {
 }
 
 Color base_color(const scene::Material& m, const SurfacePoint& sp) {
-  Color c = m.color;
-  if (m.checker_size > 0) {
-    const Vec3 q = sp.p_object / m.checker_size;
-    const long parity = static_cast<long>(std::floor(q.x)) + static_cast<long>(std::floor(q.y)) +
-                        static_cast<long>(std::floor(q.z));
-    if (parity & 1) c = m.checker_color;
-  }
-  return c * sp.vertex_color;
+  return shading::checker_color(m, sp.p_object) * sp.vertex_color;
 }
 
 namespace {
