@@ -77,7 +77,7 @@ struct Material {
   float ior = 1.5f;
   Color absorption{0, 0, 0};  // Beer-Lambert coefficient per unit length inside the medium
   // A 3D checker in object space (cells of checker_size, 0: off) alternating color and
-  // checker_color; applied by the ray tracer only.
+  // checker_color (shading/checker.h, used by every renderer).
   float checker_size = 0.0f;
   Color checker_color{0.1f, 0.1f, 0.1f};
   // Textures and transparency (glTF metal-roughness mapped onto the model above, OBJ map_Kd).
