@@ -57,6 +57,7 @@ inline Vec3 max(Vec3 a, Vec3 b) { return {std::fmax(a.x, b.x), std::fmax(a.y, b.
 inline bool is_finite(Vec3 a) { return std::isfinite(a.x) && std::isfinite(a.y) && std::isfinite(a.z); }
 inline bool is_finite(Vec4 a) { return is_finite(a.xyz()) && std::isfinite(a.w); }
 constexpr Vec3 lerp(Vec3 a, Vec3 b, float t) { return a + (b - a) * t; }
+inline float max_component(Vec3 a) { return std::fmax(a.x, std::fmax(a.y, a.z)); }
 
 // Linear RGB radiance or reflectance; always linear inside the renderer (sRGB only at output).
 using Color = Vec3;

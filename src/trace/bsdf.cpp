@@ -12,7 +12,6 @@ namespace {
 
 constexpr float kPi = 3.14159265358979f;
 
-float max3(Color c) { return std::max(c.x, std::max(c.y, c.z)); }
 Color clamp01(Color c) {
   return {std::clamp(c.x, 0.0f, 1.0f), std::clamp(c.y, 0.0f, 1.0f), std::clamp(c.z, 0.0f, 1.0f)};
 }
@@ -78,7 +77,7 @@ Bsdf make_bsdf(const scene::Material& m, Color base, Vec3 ng, Vec3 ns, Vec3 wo) 
       }
       const float rest = 1 - kt - kr;
       Color d = clamp01(base * m.kd) * rest, g = spec * (std::max(0.0f, m.ks) * rest);
-      const float total = max3(d + g);
+      const float total = max_component(d + g);
       if (total > rest && total > 0) d = d * (rest / total), g = g * (rest / total);
       b.diffuse = d, b.glossy = g;
       b.mirror = spec * kr;
@@ -86,7 +85,7 @@ Bsdf make_bsdf(const scene::Material& m, Color base, Vec3 ng, Vec3 ns, Vec3 wo) 
       break;
     }
   }
-  const float wd = max3(b.diffuse), wg = max3(b.glossy), wm = max3(b.mirror), wt = max3(b.dielectric);
+  const float wd = max_component(b.diffuse), wg = max_component(b.glossy), wm = max_component(b.mirror), wt = max_component(b.dielectric);
   const float sum = wd + wg + wm + wt;
   if (sum > 0) b.p_diffuse = wd / sum, b.p_glossy = wg / sum, b.p_mirror = wm / sum, b.p_dielectric = wt / sum;
   return b;

@@ -11,7 +11,6 @@ namespace {
 
 constexpr float kPi = 3.14159265358979f;
 
-float max3(Color c) { return std::max(c.x, std::max(c.y, c.z)); }
 
 void add_triangle(AreaLight& a, Vec3 p0, Vec3 p1, Vec3 p2) {
   const Vec3 e1 = p1 - p0, e2 = p2 - p0;
@@ -55,7 +54,7 @@ LightSet build_light_set(const TraceScene& s) {
   for (uint32_t i = 0; i < s.instances.size(); ++i) {
     const TraceInstance& ti = s.instances[i];
     const scene::Material& m = s.scene->materials[ti.material];
-    if (!(max3(m.emissive) > 0)) continue;
+    if (!(max_component(m.emissive) > 0)) continue;
     AreaLight a;
     a.instance = i;
     a.radiance = m.emissive;
@@ -132,7 +131,7 @@ bool sample_light(const LightSet& l, Vec3 p, float u0, float u1, float u2, Light
   out.wi = to / out.dist;
   const float cos_l = std::fabs(dot(out.normal, out.wi));
   out.li = area_emission(a, out.normal, -out.wi);
-  if (!(cos_l > 0) || !(max3(out.li) > 0)) return false;
+  if (!(cos_l > 0) || !(max_component(out.li) > 0)) return false;
   out.delta = false;
   out.pdf = pick * d2 / (cos_l * a.area);
   return true;

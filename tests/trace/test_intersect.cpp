@@ -15,16 +15,10 @@ using namespace candela;
 using namespace candela::trace;
 
 bool load_obj_for_test(scene::Scene& sc, const std::string& path);  // test_util.cpp
+Vec3 random_unit(std::mt19937& rng);                                 // test_util.cpp
 
 namespace {
 
-Vec3 random_unit(std::mt19937& rng) {
-  std::normal_distribution<float> g;
-  for (;;) {
-    const Vec3 v{g(rng), g(rng), g(rng)};
-    if (dot(v, v) > 1e-6f) return normalize(v);
-  }
-}
 
 bool hits(const MeshAccel& m, Vec3 o, Vec3 d) {
   MeshHit h;

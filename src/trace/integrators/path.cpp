@@ -11,7 +11,6 @@
 namespace candela::trace {
 namespace {
 
-float max3(Color c) { return std::max(c.x, std::max(c.y, c.z)); }
 
 float power_heuristic(float a, float b) {
   const float a2 = a * a, b2 = b * b;
@@ -28,7 +27,7 @@ Color direct_light(const GiScene& g, const SurfacePoint& sp, const Bsdf& b, Vec3
   const float cos_i = dot(ls.wi, b.n);
   if (cos_i <= 0) return {};
   const Color f = bsdf_eval(b, wo, ls.wi);
-  if (!(max3(f) > 0)) return {};
+  if (!(max_component(f) > 0)) return {};
   Ray shadow;
   shadow.o = offset_ray_origin(sp.p, sp.p_error, b.ng, ls.wi);
   if (std::isfinite(ls.dist)) {
@@ -63,7 +62,7 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, Ray ray, Sam
     if (const uint32_t a = g.lights.area_of_instance[hit.instance]; a != kNoHit) {
       const AreaLight& light = g.lights.area[a];
       const Color le = area_emission(light, sp.ng, wo);
-      if (max3(le) > 0) {
+      if (max_component(le) > 0) {
         const float w = specular ? 1.0f : power_heuristic(prev_pdf, light_pdf(g.lights, light, prev_p, sp.p, sp.ng));
         L += beta * le * w;
       }
@@ -83,11 +82,7 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, Ray ray, Sam
     ray.d = bs->wi;
     ray.t_max = kInfinity;
     ++counts.bounce;
-    if (depth + 1 >= settings.rr_depth) {
-      const float q = std::min(0.95f, max3(beta));
-      if (!(rng.next() < q)) break;
-      beta = beta / q;
-    }
+    if (depth + 1 >= settings.rr_depth && !survive_russian_roulette(beta, rng)) break;
   }
   if (!is_finite(L)) {
     ++counts.nonfinite;

@@ -15,6 +15,20 @@
 
 namespace candela::trace {
 
+// Russian roulette (Arvo and Kirk 1990): a path survives with probability
+// q = min(0.95, max component of its throughput) and is reweighted by 1/q, so the estimate stays
+// unbiased; the cap keeps a bright path from living forever. False: terminate.
+inline bool survive_russian_roulette(Color& beta, SampleRng& rng) {
+  const float q = std::fmin(0.95f, max_component(beta));
+  if (!(rng.next() < q)) return false;
+  beta = beta / q;
+  return true;
+}
+
+}  // namespace candela::trace
+
+namespace candela::trace {
+
 struct PathSettings {
   int max_depth = 16;
   int rr_depth = 3;

@@ -15,7 +15,6 @@ namespace {
 constexpr float kPi = 3.14159265358979f;
 constexpr int kGatherDeltaBounces = 4;  // delta bounces a final-gather ray may follow
 
-float max3(Color c) { return std::max(c.x, std::max(c.y, c.z)); }
 
 // Traces photons [begin, end) of one emission; caustic: store only L S+ D paths.
 void trace_photons(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, uint64_t seed, float inv_n,
@@ -26,7 +25,7 @@ void trace_photons(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, 
     const float u0 = rng.next(), u1 = rng.next(), u2 = rng.next(), u3 = rng.next(), u4 = rng.next();
     const EmittedPhoton e = emit_photon(g.lights, u0, u1, u2, u3, u4, scene_radius, center);
     Color power = e.power * inv_n;
-    if (!(max3(power) > 0)) continue;
+    if (!(max_component(power) > 0)) continue;
     Ray ray;
     ray.o = e.p + e.n * (1e-5f * std::max(1.0f, length(e.p)));
     ray.d = e.d;
@@ -48,7 +47,7 @@ void trace_photons(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, 
       if (!bs) break;
       specular_only = specular_only && bs->delta;
       if (caustic && !specular_only) break;
-      const float q = std::min(1.0f, max3(bs->weight));
+      const float q = std::min(1.0f, max_component(bs->weight));
       if (!(rng.next() < q)) break;
       power = power * bs->weight / q;
       ray.o = offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi);
@@ -199,11 +198,7 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
     beta = beta * bs->weight;
     ray = Ray{offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi), bs->wi, kInfinity};
     ++counts.bounce;
-    if (depth >= path.rr_depth) {
-      const float q = std::min(0.95f, max3(beta));
-      if (!(rng.next() < q)) break;
-      beta = beta / q;
-    }
+    if (depth >= path.rr_depth && !survive_russian_roulette(beta, rng)) break;
   }
   if (!is_finite(L)) {
     ++counts.nonfinite;
