@@ -1,7 +1,8 @@
 // glTF 2.0 files in (glTF 2.0 spec; .gltf with external or base64 buffers, .glb), the scene
 // model out: the file's default scene (or, without scenes, every node that is no one's child)
 // under one node named after the file. Order of work:
-// 1. extensionsRequired is read from the JSON before anything else: a required extension we do
+// 1. The JSON's types are checked against the schema (gltf_schema.cpp: tinygltf would skip a
+//    wrongly typed property and draw the default). extensionsRequired is read next: one we do
 //    not implement (KHR_draco_mesh_compression, EXT_meshopt_compression, ...) refuses the file
 //    naming it; each unsupported extension in extensionsUsed gives one warning.
 // 2. libtinygltf parses (it is a shared library built against the system stb_image and
@@ -20,6 +21,7 @@
 //    as given (candela or lux taken as our unit intensity), point and spot lights fall off as
 //    1 / d^2, cone angles are half-angles as in our SpotLight.
 #include "io/gltf.h"
+#include "io/gltf_schema.h"
 
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
@@ -178,6 +180,7 @@ Result<Loaded> parse(const std::string& path, const LoadOptions& options, LoadSt
   // 1. Extensions, from the JSON itself (a Draco file may not even parse without Draco).
   const nlohmann::json j = nlohmann::json::parse(json_text(bytes, binary), nullptr, false);
   if (j.is_object()) {
+    if (auto bad = check_gltf_schema(j)) return Error{path, 0, *bad};
     std::vector<std::string> unsupported;
     if (auto it = j.find("extensionsRequired"); it != j.end() && it->is_array())
       for (const auto& e : *it)

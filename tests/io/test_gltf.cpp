@@ -1,5 +1,5 @@
 // glTF import on small files written here: strips and fans, non-indexed and interleaved (strided)
-// buffers, the v flip, bounds checks, URIs outside the folder, required extensions, camera
+// buffers, the v flip, bounds checks, URIs outside the folder, required extensions, schema types, camera
 // selection, KHR_lights_punctual, KHR_texture_transform and the default framing.
 #include <gtest/gtest.h>
 
@@ -137,6 +137,37 @@ TEST(Gltf, RequiredExtensionsRefusedOptionalOnesWarn) {
   size_t n = 0;
   for (const auto& w : stats.warnings) n += w.find("EXT_foo") != std::string::npos;
   EXPECT_EQ(n, 1u);
+}
+
+// tinygltf would skip each of these properties and draw its default; the schema check refuses
+// the file and names the JSON path.
+TEST(Gltf, WronglyTypedPropertiesAreRefusedNamingTheirPath) {
+  struct Case {
+    std::string from, to, path;
+  } cases[] = {
+      {R"("mode": 4)", R"("mode": -4)", "meshes[0].primitives[0].mode: expected an integer >= 0, got -4"},
+      {R"("scenes": [{"nodes": [0]}])", R"("scenes": {"nodes": [0]})", "scenes: expected an array, got an object"},
+      {R"("name": "sq")", R"("name": 7)", "nodes[0].name: expected a string, got 7"},
+      {R"("mesh": 0)", R"("mesh": 0, "translation": [1, 2])", "nodes[0].translation: expected 3 elements, got 2"},
+      {R"("count": 4, "type": "VEC3")", R"("count": "4", "type": "VEC3")",
+       "accessors[0].count: expected an integer >= 0, got the string \"4\""},
+      {R"({"version": "2.0"})", R"({"generator": "x"})", "asset: missing the required property \"version\""},
+  };
+  for (const Case& c : cases) {
+    std::string j = square_gltf(4);
+    ASSERT_NE(j.find(c.from), std::string::npos) << c.from;
+    j.replace(j.find(c.from), c.from.size(), c.to);
+    const fs::path p = write("schema.gltf", j);
+    auto s = load_gltf(p.string());
+    ASSERT_FALSE(s) << c.to;
+    EXPECT_EQ(s.error().file, p.string());
+    EXPECT_NE(s.error().message.find(c.path), std::string::npos) << s.error().message;
+  }
+  // Integral floats are integers, unknown properties and extras are allowed.
+  std::string j = square_gltf(4);
+  j.replace(j.find(R"("mode": 4)"), 9, R"("mode": 4.0, "extras": [1], "somethingNew": {"a": 1})");
+  auto ok = load_gltf(write("schema_ok.gltf", j).string());
+  EXPECT_TRUE(ok) << ok.error().to_string();
 }
 
 TEST(Gltf, CamerasByNameOrIndexAndLights) {

@@ -108,6 +108,20 @@ TEST(GltfCorpus, BoxTexturedVariantsAreIdentical) {
   }
 }
 
+TEST(GltfCorpus, WrongTypesAreRefusedByTheSchemaCheck) {
+  const fs::path dir = kCorpus / "assimp-glTF2" / "wrongTypes";
+  if (!fs::is_directory(dir)) GTEST_SKIP() << "missing " << dir;
+  size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".gltf") continue;
+    ++n;
+    auto s = load_gltf(e.path().string());
+    ASSERT_FALSE(s) << e.path();
+    EXPECT_EQ(s.error().message.rfind("schema: ", 0), 0u) << s.error().to_string();
+  }
+  EXPECT_EQ(n, 6u);
+}
+
 TEST(GltfCorpus, DracoIsRefusedNamingTheExtension) {
   const fs::path dir = kCorpus / "assimp-glTF2" / "draco";
   if (!fs::is_directory(dir)) GTEST_SKIP() << "missing " << dir;
