@@ -150,6 +150,24 @@ TEST(Cli, AovsGoToOneExrOrToSeparateFiles) {
   EXPECT_EQ(run("render --aov nonsense -o " + temp("a.png").string()).status, 1);
 }
 
+TEST(Cli, PathTracerRendersProgressivelyForATimeBudget) {
+  const fs::path out = temp("progressive.png");
+  fs::remove(out);
+  const std::string scene = std::string(CANDELA_EXAMPLES) + "/cornell_diffuse.json";
+  const CliRun r = run("render " + scene + " --renderer path --width 32 --height 32 --spp 4 --time 600ms "
+                       "--write-every 0.1 --stats -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out));
+  EXPECT_NE(r.output.find(" spp, "), std::string::npos) << r.output;  // progress on stderr
+  EXPECT_NE(r.output.find("variance:"), std::string::npos) << r.output;
+  auto img = io::read_png(out.string());
+  ASSERT_TRUE(img) << img.error().to_string();
+  EXPECT_EQ(img->width, 32);
+  const CliRun bad = run("render " + scene + " --renderer path --time soon -o " + out.string());
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--time"), std::string::npos) << bad.output;
+}
+
 TEST(Cli, ViewsRenderEveryCameraFromOneLoad) {
   const fs::path views = temp("views.json");
   std::ofstream(views) << R"({"views": [{"eye": [0, 2, 8]}, {"eye": [5, 2, 5]}, {"eye": [-5, 3, 5]}]})";
