@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <random>
 
+#include "bench_gi.h"
 #include "commands.h"
 #include "trace_command.h"
 #include "core/timer.h"
@@ -210,7 +211,15 @@ int run_bench(const BenchOptions& o) {
   if (wanted("fill")) rc |= bench_fill(o);
   if (wanted("setup")) rc |= bench_setup(o);
   if (wanted("trace")) rc |= run_trace_bench({o.threads, o.frames, o.warmup, o.data_dir, ""});
-  if (std::find(o.only.begin(), o.only.end(), "trace-verify") != o.only.end())  // opt-in: slow
+  const auto named = [&](const char* name) { return std::find(o.only.begin(), o.only.end(), name) != o.only.end(); };
+  if (named("gi") || named("gi-path") || named("gi-rms") || named("gi-photon")) {  // opt-in: minutes
+    GiBenchOptions g{o.threads, o.frames, o.warmup, o.examples_dir, o.gi_reference_spp};
+    g.path = named("gi") || named("gi-path");
+    g.rms = named("gi") || named("gi-rms");
+    g.photon = named("gi") || named("gi-photon");
+    rc |= run_gi_bench(g);
+  }
+  if (named("trace-verify"))  // opt-in: slow
     rc |= run_trace_verify(o.data_dir, o.threads.empty() ? 0 : o.threads.back());
   return rc;
 }

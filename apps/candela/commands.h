@@ -11,6 +11,8 @@ struct BenchOptions {
   int frames = 9;
   int warmup = 2;
   std::string data_dir;
+  std::string examples_dir;       // the Cornell boxes of the gi benchmarks
+  int gi_reference_spp = 1024;
 };
 
 int run_bench(const BenchOptions& options);

@@ -22,12 +22,16 @@ int main(int argc, char** argv) {
 
   BenchOptions bo;
   auto* bench = cli.add_subcommand("bench", "benchmarks: mesh (bunny), fill, setup (rasterizer); trace (ray tracer)");
-  bench->add_option("--only", bo.only, "benchmarks to run: mesh, fill, setup, trace; trace-verify (opt-in)")->delimiter(',');
+  bench->add_option("--only", bo.only, "benchmarks to run: mesh, fill, setup, trace; opt-in: trace-verify, gi (or gi-path, gi-rms, gi-photon)")->delimiter(',');
   bench->add_option("--threads", bo.threads, "thread counts")->delimiter(',')->check(CLI::PositiveNumber);
   bench->add_option("--frames", bo.frames, "measured frames (median reported)")->check(CLI::PositiveNumber);
   bench->add_option("--warmup", bo.warmup, "frames before measuring")->check(CLI::NonNegativeNumber);
   bo.data_dir = CANDELA_DEFAULT_DATA;
   bench->add_option("--data", bo.data_dir, "folder of the shared test data (meshes/)")->capture_default_str();
+  bo.examples_dir = CANDELA_DEFAULT_EXAMPLES;
+  bench->add_option("--examples", bo.examples_dir, "folder of the example scenes (gi)")->capture_default_str();
+  bench->add_option("--gi-reference-spp", bo.gi_reference_spp, "gi-rms: samples per pixel of the reference")
+      ->check(CLI::Range(16, 1 << 20));
 
   try {
     cli.parse(argc, argv);
