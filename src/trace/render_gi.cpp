@@ -10,7 +10,9 @@
 #include "core/fixed.h"
 #include "core/timer.h"
 #include "trace/integrators/photon_map.h"
+#include "trace/sampling/pixel_samples.h"
 #include "trace/sampling/rng.h"
+#include "trace/sampling/sobol.h"
 
 namespace candela::trace {
 namespace {
@@ -92,11 +94,6 @@ PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t
   const int tiles_y = (height + kTraceTile - 1) / kTraceTile;
   const size_t tiles = size_t(tiles_x) * tiles_y;
   std::vector<PathCounts> tile_counts(tiles);
-  // The pass's pixel positions: stratified over its own samples, decorrelated between passes.
-  const uint64_t pass_seed = mix64(settings.seed ^ (uint64_t{first} << 32));
-  uint32_t side = 1;
-  while ((side + 1) * (side + 1) <= count) ++side;
-  const bool stratified = count > 1 && side * side == count;
   std::atomic<size_t> done{0};
   executor.parallel_for(tiles, 1, [&](size_t begin, size_t end) {
     for (size_t t = begin; t < end; ++t) {
@@ -111,16 +108,10 @@ PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t
           double sum_sq = 0;
           for (uint32_t i = 0; i < count; ++i) {
             SampleRng rng = SampleRng::make(ux, uy, first + i, settings.seed ^ kPathSalt);
-            // Stratified when the pass fills a square grid (a partly filled grid would leave part
-            // of the pixel unsampled: biased at edges); otherwise uniform jitter.
-            Vec2 off;
-            if (stratified) {
-              off = pixel_sample_offset(ux, uy, i, count, pass_seed, settings.filter);
-            } else {
-              off = {rng.next(), rng.next()};
-              off = settings.filter == PixelFilter::Tent ? Vec2{sample_tent(off.x), sample_tent(off.y)}
-                                                         : Vec2{off.x - 0.5f, off.y - 0.5f};
-            }
+            // Positions from the pixel's scrambled Sobol points, numbered across passes.
+            Vec2 off = sobol_pixel_sample(ux, uy, first + i, settings.seed);
+            off = settings.filter == PixelFilter::Tent ? Vec2{sample_tent(off.x), sample_tent(off.y)}
+                                                       : Vec2{off.x - 0.5f, off.y - 0.5f};
             const Ray ray = camera_ray(f.camera, static_cast<float>(x) + 0.5f + off.x,
                                        static_cast<float>(y) + 0.5f + off.y);
             const Color c = settings.method == GiMethod::Photon

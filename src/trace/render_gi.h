@@ -3,7 +3,8 @@
 // so the stats give each pixel's variance of the mean. Tiles of kTraceTile pixels render in
 // parallel; a sample's pixel position and random stream depend only on (pixel, sample index,
 // seed), so the picture is bit-identical for any thread count. Samples can be added in passes
-// (progressive rendering with a time budget): pass k adds samples [first, first + count).
+// (progressive rendering with a time budget): pass k adds samples [first, first + count) at the
+// pixel's scrambled Sobol points (sampling/sobol.h), the same whatever the pass sizes.
 #pragma once
 #include <cstdint>
 #include <memory>

@@ -1,10 +1,12 @@
 // Progressive rendering (what `--time` does): samples added in passes to one accumulator.
 // - passes are bit-identical for any thread count, and the accumulator counts every sample;
-// - 4 passes of 4 spp are as good as one render of 16 spp (RMS error against a 512-spp
-//   reference within 25%), and 16 passes of 4 spp cut the error of 4 passes (ratio in
-//   [1.25, 3.2]; see below) on examples/cornell_diffuse.json at 24x24 [~1 s in release].
+// - 4 passes of 4 spp give the picture of one render of 16 spp (the same Sobol points; only the
+//   order of the float sums differs: within 1e-5 relative), and 16 passes of 4 spp about halve
+//   the RMS error of 4 passes against a 512-spp reference (ratio in [1.5, 3.2]) on
+//   examples/cornell_diffuse.json at 24x24 [~1 s in release].
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "io/scene_file.h"
@@ -78,11 +80,15 @@ TEST(GiProgressive, PassesConvergeLikeOneRender) {
   EXPECT_EQ(four.samples, 16u);
   EXPECT_EQ(sixteen.samples, 64u);
   const double e_one = rms(one, ref), e_four = rms(four, ref), e_sixteen = rms(sixteen, ref);
-  EXPECT_LT(e_four, 1.25 * e_one) << e_four << " vs one render " << e_one;
-  // Noise alone would give 2; each pass stratifies only its own 2x2 grid, so the error at edges
-  // falls as N^-1/2 across passes instead of faster (0.083 -> 0.058 here; one render of 64 spp
-  // on an 8x8 grid reaches 0.032).
-  EXPECT_GT(e_four / e_sixteen, 1.25);
+  for (size_t i = 0; i < one.sum.size(); ++i) {
+    const Color a = one.mean(i), b = four.mean(i);
+    const float tol = 1e-5f * std::max(1.0f, max_component(a));
+    ASSERT_NEAR(a.x, b.x, tol) << i;
+    ASSERT_NEAR(a.y, b.y, tol) << i;
+    ASSERT_NEAR(a.z, b.z, tol) << i;
+  }
+  EXPECT_NEAR(e_four, e_one, 1e-4 * e_one);
+  EXPECT_GT(e_four / e_sixteen, 1.5);
   EXPECT_LT(e_four / e_sixteen, 3.2);
   // The accumulator's variance estimate falls with the samples too (about 4x for 4x samples).
   EXPECT_GT(four.mean_variance() / sixteen.mean_variance(), 3.0);
