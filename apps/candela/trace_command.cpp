@@ -95,7 +95,7 @@ void print_trace_stats(const trace::TraceStats& s, const std::string& accel) {
                "scene:     %zu instances (%zu analytic, %zu dropped), %zu meshes built, %zu graph edges cut\n"
                "triangles: %zu kept, %zu invalid (NaN/inf or bad index), %zu degenerate\n"
                "accel:     %s, %zu nodes, %zu leaves, SAH cost %.2f   build %8.2f ms (+%.2f ms top level)\n"
-               "rays:      %llu primary, %llu shadow, %llu reflection, %llu refraction = %llu\n"
+               "rays:      %llu primary, %llu shadow, %llu reflection, %llu refraction = %llu; %llu alpha pass-throughs\n"
                "render:    %.2f ms on %d threads, %.2f Mrays/s\n"
                "depth:    ",
                b.instances, b.instances_analytic, b.instances_dropped, b.meshes_built, b.edges_cut,
@@ -103,7 +103,7 @@ void print_trace_stats(const trace::TraceStats& s, const std::string& accel) {
                b.sah_cost, b.ms_meshes, b.ms_top, static_cast<unsigned long long>(r.primary),
                static_cast<unsigned long long>(r.shadow), static_cast<unsigned long long>(r.reflection),
                static_cast<unsigned long long>(r.refraction), static_cast<unsigned long long>(r.total()),
-               s.ms_render, s.threads, s.mrays_per_s());
+               static_cast<unsigned long long>(r.alpha), s.ms_render, s.threads, s.mrays_per_s());
   size_t last = 0;
   for (size_t d = 0; d < r.depth.size(); ++d)
     if (r.depth[d]) last = d;

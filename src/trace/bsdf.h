@@ -28,7 +28,7 @@ struct Bsdf {
   bool black() const { return p_diffuse + p_glossy + p_mirror + p_dielectric <= 0; }
 };
 
-// base: the material's colour at the point (base_color); ng and ns the surface's unit normals
+// base: the material's colour at the point (shade_surface); ng and ns the surface's unit normals
 // (same orientation, outward); wo the unit direction back toward the viewer.
 Bsdf make_bsdf(const scene::Material& m, Color base, Vec3 ng, Vec3 ns, Vec3 wo);
 

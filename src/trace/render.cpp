@@ -62,7 +62,7 @@ Result<TraceStats> render_trace(const scene::Scene& scene, const TraceSettings& 
             const Ray ray = camera_ray(*camera, static_cast<float>(x) + 0.5f + off.x,
                                        static_cast<float>(y) + 0.5f + off.y);
             ++counts.primary;
-            sum += whitted_radiance(*ts, ws, ray, 0, 1.0f, counts, scratch);
+            sum += whitted_radiance(*ts, ws, ray, camera_ray_cone(*camera, ray), 0, 1.0f, counts, scratch);
           }
           image.pixels[size_t(row) * width + x] = sum * inv_spp;
         }

@@ -123,9 +123,10 @@ PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t
             }
             const Ray ray = camera_ray(f.camera, static_cast<float>(x) + 0.5f + off.x,
                                        static_cast<float>(y) + 0.5f + off.y);
+            const RayCone cone = camera_ray_cone(f.camera, ray);
             const Color c = settings.method == GiMethod::Photon
-                                ? photon_radiance(f.scene, *f.photons, settings.photon, settings.path, ray, rng, counts)
-                                : path_radiance(f.scene, settings.path, ray, rng, counts);
+                                ? photon_radiance(f.scene, *f.photons, settings.photon, settings.path, ray, cone, rng, counts)
+                                : path_radiance(f.scene, settings.path, ray, cone, rng, counts);
             sum += c;
             const double l = luminance(c);
             sum_sq += l * l;

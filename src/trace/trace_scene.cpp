@@ -9,6 +9,8 @@
 #include "core/timer.h"
 #include "trace/accel/bvh_build.h"
 #include "trace/accel/intersect_shapes.h"
+#include "trace/ray_offset.h"
+#include "trace/surface_shading.h"
 
 namespace candela::trace {
 namespace {
@@ -86,6 +88,13 @@ Result<TraceScene> build_trace_scene(const scene::Scene& sc, AccelKind accel, bo
     ti.normal_from_object = normal_matrix(inst.world_from_object);
     ti.mesh = inst.mesh;
     ti.material = inst.material < sc.materials.size() ? inst.material : 0;
+    {
+      const scene::Material& mat = sc.materials[ti.material];
+      const auto has = [&](const scene::TextureRef& r) { return r.valid() && r.texture < sc.textures.size(); };
+      ti.textured = has(mat.color_texture) || has(mat.normal_texture) || has(mat.emissive_texture);
+      ti.alpha_tested = mat.alpha_mode != scene::AlphaMode::Opaque &&
+                        (has(mat.color_texture) || !(mat.opacity >= mat.alpha_cutoff));
+    }
     const scene::Mesh& mesh = sc.meshes[inst.mesh];
     if (!tessellate && mesh.analytic.kind != scene::AnalyticKind::None) {
       ti.shape = mesh.analytic;
@@ -154,8 +163,26 @@ inline void intersect_instance(const TraceScene& s, uint32_t i, const Ray& ray, 
   }
 }
 
+// An alpha-tested instance: nearest hits one after another, each cut-out skipped by a
+// continuation ray from it. Past kMaxAlphaLayers cut-outs the instance counts as blocking.
+bool occluded_alpha_tested(const TraceScene& s, uint32_t i, Ray ray) {
+  const scene::Material& m = s.scene->materials[s.instances[i].material];
+  for (int layer = 0; layer <= kMaxAlphaLayers; ++layer) {
+    SceneHit hit;
+    hit.t = ray.t_max;
+    intersect_instance(s, i, ray, hit);
+    if (hit.instance == kNoHit) return false;
+    const SurfacePoint sp = surface_point(s, ray, hit);
+    if (surface_alpha(s, sp) >= m.alpha_cutoff) return true;
+    ray.o = offset_ray_origin(sp.p, sp.p_error, sp.ng, ray.d);
+    ray.t_max -= hit.t;
+  }
+  return true;
+}
+
 inline bool occluded_instance(const TraceScene& s, uint32_t i, const Ray& ray) {
   const TraceInstance& ti = s.instances[i];
+  if (ti.alpha_tested) return occluded_alpha_tested(s, i, ray);
   const Vec3 o = transform_point(ti.object_from_world, ray.o);
   const Vec3 d = transform_vector(ti.object_from_world, ray.d);
   if (ti.accel == kNoHit) return intersect_shape(ti.shape, o, d, ray.t_max).has_value();
@@ -199,6 +226,7 @@ SurfacePoint surface_point(const TraceScene& s, const Ray& ray, const SceneHit& 
   const TraceInstance& ti = s.instances[hit.instance];
   SurfacePoint sp;
   sp.material = ti.material;
+  sp.textured = ti.textured;
   Vec3 p_obj, err_obj, ng_obj, ns_obj;
   if (hit.triangle == kNoHit) {
     const Vec3 o = transform_point(ti.object_from_world, ray.o);
@@ -206,6 +234,10 @@ SurfacePoint surface_point(const TraceScene& s, const Ray& ray, const SceneHit& 
     const ShapeSurface ss = shape_surface(ti.shape, o, d, hit.t);
     p_obj = ss.p, err_obj = ss.p_error, ng_obj = ss.n, ns_obj = ss.n;
     sp.uv = ss.uv;
+    if (ti.textured) {
+      sp.dpdu = transform_vector(ti.world_from_object, ss.dpdu);
+      sp.dpdv = transform_vector(ti.world_from_object, ss.dpdv);
+    }
   } else {
     const scene::Mesh& m = s.scene->meshes[ti.mesh];
     const uint32_t* idx = &m.indices[3 * size_t(hit.triangle)];
@@ -220,8 +252,20 @@ SurfacePoint surface_point(const TraceScene& s, const Ray& ray, const SceneHit& 
     }
     if (m.colors.size() == m.positions.size())
       sp.vertex_color = m.colors[idx[0]] * hit.b0 + m.colors[idx[1]] * hit.b1 + m.colors[idx[2]] * hit.b2;
-    if (m.uvs.size() == m.positions.size())
-      sp.uv = m.uvs[idx[0]] * hit.b0 + m.uvs[idx[1]] * hit.b1 + m.uvs[idx[2]] * hit.b2;
+    if (m.uvs.size() == m.positions.size()) {
+      const Vec2 uv0 = m.uvs[idx[0]], uv1 = m.uvs[idx[1]], uv2 = m.uvs[idx[2]];
+      sp.uv = uv0 * hit.b0 + uv1 * hit.b1 + uv2 * hit.b2;
+      if (ti.textured) {  // the per-triangle dP/du, dP/dv from the position and uv edges
+        const Vec3 e1 = p1 - p0, e2 = p2 - p0;
+        const Vec2 d1 = uv1 - uv0, d2 = uv2 - uv0;
+        const float det = d1.x * d2.y - d1.y * d2.x;
+        if (det != 0 && std::isfinite(1 / det)) {
+          const float inv = 1 / det;
+          sp.dpdu = transform_vector(ti.world_from_object, (e1 * d2.y - e2 * d1.y) * inv);
+          sp.dpdv = transform_vector(ti.world_from_object, (e2 * d1.x - e1 * d2.x) * inv);
+        }
+      }
+    }
   }
   sp.p_object = p_obj;
   sp.p = transform_point(ti.world_from_object, p_obj);

@@ -24,6 +24,10 @@ struct TraceInstance {
   scene::MaterialId material = 0;
   uint32_t accel = kNoHit;  // index into TraceScene::meshes; kNoHit for an analytic shape
   scene::AnalyticShape shape;
+  // Decided once from the material at build time, so untextured hits and opaque shadow rays
+  // pay one branch: textured (some texture to sample: hits get dP/du, dP/dv), alpha_tested
+  // (Mask or Blend whose alpha can fall below the cutoff: shadow rays test alpha).
+  bool textured = false, alpha_tested = false;
 };
 
 struct SceneBuildStats {
@@ -59,7 +63,10 @@ struct SceneHit {
 
 // The nearest hit with 0 < t < ray.t_max; ties in t go to the smaller (instance, triangle).
 bool intersect(const TraceScene& s, const Ray& ray, SceneHit& hit);
-// Whether anything lies at 0 < t < ray.t_max (shadow rays: any hit, early exit).
+// Whether anything lies at 0 < t < ray.t_max (shadow rays: any hit, early exit). Surfaces of
+// alpha-tested instances (Mask or Blend) are absent where their alpha (surface_shading.h,
+// colour texture at level 0) is below the material's alpha_cutoff: those instances are walked
+// nearest hit first, continuing past each cut-out, at most kMaxAlphaLayers times.
 bool occluded(const TraceScene& s, const Ray& ray);
 
 // What shading needs at a hit, in world space.
@@ -71,6 +78,8 @@ struct SurfacePoint {
   Vec2 uv;
   Color vertex_color{1, 1, 1};
   scene::MaterialId material = 0;
+  bool textured = false;  // the instance's material samples a texture: the next two are set
+  Vec3 dpdu, dpdv;        // world-space derivatives of p by uv (zero where uv is degenerate)
 };
 SurfacePoint surface_point(const TraceScene& s, const Ray& ray, const SceneHit& hit);
 

@@ -8,6 +8,7 @@
 
 #include "raster/draw_state.h"
 #include "raster/geometry/vertex_transform.h"
+#include "shading/normal_map.h"
 #include "shading/phong.h"
 
 namespace candela::raster {
@@ -32,9 +33,7 @@ inline Vec3 perturb_normal(Vec3 n, Vec3 dp_dx, Vec3 dp_dy, Vec2 duv_dx, Vec2 duv
   const Vec3 b = dp2perp * duv_dx.y + dp1perp * duv_dy.y;
   const float scale2 = std::max(dot(t, t), dot(b, b));
   if (!(scale2 > 0)) return n;  // no uv variation: no frame
-  const float inv = 1.0f / std::sqrt(scale2);
-  const Vec3 m = normalize(t * (inv * (2 * texel.x - 1)) + b * (inv * (2 * texel.y - 1)) + n * (2 * texel.z - 1));
-  return dot(m, m) > 0.5f ? m : n;
+  return shading::apply_normal_map(t, b, n, 1.0f / std::sqrt(scale2), texel);
 }
 
 // Per-pixel Phong at the interpolated position with shading normal n; `base` is the

@@ -77,6 +77,12 @@ ShapeSurface shape_surface(const scene::AnalyticShape& s, Vec3 o, Vec3 d, float 
       out.n = len > 0 ? p / r : Vec3{0, 1, 0};
       out.uv = {0.5f + std::atan2(-p.z, p.x) / (2 * kPi),
                 std::acos(std::clamp(p.y / r, -1.0f, 1.0f)) / kPi};
+      // u = phi / 2pi with x = rho cos phi, z = -rho sin phi; v = theta / pi with y = r cos theta.
+      const float rho = std::sqrt(p.x * p.x + p.z * p.z);
+      if (rho > 0) {
+        out.dpdu = Vec3{p.z, 0, -p.x} * (2 * kPi);
+        out.dpdv = Vec3{p.x * p.y / rho, -rho, p.z * p.y / rho} * kPi;
+      }
       break;
     }
     case scene::AnalyticKind::Plane:
@@ -85,6 +91,8 @@ ShapeSurface shape_surface(const scene::AnalyticShape& s, Vec3 o, Vec3 d, float 
       out.p_error = {gamma(5) * std::fabs(p.x), 0, gamma(5) * std::fabs(p.z)};
       out.n = {0, 1, 0};
       out.uv = {p.x / s.size.x + 0.5f, 0.5f - p.z / s.size.z};
+      out.dpdu = {s.size.x, 0, 0};
+      out.dpdv = {0, 0, -s.size.z};
       break;
     case scene::AnalyticKind::Box: {
       const Vec3 h = s.size * 0.5f;
@@ -102,6 +110,8 @@ ShapeSurface shape_surface(const scene::AnalyticShape& s, Vec3 o, Vec3 d, float 
       out.n[axis] = std::copysign(1.0f, p[axis]);
       const int u = (axis + 1) % 3, v = (axis + 2) % 3;
       out.uv = {0.5f + p[u] / s.size[u], 0.5f + p[v] / s.size[v]};
+      out.dpdu[u] = s.size[u];
+      out.dpdv[v] = s.size[v];
       break;
     }
     case scene::AnalyticKind::None: break;

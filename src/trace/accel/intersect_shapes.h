@@ -19,6 +19,7 @@ std::optional<float> intersect_shape(const scene::AnalyticShape& s, Vec3 o, Vec3
 struct ShapeSurface {
   Vec3 p, p_error, n;  // object space; n unit and outward
   Vec2 uv;
+  Vec3 dpdu, dpdv;     // object-space derivatives of p by uv (zero at the sphere's poles)
 };
 ShapeSurface shape_surface(const scene::AnalyticShape& s, Vec3 o, Vec3 d, float t);
 

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "trace/bsdf.h"
-#include "trace/integrators/whitted.h"
 #include "trace/ray_offset.h"
+#include "trace/surface_shading.h"
 
 namespace candela::trace {
 namespace {
@@ -42,7 +42,7 @@ Color direct_light(const GiScene& g, const SurfacePoint& sp, const Bsdf& b, Vec3
   return f * ls.li * (cos_i * w / ls.pdf);
 }
 
-Color path_radiance(const GiScene& g, const PathSettings& settings, Ray ray, SampleRng& rng,
+Color path_radiance(const GiScene& g, const PathSettings& settings, Ray ray, RayCone cone, SampleRng& rng,
                     PathCounts& counts) {
   const TraceScene& s = *g.trace;
   Color L, beta{1, 1, 1};
@@ -51,12 +51,13 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, Ray ray, Sam
   Vec3 prev_p;
   ++counts.camera;
   for (int depth = 0;; ++depth) {
-    SceneHit hit;
-    if (!intersect(s, ray, hit)) {
+    SurfaceHit h;
+    if (!find_surface(s, ray, cone, &rng, h, counts.alpha)) {
       L += beta * g.environment;
       break;
     }
-    const SurfacePoint sp = surface_point(s, ray, hit);
+    const SceneHit& hit = h.hit;
+    const SurfacePoint& sp = h.sp;
     const scene::Material& m = s.scene->materials[sp.material];
     const Vec3 wo = -normalize(ray.d);
     if (const uint32_t a = g.lights.area_of_instance[hit.instance]; a != kNoHit) {
@@ -68,7 +69,7 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, Ray ray, Sam
       }
     }
     if (depth >= settings.max_depth) break;
-    const Bsdf b = make_bsdf(m, base_color(m, sp), sp.ng, sp.ns, wo);
+    const Bsdf b = make_bsdf(m, h.sh.base, sp.ng, h.sh.ns, wo);
     if (b.black()) break;
     if (b.has_smooth()) L += beta * direct_light(g, sp, b, wo, rng, counts, true);
     const float ul = rng.next(), u1 = rng.next(), u2 = rng.next();
@@ -81,6 +82,7 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, Ray ray, Sam
     ray.o = offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi);
     ray.d = bs->wi;
     ray.t_max = kInfinity;
+    cone = bs->delta ? continue_cone(cone, h.distance) : RayCone{};
     ++counts.bounce;
     if (depth + 1 >= settings.rr_depth && !survive_russian_roulette(beta, rng)) break;
   }

@@ -6,10 +6,16 @@
 // combining sampling techniques"), so each light path is counted once. Delta lights and delta
 // lobes take their full weight. Paths end at max_depth bounces, on escape (environment
 // radiance), or by Russian roulette after rr_depth bounces (survival = max throughput, <= 0.95).
+// Surfaces come from find_surface (surface_shading.h): Mask cut-outs are skipped and a Blend
+// surface is passed with probability 1 - alpha, drawn from the sample's own stream. Textures are
+// filtered at the camera ray's cone while the path has only taken delta bounces, at level 0
+// after a diffuse or glossy bounce (its footprint is no longer a narrow cone). Emissive
+// textures are not applied to area lights: they emit the material's emissive colour.
 #pragma once
 #include <cstdint>
 
 #include "trace/light_sampler.h"
+#include "trace/ray_cone.h"
 #include "trace/sampling/rng.h"
 #include "trace/trace_scene.h"
 
@@ -36,10 +42,11 @@ struct PathSettings {
 
 struct PathCounts {
   uint64_t camera = 0, bounce = 0, shadow = 0;
+  uint64_t alpha = 0;      // surfaces passed through (Mask cut-outs, Blend layers)
   uint64_t nonfinite = 0;  // estimates replaced by black (should stay 0)
   uint64_t total() const { return camera + bounce + shadow; }
   void add(const PathCounts& o) {
-    camera += o.camera, bounce += o.bounce, shadow += o.shadow, nonfinite += o.nonfinite;
+    camera += o.camera, bounce += o.bounce, shadow += o.shadow, alpha += o.alpha, nonfinite += o.nonfinite;
   }
 };
 
@@ -50,7 +57,8 @@ struct GiScene {
   Color environment;  // radiance of escaping rays (black when the scene sets none)
 };
 
-Color path_radiance(const GiScene& g, const PathSettings& settings, Ray ray, SampleRng& rng,
+// ray.d unit; cone: the camera ray's (ray_cone.h).
+Color path_radiance(const GiScene& g, const PathSettings& settings, Ray ray, RayCone cone, SampleRng& rng,
                     PathCounts& counts);
 
 // Direct lighting at a surface by one light sample with MIS against the BSDF (shared with the

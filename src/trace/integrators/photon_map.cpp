@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "trace/bsdf.h"
-#include "trace/integrators/whitted.h"
 #include "trace/ray_offset.h"
+#include "trace/surface_shading.h"
 #include "trace/render_gi.h"
 
 namespace candela::trace {
@@ -31,12 +31,13 @@ void trace_photons(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, 
     ray.d = e.d;
     bool specular_only = true;
     for (int bounce = 0; bounce < ps.max_bounces; ++bounce) {
-      SceneHit hit;
-      if (!intersect(*g.trace, ray, hit)) break;
-      const SurfacePoint sp = surface_point(*g.trace, ray, hit);
+      SurfaceHit h;
+      uint64_t passes = 0;
+      if (!find_surface(*g.trace, ray, RayCone{}, &rng, h, passes)) break;  // photons: level 0
+      const SurfacePoint& sp = h.sp;
       const scene::Material& m = g.trace->scene->materials[sp.material];
       const Vec3 wo = -normalize(ray.d);
-      const Bsdf b = make_bsdf(m, base_color(m, sp), sp.ng, sp.ns, wo);
+      const Bsdf b = make_bsdf(m, h.sh.base, sp.ng, h.sh.ns, wo);
       if (b.black()) break;
       if (b.has_smooth()) {
         if (!caustic || (bounce > 0 && specular_only)) out.push_back({sp.p, wo, power});
@@ -127,22 +128,23 @@ Color photon_estimate(const PhotonKdTree& map, const PhotonSettings& ps, float r
 }
 
 Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSettings& ps, const PathSettings& path,
-                      Ray ray, SampleRng& rng, PathCounts& counts) {
+                      Ray ray, RayCone cone, SampleRng& rng, PathCounts& counts) {
   const TraceScene& s = *g.trace;
   Color L, beta{1, 1, 1};
   ++counts.camera;
   for (int depth = 0; depth <= path.max_depth; ++depth) {
-    SceneHit hit;
-    if (!intersect(s, ray, hit)) {
+    SurfaceHit h;
+    if (!find_surface(s, ray, cone, &rng, h, counts.alpha)) {
       L += beta * g.environment;
       break;
     }
-    const SurfacePoint sp = surface_point(s, ray, hit);
+    const SurfacePoint& sp = h.sp;
     const scene::Material& m = s.scene->materials[sp.material];
     const Vec3 wo = -normalize(ray.d);
-    if (const uint32_t a = g.lights.area_of_instance[hit.instance]; a != kNoHit)
+    if (const uint32_t a = g.lights.area_of_instance[h.hit.instance]; a != kNoHit)
       L += beta * area_emission(g.lights.area[a], sp.ng, wo);
-    const Bsdf b = make_bsdf(m, base_color(m, sp), sp.ng, sp.ns, wo);
+    const Bsdf b = make_bsdf(m, h.sh.base, sp.ng, h.sh.ns, wo);
+    cone = continue_cone(cone, h.distance);  // used only if a delta lobe continues the path
     if (b.black()) break;
     if (b.has_smooth()) {
       const float p_smooth = b.p_diffuse + b.p_glossy;
@@ -159,16 +161,16 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
           Color w = bs->weight * p_smooth;  // the lobe pick was forced into the smooth lobes
           Ray gr{offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi), bs->wi, kInfinity};
           for (int d = 0; d <= kGatherDeltaBounces; ++d) {
-            SceneHit gh;
+            SurfaceHit gh;
             ++counts.bounce;
-            if (!intersect(s, gr, gh)) {
+            if (!find_surface(s, gr, RayCone{}, &rng, gh, counts.alpha)) {  // after a diffuse bounce: level 0
               here += w * g.environment * (1.0f / static_cast<float>(ps.gather_rays));
               break;
             }
-            const SurfacePoint gp = surface_point(s, gr, gh);
+            const SurfacePoint& gp = gh.sp;
             const scene::Material& gm = s.scene->materials[gp.material];
             const Vec3 gwo = -normalize(gr.d);
-            const Bsdf gb = make_bsdf(gm, base_color(gm, gp), gp.ng, gp.ns, gwo);
+            const Bsdf gb = make_bsdf(gm, gh.sh.base, gp.ng, gh.sh.ns, gwo);
             if (gb.black()) break;
             if (gb.has_smooth()) {
               here += w * photon_estimate(maps.global, ps, maps.radius, gb, gp.p, gwo) *

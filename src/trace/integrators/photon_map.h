@@ -35,6 +35,6 @@ Color photon_estimate(const PhotonKdTree& map, const PhotonSettings& settings, f
                       const Bsdf& b, Vec3 p, Vec3 wo);
 
 Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSettings& settings,
-                      const PathSettings& path, Ray ray, SampleRng& rng, PathCounts& counts);
+                      const PathSettings& path, Ray ray, RayCone cone, SampleRng& rng, PathCounts& counts);
 
 }  // namespace candela::trace

@@ -1,22 +1,18 @@
 // Whitted integrator (see whitted.h).
-#include "shading/checker.h"
 #include "trace/integrators/whitted.h"
 
 #include <cmath>
 
 #include "trace/optics.h"
 #include "trace/ray_offset.h"
+#include "trace/surface_shading.h"
 
 namespace candela::trace {
 
 void RayCounts::add(const RayCounts& o) {
   primary += o.primary, shadow += o.shadow, reflection += o.reflection, refraction += o.refraction;
   for (size_t i = 0; i < depth.size(); ++i) depth[i] += o.depth[i];
-  nonfinite += o.nonfinite;
-}
-
-Color base_color(const scene::Material& m, const SurfacePoint& sp) {
-  return shading::checker_color(m, sp.p_object) * sp.vertex_color;
+  alpha += o.alpha, nonfinite += o.nonfinite;
 }
 
 namespace {
@@ -49,19 +45,25 @@ void visible_lights(const TraceScene& s, const SurfacePoint& sp, Vec3 ng, Vec3 n
 }  // namespace
 
 Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, const Ray& ray,
-                       int depth, float weight, RayCounts& counts, WhittedScratch& scratch) {
+                       const RayCone& cone, int depth, float weight, RayCounts& counts,
+                       WhittedScratch& scratch, int layer) {
   ++counts.depth[static_cast<size_t>(depth)];
-  SceneHit hit;
-  if (!intersect(s, ray, hit)) return s.scene->image.background;
-  const SurfacePoint sp = surface_point(s, ray, hit);
+  SurfaceHit h;
+  if (!find_surface(s, ray, cone, nullptr, h, counts.alpha)) return s.scene->image.background;
+  const SurfacePoint& sp = h.sp;
+  const SceneHit& hit = h.hit;
   const scene::Material& m = s.scene->materials[sp.material];
   const bool front = dot(sp.ng, ray.d) < 0;
   const Vec3 ng = front ? sp.ng : -sp.ng;  // both normals on the side the ray comes from
-  Vec3 ns = front ? sp.ns : -sp.ns;
+  Vec3 ns = front ? h.sh.ns : -h.sh.ns;
   if (m.shading == scene::ShadingMode::Flat) ns = ng;
   const Vec3 v = -ray.d;
-  const Color base = base_color(m, sp);
+  const Color base = h.sh.base;
   const float kt = m.transparency, kr = m.reflectivity;
+  // Blend: the surface takes alpha of the result, the ray continuing behind it the rest.
+  const bool blend = m.alpha_mode == scene::AlphaMode::Blend && h.sh.alpha < 1 && layer < kMaxAlphaLayers;
+  const float coverage = blend ? std::fmax(h.sh.alpha, 0.0f) : 1.0f;
+  const RayCone out_cone = continue_cone(cone, h.distance);
 
   Color result;
   if (m.shading == scene::ShadingMode::Unlit) {
@@ -78,15 +80,16 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
       result += shading::phong(spec, base, sp.p, ns, v, lights, ambient) * kt;
     }
   }
+  result += h.sh.emission;
 
   const auto trace = [&](Vec3 dir, float k, uint64_t& counter) -> Color {
-    const float w = weight * k;
+    const float w = weight * coverage * k;
     if (!(k > 0) || depth >= settings.max_depth || w < settings.min_weight) return {};
     Ray r;
     r.o = offset_ray_origin(sp.p, sp.p_error, ng, dir);
     r.d = dir;
     ++counter;
-    return whitted_radiance(s, settings, r, depth + 1, w, counts, scratch) * k;
+    return whitted_radiance(s, settings, r, out_cone, depth + 1, w, counts, scratch) * k;
   };
   const auto mirror = [&] {
     Vec3 r = reflect(ray.d, ns);
@@ -106,6 +109,15 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
     const Color& a = m.absorption;
     if (a.x > 0 || a.y > 0 || a.z > 0)
       result = result * Color{std::exp(-a.x * hit.t), std::exp(-a.y * hit.t), std::exp(-a.z * hit.t)};
+  }
+  if (blend) {  // after this surface's lights and branches are done with scratch.visible[depth]
+    Ray behind = h.segment;
+    behind.o = offset_ray_origin(sp.p, sp.p_error, sp.ng, ray.d);
+    behind.t_max -= hit.t;
+    ++counts.alpha;
+    const Color continued =
+        whitted_radiance(s, settings, behind, out_cone, depth, weight * (1 - coverage), counts, scratch, layer + 1);
+    result = result * coverage + continued * (1 - coverage);
   }
   if (!is_finite(result)) {
     ++counts.nonfinite;

@@ -8,12 +8,18 @@
 // rasterizer's model, evaluated in world space with one shadow ray per light. A ray leaving a
 // transparent medium is attenuated by exp(-absorption * distance) (Beer-Lambert; media do not
 // nest, outside is air). A branch is traced only while depth < max_depth and its path weight
-// stays at or above min_weight; a miss returns the background.
+// stays at or above min_weight; a miss returns the background. The material at a hit
+// (colour, normal and emissive textures, alpha) comes from shade_surface (surface_shading.h),
+// textures filtered at the ray cone's level (ray_cone.h); emission is added after lighting, as
+// in the rasterizer. Mask cut-outs are skipped (find_surface); a Blend surface of alpha a gives
+// a L(surface) + (1 - a) L(continued ray), the continuation counted as one more layer (at most
+// kMaxAlphaLayers per ray).
 #pragma once
 #include <array>
 #include <cstdint>
 #include <vector>
 
+#include "trace/ray_cone.h"
 #include "trace/trace_scene.h"
 
 namespace candela::trace {
@@ -28,6 +34,7 @@ struct WhittedSettings {
 struct RayCounts {
   uint64_t primary = 0, shadow = 0, reflection = 0, refraction = 0;
   std::array<uint64_t, kMaxTraceDepth + 1> depth{};  // rays traced (not shadow) per depth
+  uint64_t alpha = 0;      // surfaces a ray passed through (Mask cut-outs, Blend layers)
   uint64_t nonfinite = 0;  // radiance values replaced by black (should stay 0)
   uint64_t total() const { return primary + shadow + reflection + refraction; }
   void add(const RayCounts& o);
@@ -38,10 +45,9 @@ struct WhittedScratch {
   std::vector<std::vector<shading::ShadingLight>> visible;  // one list per depth
 };
 
+// ray.d unit length (the cone's width grows with t); layer: Blend layers already crossed.
 Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, const Ray& ray,
-                       int depth, float weight, RayCounts& counts, WhittedScratch& scratch);
-
-// The material's colour at a point: vertex colour times colour, or the checker's colours.
-Color base_color(const scene::Material& m, const SurfacePoint& sp);
+                       const RayCone& cone, int depth, float weight, RayCounts& counts,
+                       WhittedScratch& scratch, int layer = 0);
 
 }  // namespace candela::trace
