@@ -3,7 +3,8 @@
 // alpha says, for camera and shadow rays; Blend at alpha 0.5 is the mean of the surface and the
 // background; the ray cone's level rises with distance along a receding plane and agrees with
 // the rasterizer's derivative-based level near the camera; a flat normal map changes nothing
-// and a tilted one tilts the shading normal by its angle.
+// and a tilted one tilts the shading normal by its angle; the path tracer skips Mask holes and
+// passes Blend surfaces with probability 1 - alpha.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +13,7 @@
 #include "raster/pipeline.h"
 #include "shading/texture.h"
 #include "trace/render.h"
+#include "trace/render_gi.h"
 #include "trace/surface_shading.h"
 
 using namespace candela;
@@ -262,6 +264,40 @@ TEST(TraceTexture, RayConeLevelRisesWithDistanceAndMatchesTheRasterizerNearby) {
   }
   EXPECT_GT(rows, h / 2);
   EXPECT_GT(prev, 6.0f);  // far rows reach coarse levels
+}
+
+// The path tracer: a black diffuse quad before a white environment. Its Mask holes show the
+// environment exactly and its solid cells nothing; at Blend alpha 0.5 half the samples pass.
+TEST(TraceTexture, PathTracerSkipsMaskHolesAndPassesBlendHalfTheTime) {
+  scene::Scene sc = mask_scene();
+  sc.environment = Color{1, 1, 1};
+  sc.materials[0].color = {0, 0, 0};
+  sc.materials[0].bsdf = scene::BsdfKind::Diffuse;
+  GiSettings g;
+  g.spp = 4;
+  g.threads = 2;
+  const int n = 32;  // 8 pixels per texel
+  TraceImage img;
+  auto r = render_gi(sc, g, n, n, img);
+  ASSERT_TRUE(r.ok());
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const bool hole = ((x / 8) + (y / 8)) & 1;
+      EXPECT_EQ(img.at(x, n - 1 - y).x, hole ? 1.0f : 0.0f) << x << "," << y;
+    }
+
+  sc.materials[0].color_texture = {};
+  sc.materials[0].alpha_mode = scene::AlphaMode::Blend;
+  sc.materials[0].opacity = 0.5f;
+  g.spp = 64;
+  auto rb = render_gi(sc, g, n, n, img);
+  ASSERT_TRUE(rb.ok());
+  double mean = 0;
+  for (const Color& c : img.pixels) mean += c.x;
+  mean /= double(img.pixels.size());
+  // 65536 Bernoulli(0.5) samples: standard deviation 0.002, so 0.01 is five of them.
+  EXPECT_NEAR(mean, 0.5, 0.01);
+  EXPECT_GT(rb->rays.alpha, 0u);
 }
 
 // A lit quad with a constant normal map of texel rgb.
