@@ -58,6 +58,8 @@ void add_trace_options(CLI::App& r, TraceOptions& o) {
   r.add_option("--gather", o.gather, "photon: final-gather rays per sample (0: show the global map)")
       ->check(CLI::Range(0, 4096));
   r.add_option("--photon-radius", o.photon_radius, "photon: maximum search radius (0: 5% of the scene radius)");
+  r.add_option("--light-pick", o.light_pick, "path/photon: pick lights by power (default) or uniform")
+      ->check(CLI::IsMember({"power", "uniform"}));
   r.add_option("--patch-area", o.patch_area, "radiosity: maximum patch area in world units^2 (default 0.0005: 4360 patches on the Cornell box)")
       ->check(CLI::PositiveNumber);
   r.add_option("--hemicube", o.hemicube_res, "radiosity: hemicube face resolution in pixels (even)")
@@ -143,6 +145,7 @@ trace::GiSettings gi_settings_from(const TraceOptions& o, int threads) {
   g.photon.k_nearest = o.k_nearest;
   g.photon.gather_rays = o.gather;
   g.photon.max_radius = o.photon_radius;
+  g.light_pick = o.light_pick == "uniform" ? trace::LightPick::Uniform : trace::LightPick::Power;
   g.progress = true;
   return g;
 }

@@ -31,6 +31,7 @@ struct TraceOptions {
   std::string dither = "none";      // none, ordered, floyd-steinberg
   int photons = 200000, caustic_photons = 200000, k_nearest = 100, gather = 1;
   float photon_radius = 0;
+  std::string light_pick = "power";  // path/photon: power or uniform
   // Radiosity (--renderer radiosity; docs/global-illumination.md).
   float patch_area = 0.0005f;       // --patch-area: maximum patch area, world units^2
   int hemicube_res = 128;           // --hemicube: pixels along a full hemicube face

@@ -26,6 +26,7 @@
 #include <unordered_map>
 
 #include "core/fixed.h"
+#include "io/environment_file.h"
 #include "io/gltf.h"
 #include "io/obj.h"
 #include "scene/camera.h"
@@ -463,7 +464,7 @@ Result<Mat4> parse_transform(const Json& j, const std::string& path) {
 Result<MeshId> parse_shape(Context& c, const Json& j, const std::string& path) {
   CANDELA_TRY(const Json* o, object_at(j, path));
   const Json* t = member(*o, "type");
-  if (!t) return fail(path, "missing \"type\" (cube, sphere, plane, cylinder, cone, torus)");
+  if (!t) return fail(path, "missing \"type\" (cube, sphere, plane, disk, cylinder, cone, torus)");
   CANDELA_TRY(const std::string type, string_value(*t, join(path, "type")));
   const auto segs = [](int lo) {
     return [lo](const Json& v, const std::string& p) { return integer_in(v, p, lo, kMaxSegments); };
@@ -502,6 +503,16 @@ Result<MeshId> parse_shape(Context& c, const Json& j, const std::string& path) {
     if (auto hit = c.shape_cache.find(key.str()); hit != c.shape_cache.end()) return hit->second;
     mesh = scene::make_plane(sx, sz, divisions);
     mesh.analytic = {scene::AnalyticKind::Plane, {sx, 0, sz}};
+  } else if (type == "disk") {
+    c.check_keys(*o, path, {"type", "radius", "segments"});
+    float radius = 0.5f;
+    int segments = 64;
+    CANDELA_CHECK(read_key(*o, path, "radius", radius, positive));
+    CANDELA_CHECK(read_key(*o, path, "segments", segments, segs(3)));
+    key << ':' << radius << ':' << segments;
+    if (auto hit = c.shape_cache.find(key.str()); hit != c.shape_cache.end()) return hit->second;
+    mesh = scene::make_disk(radius, segments);
+    mesh.analytic = {scene::AnalyticKind::Disk, {radius, 0, radius}};
   } else if (type == "cylinder" || type == "cone") {
     c.check_keys(*o, path, {"type", "radius", "height", "segments"});
     float radius = 0.5f, height = 1;
@@ -527,7 +538,7 @@ Result<MeshId> parse_shape(Context& c, const Json& j, const std::string& path) {
     mesh = scene::make_torus(major, minor, major_segments, minor_segments);
   } else {
     return fail(join(path, "type"),
-                "unknown shape \"" + type + "\" (cube, sphere, plane, cylinder, cone, torus)");
+                "unknown shape \"" + type + "\" (cube, sphere, plane, disk, cylinder, cone, torus)");
   }
   const MeshId id = static_cast<MeshId>(c.scene.meshes.size());
   c.scene.meshes.push_back(std::move(mesh));
@@ -539,6 +550,23 @@ std::string resolve(const std::string& base_dir, const std::string& file) {
   const std::filesystem::path p(file);
   if (p.is_absolute() || base_dir.empty()) return p.lexically_normal().string();
   return (std::filesystem::path(base_dir) / p).lexically_normal().string();
+}
+
+// environment: {"map": file, "intensity"?, "rotation_deg"?}; the file is resolved against the
+// scene file's folder and decoded here, so a missing or undecodable map fails the load.
+Result<scene::EnvironmentMap> parse_environment_map(Context& c, const Json& j, const std::string& path) {
+  c.check_keys(j, path, {"map", "intensity", "rotation_deg"});
+  const Json* file = member(j, "map");
+  if (!file) return fail(path, "missing \"map\" (an .hdr or .exr file), or give a colour");
+  CANDELA_TRY(const std::string name, string_value(*file, join(path, "map")));
+  float intensity = 1, rotation = 0;
+  CANDELA_CHECK(read_key(j, path, "intensity", intensity, nonneg));
+  CANDELA_CHECK(read_key(j, path, "rotation_deg", rotation, number));
+  auto m = load_environment_map(resolve(c.base_dir, name));
+  if (!m) return fail(join(path, "map"), m.error().to_string());
+  m->intensity = intensity;
+  m->rotation_deg = rotation;
+  return std::move(*m);
 }
 
 // Fills node `id` from JSON object `j`. Messages are relative to the node ("transform.scale:
@@ -701,9 +729,15 @@ Result<scene::Scene> parse(const std::string& text, const std::string& source,
     c.scene.ambient_light = *r;
   }
   if (const Json* v = member(root, "environment")) {
-    auto r = color(*v, "environment");
-    if (!r) return with_file(r.error());
-    c.scene.environment = *r;
+    if (v->is_object()) {
+      auto r = parse_environment_map(c, *v, "environment");
+      if (!r) return with_file(r.error());
+      c.scene.environment_map = std::move(*r);
+    } else {
+      auto r = color(*v, "environment");
+      if (!r) return with_file(r.error());
+      c.scene.environment = *r;
+    }
   }
   if (const Json* v = member(root, "lights")) {
     if (!v->is_array()) return with_file(fail("lights", "expected an array"));

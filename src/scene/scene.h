@@ -24,7 +24,8 @@ constexpr uint32_t kNone = UINT32_MAX;
 // tracer (which intersects it directly); the rasterizer always draws the triangles.
 // None: the triangles are the surface. Sphere: radius size.x at the origin. Plane: the
 // rectangle |x| <= size.x/2, |z| <= size.z/2 in y = 0, facing +y. Box: edge lengths size.
-enum class AnalyticKind : uint8_t { None, Sphere, Plane, Box };
+// Disk: x^2 + z^2 <= size.x^2 in y = 0, facing +y (its mesh is a triangle fan inside it).
+enum class AnalyticKind : uint8_t { None, Sphere, Plane, Box, Disk };
 struct AnalyticShape {
   AnalyticKind kind = AnalyticKind::None;
   Vec3 size;
@@ -165,6 +166,17 @@ struct ImageSettings {
   Color background{0.05f, 0.05f, 0.08f};
 };
 
+// An equirectangular (latitude-longitude) radiance map for the GI renderers. Texel (i, j) covers
+// u in [i, i+1)/width, v in [j, j+1)/height; v = 0 is the zenith (+y), v = 1 the nadir, and
+// u = 0.5 looks toward -z with u growing toward +x (docs/scene-format.md).
+struct EnvironmentMap {
+  std::string name;             // the file, for messages
+  int width = 0, height = 0;
+  std::vector<Color> texels;    // linear radiance, row-major, top row (+y, the zenith) first
+  float intensity = 1;          // multiplies every texel
+  float rotation_deg = 0;       // turns the map about +y (counter-clockwise seen from above)
+};
+
 struct Scene {
   ImageSettings image;
   Camera camera;
@@ -178,6 +190,8 @@ struct Scene {
   // Global illumination: the radiance arriving from every direction that hits nothing (a
   // uniform environment); unset, such rays bring black. The Phong renderers ignore it.
   std::optional<Color> environment;
+  // An equirectangular radiance map; when set it replaces `environment`.
+  std::optional<EnvironmentMap> environment_map;
 };
 
 // One mesh drawn once: the result of flattening the graph.

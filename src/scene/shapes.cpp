@@ -135,6 +135,16 @@ Mesh make_plane(float size_x, float size_z, int divisions) {
   return m;
 }
 
+// The fan's rim vertices lie on the circle, so the fan is inscribed: it misses the slivers
+// between chords and arc (a fraction 1 - sin(2 pi / n) n / (2 pi) of the area, 0.16% at 64).
+Mesh make_disk(float radius, int segments) {
+  segments = at_least(segments, 3);
+  Mesh m;
+  m.name = "disk";
+  push_cap(m, make_ring(segments), segments, radius, 0, true);
+  return m;
+}
+
 Mesh make_cylinder(float radius, float height, int segments) {
   segments = at_least(segments, 3);
   Mesh m;

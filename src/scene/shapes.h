@@ -9,6 +9,7 @@ namespace candela::scene {
 Mesh make_cube(float size = 1);                                   // [-size/2, size/2]^3
 Mesh make_uv_sphere(float radius = 1, int segments = 32, int rings = 16);
 Mesh make_plane(float size_x = 1, float size_z = 1, int divisions = 1);  // in y = 0, facing +y
+Mesh make_disk(float radius = 0.5f, int segments = 64);  // a fan in y = 0, facing +y
 Mesh make_cylinder(float radius = 0.5f, float height = 1, int segments = 32);  // axis y, capped
 Mesh make_cone(float radius = 0.5f, float height = 1, int segments = 32);      // apex at +h/2
 Mesh make_torus(float major_radius = 1, float minor_radius = 0.25f, int major_segments = 48,

@@ -29,8 +29,8 @@ void orthonormal_basis(Vec3 n, Vec3& t, Vec3& b) {
   b = {c, sign + n.y * n.y * a, -n.y};
 }
 
-Vec3 sample_cosine_hemisphere(Vec3 n, float u1, float u2) {
-  // Concentric disk (Shirley and Chiu 1997), lifted to the hemisphere.
+Vec2 sample_concentric_disk(float u1, float u2) {
+  // Shirley and Chiu 1997: squares to rings, so strata stay compact and the density is uniform.
   const float ox = 2 * u1 - 1, oy = 2 * u2 - 1;
   float r = 0, phi = 0;
   if (ox != 0 || oy != 0) {
@@ -40,7 +40,13 @@ Vec3 sample_cosine_hemisphere(Vec3 n, float u1, float u2) {
       r = oy, phi = kPi / 2 - (kPi / 4) * (ox / oy);
     }
   }
-  const float x = r * std::cos(phi), y = r * std::sin(phi);
+  return {r * std::cos(phi), r * std::sin(phi)};
+}
+
+Vec3 sample_cosine_hemisphere(Vec3 n, float u1, float u2) {
+  // A concentric-disk point lifted to the hemisphere (Malley's method).
+  const Vec2 d = sample_concentric_disk(u1, u2);
+  const float x = d.x, y = d.y;
   const float z = std::sqrt(std::max(0.0f, 1 - x * x - y * y));
   Vec3 t, b;
   orthonormal_basis(n, t, b);

@@ -9,6 +9,7 @@
 
 #include "core/fixed.h"
 #include "core/timer.h"
+#include "shading/color_space.h"
 #include "trace/integrators/photon_map.h"
 #include "trace/sampling/rng.h"
 
@@ -17,7 +18,7 @@ namespace {
 
 constexpr uint64_t kPathSalt = 0x70a7f00dull;
 
-float luminance(Color c) { return 0.2126f * c.x + 0.7152f * c.y + 0.0722f * c.z; }
+using shading::luminance;
 
 }  // namespace
 
@@ -67,8 +68,7 @@ Result<std::unique_ptr<GiFrame>> prepare_gi(const scene::Scene& scene, const GiS
   if (!ts) return ts.error();
   f.trace = std::move(ts).value();
   f.scene.trace = &f.trace;
-  f.scene.lights = build_light_set(f.trace);
-  f.scene.environment = scene.environment.value_or(Color{});
+  f.scene.lights = build_light_set(f.trace, settings.light_pick);
   f.ms_build = sw.milliseconds();
   if (settings.method == GiMethod::Photon) {
     Stopwatch ps;

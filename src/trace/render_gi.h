@@ -38,6 +38,7 @@ struct GiSettings {
   PathSettings path;
   PhotonSettings photon;
   AccelKind accel = AccelKind::Bvh;
+  LightPick light_pick = LightPick::Power;  // Uniform: for comparisons (--light-pick)
   bool progress = false;
 };
 

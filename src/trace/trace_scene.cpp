@@ -20,14 +20,6 @@ bool finite_matrix(const Mat4& m) {
   return true;
 }
 
-Bounds3 shape_bounds(const scene::AnalyticShape& s) {
-  Bounds3 b;
-  Vec3 h = s.kind == scene::AnalyticKind::Sphere ? Vec3{s.size.x, s.size.x, s.size.x} : s.size * 0.5f;
-  b.extend(-h);
-  b.extend(h);
-  return b;
-}
-
 Bounds3 transform_bounds(const Mat4& m, const Bounds3& b) {
   Bounds3 out;
   if (b.empty()) return out;

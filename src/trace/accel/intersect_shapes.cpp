@@ -35,6 +35,15 @@ std::optional<float> intersect_plane(Vec3 o, Vec3 d, float size_x, float size_z,
   return t;
 }
 
+std::optional<float> intersect_disk(Vec3 o, Vec3 d, float radius, float t_max) {
+  if (d.y == 0) return std::nullopt;
+  const float t = -o.y / d.y;
+  if (!(t > 0 && t < t_max)) return std::nullopt;
+  const float x = o.x + t * d.x, z = o.z + t * d.z;
+  if (x * x + z * z > radius * radius) return std::nullopt;
+  return t;
+}
+
 std::optional<float> intersect_box(Vec3 o, Vec3 d, Vec3 half, float t_max) {
   float t0 = -kInfinity, t1 = kInfinity;
   for (int a = 0; a < 3; ++a) {
@@ -59,9 +68,21 @@ std::optional<float> intersect_shape(const scene::AnalyticShape& s, Vec3 o, Vec3
     case scene::AnalyticKind::Sphere: return intersect_sphere(o, d, s.size.x, t_max);
     case scene::AnalyticKind::Plane: return intersect_plane(o, d, s.size.x, s.size.z, t_max);
     case scene::AnalyticKind::Box: return intersect_box(o, d, s.size * 0.5f, t_max);
+    case scene::AnalyticKind::Disk: return intersect_disk(o, d, s.size.x, t_max);
     case scene::AnalyticKind::None: break;
   }
   return std::nullopt;
+}
+
+Bounds3 shape_bounds(const scene::AnalyticShape& s) {
+  const float r = s.size.x;
+  const Vec3 h = s.kind == scene::AnalyticKind::Sphere ? Vec3{r, r, r}
+                 : s.kind == scene::AnalyticKind::Disk ? Vec3{r, 0, r}
+                                                       : s.size * 0.5f;
+  Bounds3 b;
+  b.extend(-h);
+  b.extend(h);
+  return b;
 }
 
 ShapeSurface shape_surface(const scene::AnalyticShape& s, Vec3 o, Vec3 d, float t) {
@@ -85,6 +106,13 @@ ShapeSurface shape_surface(const scene::AnalyticShape& s, Vec3 o, Vec3 d, float 
       out.p_error = {gamma(5) * std::fabs(p.x), 0, gamma(5) * std::fabs(p.z)};
       out.n = {0, 1, 0};
       out.uv = {p.x / s.size.x + 0.5f, 0.5f - p.z / s.size.z};
+      break;
+    case scene::AnalyticKind::Disk:
+      p.y = 0;
+      out.p = p;
+      out.p_error = {gamma(5) * std::fabs(p.x), 0, gamma(5) * std::fabs(p.z)};
+      out.n = {0, 1, 0};
+      out.uv = {0.5f + 0.5f * p.x / s.size.x, 0.5f - 0.5f * p.z / s.size.x};  // as make_disk
       break;
     case scene::AnalyticKind::Box: {
       const Vec3 h = s.size * 0.5f;

@@ -46,36 +46,40 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, Ray ray, Sam
                     PathCounts& counts) {
   const TraceScene& s = *g.trace;
   Color L, beta{1, 1, 1};
-  bool specular = true;  // the last bounce was a delta lobe (or the camera): no MIS on emission
+  // The last bounce was a delta lobe (or the camera), or no light is sampled: no MIS on emission.
+  bool specular = true;
   float prev_pdf = 0;
   Vec3 prev_p;
   ++counts.camera;
   for (int depth = 0;; ++depth) {
     SceneHit hit;
     if (!intersect(s, ray, hit)) {
-      L += beta * g.environment;
+      if (g.lights.environment) {
+        const Vec3 w = normalize(ray.d);
+        const float mis = specular ? 1.0f : power_heuristic(prev_pdf, environment_light_pdf(g.lights, w));
+        L += beta * escaped_radiance(g.lights, w) * mis;
+      }
       break;
     }
     const SurfacePoint sp = surface_point(s, ray, hit);
     const scene::Material& m = s.scene->materials[sp.material];
     const Vec3 wo = -normalize(ray.d);
     if (const uint32_t a = g.lights.area_of_instance[hit.instance]; a != kNoHit) {
-      const AreaLight& light = g.lights.area[a];
-      const Color le = area_emission(light, sp.ng, wo);
+      const Color le = area_emission(g.lights.area[a], sp.ng, wo);
       if (max_component(le) > 0) {
-        const float w = specular ? 1.0f : power_heuristic(prev_pdf, light_pdf(g.lights, light, prev_p, sp.p, sp.ng));
+        const float w = specular ? 1.0f : power_heuristic(prev_pdf, light_pdf(g.lights, a, prev_p, sp.p, sp.ng));
         L += beta * le * w;
       }
     }
     if (depth >= settings.max_depth) break;
     const Bsdf b = make_bsdf(m, base_color(m, sp), sp.ng, sp.ns, wo);
     if (b.black()) break;
-    if (b.has_smooth()) L += beta * direct_light(g, sp, b, wo, rng, counts, true);
+    if (settings.nee && b.has_smooth()) L += beta * direct_light(g, sp, b, wo, rng, counts, true);
     const float ul = rng.next(), u1 = rng.next(), u2 = rng.next();
     const std::optional<BsdfSample> bs = bsdf_sample(b, wo, ul, u1, u2);
     if (!bs) break;
     beta = beta * bs->weight;
-    specular = bs->delta;
+    specular = bs->delta || !settings.nee;
     prev_pdf = bs->pdf;
     prev_p = sp.p;
     ray.o = offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi);

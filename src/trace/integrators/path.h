@@ -4,8 +4,9 @@
 // sampled (next-event estimation) and the BSDF is sampled for the next direction; emission found
 // by either strategy is weighted by the power heuristic (Veach and Guibas 1995, "Optimally
 // combining sampling techniques"), so each light path is counted once. Delta lights and delta
-// lobes take their full weight. Paths end at max_depth bounces, on escape (environment
-// radiance), or by Russian roulette after rr_depth bounces (survival = max throughput, <= 0.95).
+// lobes take their full weight. An escaping ray reads the environment, weighted against the
+// environment's own light sample by the same heuristic. Paths end at max_depth bounces, on
+// escape, or by Russian roulette after rr_depth bounces (survival = max throughput, <= 0.95).
 #pragma once
 #include <cstdint>
 
@@ -32,6 +33,7 @@ namespace candela::trace {
 struct PathSettings {
   int max_depth = 16;
   int rr_depth = 3;
+  bool nee = true;  // false: BSDF sampling alone finds the lights (to measure what NEE buys)
 };
 
 struct PathCounts {
@@ -43,11 +45,11 @@ struct PathCounts {
   }
 };
 
-// What every GI integrator reads: the scene prepared for rays, its lights and the environment.
+// What every GI integrator reads: the scene prepared for rays and its lights (the environment,
+// the radiance of escaping rays, is one of them).
 struct GiScene {
   const TraceScene* trace = nullptr;
   LightSet lights;
-  Color environment;  // radiance of escaping rays (black when the scene sets none)
 };
 
 Color path_radiance(const GiScene& g, const PathSettings& settings, Ray ray, SampleRng& rng,

@@ -18,12 +18,12 @@ constexpr int kGatherDeltaBounces = 4;  // delta bounces a final-gather ray may 
 
 // Traces photons [begin, end) of one emission; caustic: store only L S+ D paths.
 void trace_photons(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, uint64_t seed, float inv_n,
-                   float scene_radius, Vec3 center, size_t begin, size_t end, bool caustic,
+                   size_t begin, size_t end, bool caustic,
                    std::vector<Photon>& out) {
   for (size_t i = begin; i < end; ++i) {
     SampleRng rng = SampleRng::make(static_cast<uint32_t>(i), map_id, static_cast<uint32_t>(i >> 32), seed);
     const float u0 = rng.next(), u1 = rng.next(), u2 = rng.next(), u3 = rng.next(), u4 = rng.next();
-    const EmittedPhoton e = emit_photon(g.lights, u0, u1, u2, u3, u4, scene_radius, center);
+    const EmittedPhoton e = emit_photon(g.lights, u0, u1, u2, u3, u4);
     Color power = e.power * inv_n;
     if (!(max_component(power) > 0)) continue;
     Ray ray;
@@ -58,7 +58,7 @@ void trace_photons(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, 
 }
 
 PhotonKdTree shoot(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, uint64_t seed, int count,
-                   float scene_radius, Vec3 center, bool caustic, parallel::Executor& ex) {
+                   bool caustic, parallel::Executor& ex) {
   constexpr size_t kChunk = 4096;
   const size_t n = static_cast<size_t>(std::max(0, count));
   const size_t chunks = (n + kChunk - 1) / kChunk;
@@ -66,7 +66,7 @@ PhotonKdTree shoot(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, 
   const float inv_n = n ? 1.0f / static_cast<float>(n) : 0;
   ex.parallel_for(chunks, 1, [&](size_t b, size_t e) {
     for (size_t c = b; c < e; ++c)
-      trace_photons(g, ps, map_id, seed, inv_n, scene_radius, center, c * kChunk, std::min(n, (c + 1) * kChunk),
+      trace_photons(g, ps, map_id, seed, inv_n, c * kChunk, std::min(n, (c + 1) * kChunk),
                     caustic, parts[c]);
   });
   std::vector<Photon> all;
@@ -78,27 +78,10 @@ PhotonKdTree shoot(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, 
 
 PhotonMaps build_photon_maps(const GiScene& g, const PhotonSettings& ps, const PathSettings&, uint64_t seed,
                              parallel::Executor& ex) {
-  Bounds3 box;  // of the instances' world-space box corners (directional photons start outside it)
-  for (const TraceInstance& ti : g.trace->instances) {
-    Bounds3 ob;
-    if (ti.accel != kNoHit) {
-      ob = g.trace->meshes[ti.accel].bounds;
-    } else {
-      const Vec3 h = ti.shape.kind == scene::AnalyticKind::Sphere ? Vec3{1, 1, 1} * ti.shape.size.x : ti.shape.size * 0.5f;
-      ob.extend(-h), ob.extend(h);
-    }
-    if (ob.empty()) continue;
-    for (int c = 0; c < 8; ++c)
-      box.extend(transform_point(ti.world_from_object, Vec3{c & 1 ? ob.hi.x : ob.lo.x, c & 2 ? ob.hi.y : ob.lo.y,
-                                                            c & 4 ? ob.hi.z : ob.lo.z}));
-  }
-  if (box.empty()) box.extend({-1, -1, -1}), box.extend({1, 1, 1});
-  const Vec3 center = (box.lo + box.hi) * 0.5f;
-  const float radius = 0.5f * length(box.hi - box.lo);
   PhotonMaps maps;
-  maps.radius = ps.max_radius > 0 ? ps.max_radius : 0.05f * radius;
-  maps.global = shoot(g, ps, 1, seed, ps.global_photons, radius, center, false, ex);
-  maps.caustic = shoot(g, ps, 2, seed, ps.caustic_photons, radius, center, true, ex);
+  maps.radius = ps.max_radius > 0 ? ps.max_radius : 0.05f * g.lights.scene_radius;
+  maps.global = shoot(g, ps, 1, seed, ps.global_photons, false, ex);
+  maps.caustic = shoot(g, ps, 2, seed, ps.caustic_photons, true, ex);
   return maps;
 }
 
@@ -134,7 +117,7 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
   for (int depth = 0; depth <= path.max_depth; ++depth) {
     SceneHit hit;
     if (!intersect(s, ray, hit)) {
-      L += beta * g.environment;
+      L += beta * escaped_radiance(g.lights, normalize(ray.d));
       break;
     }
     const SurfacePoint sp = surface_point(s, ray, hit);
@@ -161,10 +144,9 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
           for (int d = 0; d <= kGatherDeltaBounces; ++d) {
             SceneHit gh;
             ++counts.bounce;
-            if (!intersect(s, gr, gh)) {
-              here += w * g.environment * (1.0f / static_cast<float>(ps.gather_rays));
-              break;
-            }
+            // An escaping gather ray adds nothing: the environment is a light, so its direct
+            // part is direct_light's and its caustics are the caustic map's.
+            if (!intersect(s, gr, gh)) break;
             const SurfacePoint gp = surface_point(s, gr, gh);
             const scene::Material& gm = s.scene->materials[gp.material];
             const Vec3 gwo = -normalize(gr.d);

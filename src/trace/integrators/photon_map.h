@@ -1,6 +1,7 @@
 // Photon mapping (Jensen 1996, "Global illumination using photon maps"; Jensen 2001, "Realistic
 // Image Synthesis Using Photon Mapping"). Pass 1, in the lights and scene, out two photon maps:
-// photons are emitted from the lights in proportion to power, scattered by the BSDFs with
+// photons are emitted from the lights in proportion to power (the environment too, from a disk
+// of the scene's radius facing each sampled direction), scattered by the BSDFs with
 // Russian roulette (survival = the max component of the sample's weight), and stored at every
 // non-delta hit in the global map; a second emission stores only photons that reached a
 // non-delta surface after one or more delta (mirror/glass) bounces, in the caustic map.
