@@ -8,6 +8,7 @@
 // - white furnace with a constant map of 1: a diffuse sphere of albedo 0.5 shows 0.5 within
 //   noise, like the uniform colour, for the path tracer; the photon mapper's global map alone
 //   (photons emitted from the environment) within 5%; the background reads exactly 1;
+// - thread-count determinism (1 vs 3 threads, bit-identical) on examples/sky_spheres.json;
 // - a map that is black but for a 2x2-texel patch of 5000 over a Lambert plane: NEE with importance
 //   sampling and BSDF sampling alone agree on the mean within 4 standard errors, and BSDF
 //   sampling's variance per sample is over 20 times larger (measured 63x).
@@ -219,4 +220,29 @@ TEST(GiEnvironment, ImportanceSamplingBeatsBsdfSamplingOnASmallBrightPatch) {
   EXPECT_GT(bsdf.pixel_variance, 20 * nee.pixel_variance)
       << "variance per sample: bsdf " << bsdf.pixel_variance << ", nee " << nee.pixel_variance;
   std::filesystem::remove(file);
+}
+
+TEST(GiEnvironment, ThreadCountDeterminismWithMapAndDisk) {
+  auto s = io::load_scene_file(std::string(CANDELA_EXAMPLES) + "/sky_spheres.json");
+  ASSERT_TRUE(s.ok()) << s.error().to_string();
+  ASSERT_TRUE(s->environment_map.has_value());
+  for (GiMethod method : {GiMethod::Path, GiMethod::Photon}) {
+    GiSettings g;
+    g.method = method;
+    g.spp = 2;
+    g.photon.global_photons = 10000;
+    g.photon.caustic_photons = 10000;
+    g.photon.gather_rays = 1;
+    g.threads = 1;
+    TraceImage a, b;
+    render_mean(*s, g, 24, 24, &a);
+    g.threads = 3;
+    render_mean(*s, g, 24, 24, &b);
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    for (size_t i = 0; i < a.pixels.size(); ++i) {
+      ASSERT_EQ(a.pixels[i].x, b.pixels[i].x) << i;
+      ASSERT_EQ(a.pixels[i].y, b.pixels[i].y) << i;
+      ASSERT_EQ(a.pixels[i].z, b.pixels[i].z) << i;
+    }
+  }
 }

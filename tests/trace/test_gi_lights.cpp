@@ -9,7 +9,9 @@
 // - every photon from a lone disk light carries its full power pi A L, from a point on the disk;
 // - pick probabilities are proportional to power for area (pi A L, x2 two-sided), point (4 pi I),
 //   spot (2 pi (1 - (cos_i + cos_o)/2) I) and directional (pi R^2 E) lights; a bright and a dim
-//   light render the same mean with power and uniform picking.
+//   light render the same mean with power and uniform picking;
+// - examples/cornell_disk.json (disk light of the quad's area) renders the mean of
+//   cornell_diffuse.json within noise.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -207,4 +209,19 @@ TEST(GiLights, PowerAndUniformPickingRenderTheSameMean) {
   std::printf("picking: power %.5f +- %.5f, uniform %.5f +- %.5f\n", power.value, power.stderr_, uniform.value,
               uniform.stderr_);
   EXPECT_LT(power.stderr_, uniform.stderr_);  // the bright light dominates: picking it pays
+}
+
+TEST(GiLights, DiskAndQuadCornellBoxesAgree) {
+  // examples/cornell_disk.json is cornell_diffuse.json with the quad light replaced by a disk of
+  // the same area and radiance: the same power, so the image means agree within 4 standard
+  // errors (the light's shape changes the picture only near the ceiling).
+  auto quad = io::load_scene_file(std::string(CANDELA_EXAMPLES) + "/cornell_diffuse.json");
+  auto disk = io::load_scene_file(std::string(CANDELA_EXAMPLES) + "/cornell_disk.json");
+  ASSERT_TRUE(quad.ok() && disk.ok());
+  GiSettings g;
+  g.spp = 64;
+  const Mean a = render_mean(*quad, g, 32, 32);
+  const Mean b = render_mean(*disk, g, 32, 32);
+  std::printf("cornell: quad %.5f +- %.5f, disk %.5f +- %.5f\n", a.value, a.stderr_, b.value, b.stderr_);
+  EXPECT_NEAR(a.value, b.value, 4 * std::hypot(a.stderr_, b.stderr_));
 }
