@@ -162,5 +162,27 @@ TEST(Cli, ViewsRenderEveryCameraFromOneLoad) {
   EXPECT_EQ(run("render -o " + out.string() + " --views " + views.string()).status, 1);
 }
 
+TEST(Cli, EnvironmentMapSceneRendersWithEitherLightPick) {
+  for (const char* pick : {"power", "uniform"}) {
+    const fs::path out = temp(std::string("sky_") + pick + ".png");
+    fs::remove(out);
+    const CliRun r = run("render " + std::string(CANDELA_EXAMPLES) + "/sky_spheres.json --renderer path --spp 1 " +
+                         "--width 48 --height 27 --light-pick " + pick + " -o " + out.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    auto img = io::read_png(out.string());
+    ASSERT_TRUE(img);
+    EXPECT_EQ(img->width, 48);
+  }
+  EXPECT_EQ(run("render --light-pick sideways").status, 2);
+}
+
+TEST(Cli, MissingEnvironmentMapIsExitOneNamingTheFile) {
+  const fs::path scene = temp("env_missing.json");
+  std::ofstream(scene) << R"({"environment": {"map": "no_such_sky.hdr"}})";
+  const CliRun r = run("render " + scene.string() + " --renderer path -o " + temp("x.png").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.output.find("no_such_sky.hdr"), std::string::npos) << r.output;
+}
+
 }  // namespace
 }  // namespace candela::test

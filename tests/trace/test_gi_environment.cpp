@@ -4,7 +4,7 @@
 // - the solid-angle density integrates to 1 over the sphere (1%, a 1024x512 quadrature) and a
 //   sample's density equals environment_pdf in its direction;
 // - a missing, an undecodable and an absurdly large (header only) map are errors naming the
-//   file; an .hdr written and read back keeps its texels to RGBE precision;
+//   file; an .hdr written and read back keeps its texels to RGBE precision, a float .exr exactly;
 // - white furnace with a constant map of 1: a diffuse sphere of albedo 0.5 shows 0.5 within
 //   noise, like the uniform colour, for the path tracer; the photon mapper's global map alone
 //   (photons emitted from the environment) within 5%; the background reads exactly 1;
@@ -21,6 +21,7 @@
 #include <string>
 
 #include "io/environment_file.h"
+#include "io/exr_file.h"
 #include "io/scene_file.h"
 #include "trace/environment.h"
 #include "trace/render_gi.h"
@@ -158,6 +159,28 @@ TEST(GiEnvironment, LoadErrorsNameTheFile) {
   ASSERT_EQ(e->height, 32);
   for (size_t i = 0; i < m.texels.size(); ++i) ASSERT_NEAR(e->texels[i].x, m.texels[i].x, 0.01f * m.texels[i].x) << i;
   for (const std::string& f : {garbage, huge, ok}) std::filesystem::remove(f);
+}
+
+TEST(GiEnvironment, ExrMapLoadsItsFloats) {
+  // A 4x2 float EXR (R, G, B; rows top first) comes back exactly, top row first.
+  const std::string file = temp_file("map.exr");
+  std::vector<io::ExrChannel> ch{{"R", {}}, {"G", {}}, {"B", {}}};
+  for (int i = 0; i < 8; ++i) {
+    ch[0].values.push_back(float(i) * 0.5f);
+    ch[1].values.push_back(1000.0f + float(i));
+    ch[2].values.push_back(1e-3f * float(i));
+  }
+  ASSERT_TRUE(io::write_exr(file, 4, 2, ch).ok());
+  auto m = io::load_environment_map(file);
+  ASSERT_TRUE(m.ok()) << m.error().to_string();
+  ASSERT_EQ(m->width, 4);
+  ASSERT_EQ(m->height, 2);
+  for (size_t i = 0; i < 8; ++i) {
+    EXPECT_EQ(m->texels[i].x, ch[0].values[i]) << i;
+    EXPECT_EQ(m->texels[i].y, ch[1].values[i]) << i;
+    EXPECT_EQ(m->texels[i].z, ch[2].values[i]) << i;
+  }
+  std::filesystem::remove(file);
 }
 
 TEST(GiEnvironment, ConstantMapIsAWhiteFurnace) {
