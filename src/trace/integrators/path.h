@@ -4,8 +4,9 @@
 // sampled (next-event estimation) and the BSDF is sampled for the next direction; emission found
 // by either strategy is weighted by the power heuristic (Veach and Guibas 1995, "Optimally
 // combining sampling techniques"), so each light path is counted once. Delta lights and delta
-// lobes take their full weight. Paths end at max_depth bounces, on escape (environment
-// radiance), or by Russian roulette after rr_depth bounces (survival = max throughput, <= 0.95).
+// lobes take their full weight. An escaping ray reads the environment, weighted against the
+// environment's own light sample by the same heuristic. Paths end at max_depth bounces, on
+// escape, or by Russian roulette after rr_depth bounces (survival = max throughput, <= 0.95).
 // Surfaces come from find_surface (surface_shading.h): Mask cut-outs are skipped and a Blend
 // surface is passed with probability 1 - alpha, drawn from the sample's own stream. Textures are
 // filtered at the camera ray's cone while the path has only taken delta bounces, at level 0
@@ -38,6 +39,7 @@ namespace candela::trace {
 struct PathSettings {
   int max_depth = 16;
   int rr_depth = 3;
+  bool nee = true;  // false: BSDF sampling alone finds the lights (to measure what NEE buys)
 };
 
 struct PathCounts {
@@ -50,11 +52,11 @@ struct PathCounts {
   }
 };
 
-// What every GI integrator reads: the scene prepared for rays, its lights and the environment.
+// What every GI integrator reads: the scene prepared for rays and its lights (the environment,
+// the radiance of escaping rays, is one of them).
 struct GiScene {
   const TraceScene* trace = nullptr;
   LightSet lights;
-  Color environment;  // radiance of escaping rays (black when the scene sets none)
 };
 
 // ray.d unit; cone: the camera ray's (ray_cone.h).
