@@ -23,17 +23,30 @@ struct RayCone {
   float at(float distance) const { return width + spread * distance; }
 };
 
-// The cone of the camera ray r (as made by camera_ray for c): spread = the angle of one pixel,
-// atan(2 tan(fov_y / 2) / height), and the width the pixel has where r starts (on the near
-// plane). Orthographic: no spread, the width of a pixel.
-RayCone camera_ray_cone(const CameraRays& c, const Ray& r);
+// What every camera ray's cone derives from, computed once per frame: spread = the angle of one
+// pixel, atan(2 tan(fov_y / 2) / height); orthographic: no spread, the width of a pixel.
+struct CameraCone {
+  float spread = 0, ortho_width = 0;
+  Vec3 eye;
+};
+CameraCone make_camera_cone(const CameraRays& c);
+
+// The cone of camera ray r: the width the pixel has where r starts (on the near plane, at
+// |r.o - eye| from the cone's apex).
+inline RayCone camera_ray_cone(const CameraCone& c, const Ray& r) {
+  if (c.spread == 0) return {c.ortho_width, 0};
+  return {c.spread * length(r.o - c.eye), c.spread};
+}
 
 // A secondary ray leaving a hit at distance t along the incoming cone.
-inline RayCone continue_cone(const RayCone& c, float t) { return {c.at(t), c.spread}; }
+inline RayCone continue_cone(const RayCone& c, float t) {
+  return {c.at(t), c.spread};
+}
 
 // lambda for texture `tex` at a hit where the cone is `width` wide, `cos_theta` = dot(unit ray
 // direction, unit normal), and the uv derivatives (world units per unit of uv) are dpdu, dpdv.
 // 0 (the finest level) for a zero-width cone; the top level for degenerate uv.
-float cone_texture_lod(const scene::Texture& tex, Vec3 dpdu, Vec3 dpdv, float width, float cos_theta);
+float cone_texture_lod(const scene::Texture& tex, Vec3 dpdu, Vec3 dpdv, float width,
+                       float cos_theta);
 
 }  // namespace candela::trace

@@ -42,6 +42,7 @@ Result<TraceStats> render_trace(const scene::Scene& scene, const TraceSettings& 
   const size_t tiles = size_t(tiles_x) * tiles_y;
   std::vector<RayCounts> tile_counts(tiles);
   const WhittedSettings ws{settings.max_depth, settings.min_weight};
+  const CameraCone cone = make_camera_cone(*camera);
   const uint32_t spp = static_cast<uint32_t>(settings.spp);
   const float inv_spp = 1.0f / static_cast<float>(spp);
   std::atomic<size_t> done{0};
@@ -62,7 +63,7 @@ Result<TraceStats> render_trace(const scene::Scene& scene, const TraceSettings& 
             const Ray ray = camera_ray(*camera, static_cast<float>(x) + 0.5f + off.x,
                                        static_cast<float>(y) + 0.5f + off.y);
             ++counts.primary;
-            sum += whitted_radiance(*ts, ws, ray, camera_ray_cone(*camera, ray), 0, 1.0f, counts, scratch);
+            sum += whitted_radiance(*ts, ws, ray, camera_ray_cone(cone, ray), 0, 1.0f, counts, scratch);
           }
           image.pixels[size_t(row) * width + x] = sum * inv_spp;
         }

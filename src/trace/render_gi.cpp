@@ -98,6 +98,7 @@ PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t
   while ((side + 1) * (side + 1) <= count) ++side;
   const bool stratified = count > 1 && side * side == count;
   std::atomic<size_t> done{0};
+  const CameraCone camera_cone = make_camera_cone(f.camera);
   executor.parallel_for(tiles, 1, [&](size_t begin, size_t end) {
     for (size_t t = begin; t < end; ++t) {
       PathCounts& counts = tile_counts[t];
@@ -123,7 +124,7 @@ PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t
             }
             const Ray ray = camera_ray(f.camera, static_cast<float>(x) + 0.5f + off.x,
                                        static_cast<float>(y) + 0.5f + off.y);
-            const RayCone cone = camera_ray_cone(f.camera, ray);
+            const RayCone cone = camera_ray_cone(camera_cone, ray);
             const Color c = settings.method == GiMethod::Photon
                                 ? photon_radiance(f.scene, *f.photons, settings.photon, settings.path, ray, cone, rng, counts)
                                 : path_radiance(f.scene, settings.path, ray, cone, rng, counts);

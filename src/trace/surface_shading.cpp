@@ -3,10 +3,8 @@
 
 #include <cmath>
 
-#include "shading/checker.h"
 #include "shading/normal_map.h"
 #include "shading/texture.h"
-#include "trace/ray_offset.h"
 
 namespace candela::trace {
 namespace {
@@ -33,8 +31,8 @@ TexCoords tex_coords(const scene::TextureRef& ref, const SurfacePoint& sp) {
   return c;
 }
 
-scene::Texel lookup(const scene::Texture& tex, const scene::TextureRef& ref, const SurfacePoint& sp, float cos,
-                    float cone_width, float* lod_out) {
+scene::Texel lookup(const scene::Texture& tex, const scene::TextureRef& ref, const SurfacePoint& sp,
+                    float cos, float cone_width, float* lod_out) {
   const TexCoords c = tex_coords(ref, sp);
   const float lod = cone_texture_lod(tex, c.dpdu, c.dpdv, cone_width, cos);
   if (lod_out) *lod_out = lod;
@@ -43,8 +41,8 @@ scene::Texel lookup(const scene::Texture& tex, const scene::TextureRef& ref, con
 
 // The tangent frame: t along dP/du, b along dP/dv, both made orthogonal to n. n itself when
 // uv does not vary over the surface.
-Vec3 normal_mapped(const scene::Texture& tex, const scene::TextureRef& ref, const SurfacePoint& sp, float cos,
-                   float cone_width) {
+Vec3 normal_mapped(const scene::Texture& tex, const scene::TextureRef& ref, const SurfacePoint& sp,
+                   float cos, float cone_width) {
   const TexCoords c = tex_coords(ref, sp);
   const Vec3 n = sp.ns;
   const Vec3 t = c.dpdu - n * dot(n, c.dpdu);
@@ -61,7 +59,8 @@ Vec3 normal_mapped(const scene::Texture& tex, const scene::TextureRef& ref, cons
 
 }  // namespace
 
-SurfaceShading shade_surface(const TraceScene& s, const SurfacePoint& sp, Vec3 dir, float cone_width) {
+SurfaceShading shade_textured(const TraceScene& s, const SurfacePoint& sp, Vec3 dir,
+                              float cone_width) {
   const scene::Scene& sc = *s.scene;
   const scene::Material& m = sc.materials[sp.material];
   SurfaceShading out;
@@ -69,7 +68,6 @@ SurfaceShading shade_surface(const TraceScene& s, const SurfacePoint& sp, Vec3 d
   out.alpha = m.opacity;
   out.ns = sp.ns;
   out.emission = m.emissive;
-  if (!sp.textured) return out;  // the one branch untextured materials pay
   const float cos = dot(normalize(dir), sp.ng);
   if (const scene::Texture* tex = texture_of(sc, m.color_texture)) {
     const scene::Texel t = lookup(*tex, m.color_texture, sp, cos, cone_width, &out.lod);
@@ -91,30 +89,10 @@ float surface_alpha(const TraceScene& s, const SurfacePoint& sp) {
   const scene::Material& m = sc.materials[sp.material];
   float alpha = m.opacity;
   if (const scene::Texture* tex = texture_of(sc, m.color_texture))
-    alpha *= shading::sample(*tex, m.color_texture, shading::apply_uv_transform(m.color_texture.transform, sp.uv), 0)
+    alpha *= shading::sample(*tex, m.color_texture,
+                             shading::apply_uv_transform(m.color_texture.transform, sp.uv), 0)
                  .a;
   return alpha;
-}
-
-bool find_surface(const TraceScene& s, const Ray& ray, const RayCone& cone, SampleRng* rng, SurfaceHit& out,
-                  uint64_t& passes) {
-  out.segment = ray;
-  out.distance = 0;
-  for (int layer = 0;; ++layer) {
-    if (!intersect(s, out.segment, out.hit)) return false;
-    out.sp = surface_point(s, out.segment, out.hit);
-    const float distance = out.distance + out.hit.t;
-    out.sh = shade_surface(s, out.sp, out.segment.d, cone.at(distance));
-    const scene::Material& m = s.scene->materials[out.sp.material];
-    bool skip = alpha_cut(m, out.sh.alpha);
-    if (!skip && rng && m.alpha_mode == scene::AlphaMode::Blend && out.sh.alpha < 1)
-      skip = !(out.sh.alpha > 0) || !(rng->next() < out.sh.alpha);
-    if (!skip || layer >= kMaxAlphaLayers) return true;
-    ++passes;
-    out.segment.o = offset_ray_origin(out.sp.p, out.sp.p_error, out.sp.ng, out.segment.d);
-    out.segment.t_max -= out.hit.t;
-    out.distance = distance;
-  }
 }
 
 }  // namespace candela::trace

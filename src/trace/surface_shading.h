@@ -12,7 +12,9 @@
 #pragma once
 #include <cstdint>
 
+#include "shading/checker.h"
 #include "trace/ray_cone.h"
+#include "trace/ray_offset.h"
 #include "trace/sampling/rng.h"
 #include "trace/trace_scene.h"
 
@@ -24,12 +26,27 @@ constexpr int kMaxAlphaLayers = 64;
 struct SurfaceShading {
   Color base{1, 1, 1};
   float alpha = 1;
-  Vec3 ns;          // unit, on the same side as SurfacePoint::ng (like SurfacePoint::ns)
+  Vec3 ns;  // unit, on the same side as SurfacePoint::ng (like SurfacePoint::ns)
   Color emission;
-  float lod = 0;    // the colour texture's level (0 without one): what the ray cone chose
+  float lod = 0;  // the colour texture's level (0 without one): what the ray cone chose
 };
 
-SurfaceShading shade_surface(const TraceScene& s, const SurfacePoint& sp, Vec3 dir, float cone_width);
+// The textured case, out of line; shade_surface below is inline so that untextured hits (one
+// branch) cost what the plain colour did before textures.
+SurfaceShading shade_textured(const TraceScene& s, const SurfacePoint& sp, Vec3 dir,
+                              float cone_width);
+
+inline SurfaceShading shade_surface(const TraceScene& s, const SurfacePoint& sp, Vec3 dir,
+                                    float cone_width) {
+  if (sp.textured) return shade_textured(s, sp, dir, cone_width);
+  const scene::Material& m = s.scene->materials[sp.material];
+  SurfaceShading out;
+  out.base = shading::checker_color(m, sp.p_object) * sp.vertex_color;
+  out.alpha = m.opacity;
+  out.ns = sp.ns;
+  out.emission = m.emissive;
+  return out;
+}
 
 // Alpha at sp for an alpha-tested shadow query (colour texture at level 0; opacity alone
 // without a texture).
@@ -40,12 +57,13 @@ inline bool alpha_cut(const scene::Material& m, float alpha) {
   return m.alpha_mode == scene::AlphaMode::Mask && !(alpha >= m.alpha_cutoff);
 }
 
+// Where find_surface stopped. The caller builds the SurfacePoint (surface_point(s, segment,
+// hit)) and the SurfaceShading (shade_surface at cone.at(distance)) in place: a hit of an
+// opaque material is never shaded twice, and nothing larger than this is initialised per ray.
 struct SurfaceHit {
   SceneHit hit;
-  SurfacePoint sp;
-  SurfaceShading sh;
-  Ray segment;          // the ray (or its continuation past cut surfaces) that found sp
-  float distance = 0;   // from the first ray's origin to sp (the cone's distance: unit ray.d)
+  Ray segment;         // the ray (or its continuation past skipped surfaces) that found it
+  float distance = 0;  // from the first ray's origin to the hit (the cone's distance: unit ray.d)
 };
 
 // The first surface along `ray` that alpha leaves in place: Mask cut-outs are skipped by a
@@ -53,7 +71,27 @@ struct SurfaceHit {
 // probability 1 - alpha (one number drawn per partly transparent Blend hit, none otherwise);
 // without it they are returned for the caller to mix. At most kMaxAlphaLayers are skipped; the
 // next surface then counts as present. passes counts the skipped surfaces.
-bool find_surface(const TraceScene& s, const Ray& ray, const RayCone& cone, SampleRng* rng, SurfaceHit& out,
-                  uint64_t& passes);
+[[gnu::always_inline]] inline bool find_surface(const TraceScene& s, const Ray& ray,
+                                                const RayCone& cone, SampleRng* rng,
+                                                SurfaceHit& out, uint64_t& passes) {
+  out.segment = ray;
+  float start = 0;  // distance from ray.o to the segment's origin
+  for (int layer = 0;; ++layer) {
+    if (!intersect(s, out.segment, out.hit)) return false;
+    out.distance = start + out.hit.t;
+    const scene::Material& m = s.scene->materials[s.instances[out.hit.instance].material];
+    if (m.alpha_mode == scene::AlphaMode::Opaque) return true;  // the common case: no alpha
+    const SurfacePoint sp = surface_point(s, out.segment, out.hit);
+    const float alpha = shade_surface(s, sp, out.segment.d, cone.at(out.distance)).alpha;
+    bool skip = alpha_cut(m, alpha);
+    if (!skip && rng && m.alpha_mode == scene::AlphaMode::Blend && alpha < 1)
+      skip = !(alpha > 0) || !(rng->next() < alpha);
+    if (!skip || layer >= kMaxAlphaLayers) return true;
+    ++passes;
+    out.segment.o = offset_ray_origin(sp.p, sp.p_error, sp.ng, out.segment.d);
+    out.segment.t_max -= out.hit.t;
+    start = out.distance;
+  }
+}
 
 }  // namespace candela::trace

@@ -139,7 +139,8 @@ Result<TraceScene> build_trace_scene(const scene::Scene& sc, AccelKind accel, bo
 namespace {
 
 // Tests instance i, lowering hit. Ties in t: the smaller instance wins, then the smaller triangle.
-inline void intersect_instance(const TraceScene& s, uint32_t i, const Ray& ray, SceneHit& hit) {
+[[gnu::always_inline]] inline void intersect_instance(const TraceScene& s, uint32_t i,
+                                                      const Ray& ray, SceneHit& hit) {
   const TraceInstance& ti = s.instances[i];
   const Vec3 o = transform_point(ti.object_from_world, ray.o);
   const Vec3 d = transform_vector(ti.object_from_world, ray.d);
@@ -165,7 +166,8 @@ inline void intersect_instance(const TraceScene& s, uint32_t i, const Ray& ray, 
 
 // An alpha-tested instance: nearest hits one after another, each cut-out skipped by a
 // continuation ray from it. Past kMaxAlphaLayers cut-outs the instance counts as blocking.
-bool occluded_alpha_tested(const TraceScene& s, uint32_t i, Ray ray) {
+// Kept out of line so that the opaque any-hit walk it branches off stays as tight as before.
+[[gnu::noinline]] bool occluded_alpha_tested(const TraceScene& s, uint32_t i, Ray ray) {
   const scene::Material& m = s.scene->materials[s.instances[i].material];
   for (int layer = 0; layer <= kMaxAlphaLayers; ++layer) {
     SceneHit hit;
@@ -180,7 +182,7 @@ bool occluded_alpha_tested(const TraceScene& s, uint32_t i, Ray ray) {
   return true;
 }
 
-inline bool occluded_instance(const TraceScene& s, uint32_t i, const Ray& ray) {
+[[gnu::always_inline]] inline bool occluded_instance(const TraceScene& s, uint32_t i, const Ray& ray) {
   const TraceInstance& ti = s.instances[i];
   if (ti.alpha_tested) return occluded_alpha_tested(s, i, ray);
   const Vec3 o = transform_point(ti.object_from_world, ray.o);

@@ -18,7 +18,8 @@ using namespace candela::trace;
 namespace {
 
 TEST(GltfTrace, DamagedHelmetMatchesItsWhittedGoldenImage) {
-  const std::string path = std::string(CANDELA_SHARED_DATA) + "/gltf/DamagedHelmet/DamagedHelmet.glb";
+  const std::string path =
+      std::string(CANDELA_SHARED_DATA) + "/gltf/DamagedHelmet/DamagedHelmet.glb";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent";
   auto sc = io::load_scene_file(path);
   ASSERT_TRUE(sc) << sc.error().to_string();
@@ -46,7 +47,8 @@ TEST(GltfTrace, DamagedHelmetMatchesItsWhittedGoldenImage) {
   // missing, flipped or mis-filtered texture puts most of the helmet off.
   EXPECT_LE(look.large_fraction, 0.08);
   if (d.rmse > 1.0 || d.large_fraction > 0.002) {
-    const std::string actual = (std::filesystem::temp_directory_path() / "damaged_helmet_whitted_actual.png").string();
+    const std::string actual =
+        (std::filesystem::temp_directory_path() / "damaged_helmet_whitted_actual.png").string();
     (void)io::write_png(actual, image);
     ADD_FAILURE() << "rendered picture written to " << actual;
   }

@@ -46,7 +46,8 @@ scene::Mesh quad(float h = 1, float z0 = 0) {
   return q;
 }
 
-void add_instance(scene::Scene& sc, uint32_t mesh, uint32_t material, Mat4 local = Mat4::identity()) {
+void add_instance(scene::Scene& sc, uint32_t mesh, uint32_t material,
+                  Mat4 local = Mat4::identity()) {
   sc.nodes.push_back({"n", local, mesh, material, {}});
   sc.roots.push_back(static_cast<scene::NodeId>(sc.nodes.size() - 1));
 }
@@ -77,7 +78,8 @@ scene::Texture pattern_texture() {
   return make_texture(64, [](int i, int j) {
     const bool odd = ((i / 8) + (j / 8)) & 1;
     const float g = static_cast<float>(i) / 63.0f;
-    return odd ? scene::Texel{0.9f, 0.8f * g + 0.1f, 0.2f, 1} : scene::Texel{0.15f, 0.3f, 0.9f - 0.6f * g, 1};
+    return odd ? scene::Texel{0.9f, 0.8f * g + 0.1f, 0.2f, 1}
+               : scene::Texel{0.15f, 0.3f, 0.9f - 0.6f * g, 1};
   });
 }
 
@@ -137,7 +139,8 @@ TEST(TraceTexture, MaskCutsExactlyTheTransparentTexels) {
     for (int x = 0; x < n; ++x) {
       const bool hole = ((x / 16) + (y / 16)) & 1;
       holes += hole;
-      EXPECT_EQ(img.at(x, n - 1 - y), hole ? sc.image.background : sc.materials[0].color) << x << "," << y;
+      EXPECT_EQ(img.at(x, n - 1 - y), hole ? sc.image.background : sc.materials[0].color)
+          << x << "," << y;
     }
   EXPECT_EQ(stats.rays.alpha, holes);  // one pass-through per hole pixel, none elsewhere
 }
@@ -245,20 +248,24 @@ TEST(TraceTexture, RayConeLevelRisesWithDistanceAndMatchesTheRasterizerNearby) {
   for (int y = 0; y < h; ++y) {  // bottom (nearest) to top (farthest)
     const float wx = w / 2 + 0.5f, wy = y + 0.5f;
     const Ray r = camera_ray(*cam, wx, wy);
-    SurfaceHit sh;
+    // As the integrators do it: find_surface's distance sizes the camera ray's cone.
+    SurfaceHit h;
     uint64_t passes = 0;
-    if (!find_surface(*ts, r, camera_ray_cone(*cam, r), nullptr, sh, passes)) break;  // above the horizon
-    EXPECT_GE(sh.sh.lod, prev) << "row " << y;
-    prev = sh.sh.lod;
+    const RayCone cone = camera_ray_cone(make_camera_cone(*cam), r);
+    if (!find_surface(*ts, r, cone, nullptr, h, passes)) break;  // above the horizon
+    const SurfacePoint sp = surface_point(*ts, h.segment, h.hit);
+    const float lod = shade_surface(*ts, sp, r.d, cone.at(h.distance)).lod;
+    EXPECT_GE(lod, prev) << "row " << y;
+    prev = lod;
     ++rows;
     if (y == 0) {
       // The rasterizer's level: OpenGL's rho from the uv derivatives across one pixel (central
       // differences of the exact ray-plane uv).
       Vec2 xl, xr, yd, yu;
-      ASSERT_TRUE(uv_at(wx - 0.5f, wy, xl) && uv_at(wx + 0.5f, wy, xr) && uv_at(wx, wy - 0.5f, yd) &&
-                  uv_at(wx, wy + 0.5f, yu));
+      ASSERT_TRUE(uv_at(wx - 0.5f, wy, xl) && uv_at(wx + 0.5f, wy, xr) &&
+                  uv_at(wx, wy - 0.5f, yd) && uv_at(wx, wy + 0.5f, yu));
       const float raster = shading::texture_lod(sc.textures[0], xr - xl, yu - yd);
-      EXPECT_NEAR(sh.sh.lod, raster, 0.5f);
+      EXPECT_NEAR(lod, raster, 0.5f);
       EXPECT_GT(raster, 0.5f);  // minified: the comparison is about a real mip level
     }
   }
@@ -306,7 +313,9 @@ scene::Scene normal_map_scene(Vec3 rgb, bool with_map) {
   sc.camera.eye = {0.3f, 0.2f, 3};
   sc.ambient_light = {0.1f, 0.1f, 0.1f};
   sc.lights.push_back(scene::PointLight{{1, 1.5f, 2}, {1, 1, 1}, 1, {}});
-  sc.textures.push_back(make_texture(4, [&](int, int) { return scene::Texel{rgb.x, rgb.y, rgb.z, 1}; }));
+  sc.textures.push_back(make_texture(4, [&](int, int) {
+    return scene::Texel{rgb.x, rgb.y, rgb.z, 1};
+  }));
   scene::Material m;
   m.color = {0.7f, 0.6f, 0.5f};
   m.ks = 0.5f;
@@ -332,7 +341,8 @@ TEST(TraceTexture, TiltedNormalMapTiltsTheShadingNormalByItsAngle) {
   const float theta = 30 * kPi / 180;
   // Tangent-space (sin, 0, cos): tilted toward +u, which runs along world +x on this quad;
   // the quad is rotated so that the frame is not the world axes.
-  scene::Scene sc = normal_map_scene({0.5f + 0.5f * std::sin(theta), 0.5f, 0.5f + 0.5f * std::cos(theta)}, true);
+  scene::Scene sc =
+      normal_map_scene({0.5f + 0.5f * std::sin(theta), 0.5f, 0.5f + 0.5f * std::cos(theta)}, true);
   sc.nodes[0].local = rotate_euler_xyz({-17, 23, 0});
   parallel::Executor ex(1);
   auto ts = build_trace_scene(sc, AccelKind::Bvh, false, ex);
@@ -344,12 +354,13 @@ TEST(TraceTexture, TiltedNormalMapTiltsTheShadingNormalByItsAngle) {
     Ray r;
     r.o = target + transform_vector(M, {0.1f, 0.2f, 3});
     r.d = normalize(target - r.o);
-    SurfaceHit h;
-    uint64_t passes = 0;
-    ASSERT_TRUE(find_surface(*ts, r, RayCone{}, nullptr, h, passes));
-    const float angle = std::acos(std::clamp(dot(h.sh.ns, h.sp.ns), -1.0f, 1.0f));
+    SceneHit hit;
+    ASSERT_TRUE(intersect(*ts, r, hit));
+    const SurfacePoint sp = surface_point(*ts, r, hit);
+    const SurfaceShading sh = shade_surface(*ts, sp, r.d, 0);
+    const float angle = std::acos(std::clamp(dot(sh.ns, sp.ns), -1.0f, 1.0f));
     EXPECT_NEAR(angle, theta, 1e-4f);
-    EXPECT_NEAR(dot(h.sh.ns, u_world), std::sin(theta), 1e-4f);  // toward +u
+    EXPECT_NEAR(dot(sh.ns, u_world), std::sin(theta), 1e-4f);  // toward +u
   }
 }
 

@@ -57,7 +57,8 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, Ray ray, Ray
       break;
     }
     const SceneHit& hit = h.hit;
-    const SurfacePoint& sp = h.sp;
+    const SurfacePoint sp = surface_point(s, h.segment, hit);
+    const SurfaceShading sh = shade_surface(s, sp, ray.d, cone.at(h.distance));
     const scene::Material& m = s.scene->materials[sp.material];
     const Vec3 wo = -normalize(ray.d);
     if (const uint32_t a = g.lights.area_of_instance[hit.instance]; a != kNoHit) {
@@ -69,7 +70,7 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, Ray ray, Ray
       }
     }
     if (depth >= settings.max_depth) break;
-    const Bsdf b = make_bsdf(m, h.sh.base, sp.ng, h.sh.ns, wo);
+    const Bsdf b = make_bsdf(m, sh.base, sp.ng, sh.ns, wo);
     if (b.black()) break;
     if (b.has_smooth()) L += beta * direct_light(g, sp, b, wo, rng, counts, true);
     const float ul = rng.next(), u1 = rng.next(), u2 = rng.next();

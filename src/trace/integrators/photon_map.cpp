@@ -34,10 +34,11 @@ void trace_photons(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, 
       SurfaceHit h;
       uint64_t passes = 0;
       if (!find_surface(*g.trace, ray, RayCone{}, &rng, h, passes)) break;  // photons: level 0
-      const SurfacePoint& sp = h.sp;
+      const SurfacePoint sp = surface_point(*g.trace, h.segment, h.hit);
+      const SurfaceShading sh = shade_surface(*g.trace, sp, ray.d, 0);
       const scene::Material& m = g.trace->scene->materials[sp.material];
       const Vec3 wo = -normalize(ray.d);
-      const Bsdf b = make_bsdf(m, h.sh.base, sp.ng, h.sh.ns, wo);
+      const Bsdf b = make_bsdf(m, sh.base, sp.ng, sh.ns, wo);
       if (b.black()) break;
       if (b.has_smooth()) {
         if (!caustic || (bounce > 0 && specular_only)) out.push_back({sp.p, wo, power});
@@ -138,12 +139,13 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
       L += beta * g.environment;
       break;
     }
-    const SurfacePoint& sp = h.sp;
+    const SurfacePoint sp = surface_point(s, h.segment, h.hit);
+    const SurfaceShading sh = shade_surface(s, sp, ray.d, cone.at(h.distance));
     const scene::Material& m = s.scene->materials[sp.material];
     const Vec3 wo = -normalize(ray.d);
     if (const uint32_t a = g.lights.area_of_instance[h.hit.instance]; a != kNoHit)
       L += beta * area_emission(g.lights.area[a], sp.ng, wo);
-    const Bsdf b = make_bsdf(m, h.sh.base, sp.ng, h.sh.ns, wo);
+    const Bsdf b = make_bsdf(m, sh.base, sp.ng, sh.ns, wo);
     cone = continue_cone(cone, h.distance);  // used only if a delta lobe continues the path
     if (b.black()) break;
     if (b.has_smooth()) {
@@ -167,10 +169,11 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
               here += w * g.environment * (1.0f / static_cast<float>(ps.gather_rays));
               break;
             }
-            const SurfacePoint& gp = gh.sp;
+            const SurfacePoint gp = surface_point(s, gh.segment, gh.hit);
+            const SurfaceShading gsh = shade_surface(s, gp, gr.d, 0);
             const scene::Material& gm = s.scene->materials[gp.material];
             const Vec3 gwo = -normalize(gr.d);
-            const Bsdf gb = make_bsdf(gm, gh.sh.base, gp.ng, gh.sh.ns, gwo);
+            const Bsdf gb = make_bsdf(gm, gsh.base, gp.ng, gsh.ns, gwo);
             if (gb.black()) break;
             if (gb.has_smooth()) {
               here += w * photon_estimate(maps.global, ps, maps.radius, gb, gp.p, gwo) *

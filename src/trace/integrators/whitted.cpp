@@ -50,19 +50,20 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
   ++counts.depth[static_cast<size_t>(depth)];
   SurfaceHit h;
   if (!find_surface(s, ray, cone, nullptr, h, counts.alpha)) return s.scene->image.background;
-  const SurfacePoint& sp = h.sp;
   const SceneHit& hit = h.hit;
+  const SurfacePoint sp = surface_point(s, h.segment, hit);
+  const SurfaceShading sh = shade_surface(s, sp, ray.d, cone.at(h.distance));
   const scene::Material& m = s.scene->materials[sp.material];
   const bool front = dot(sp.ng, ray.d) < 0;
   const Vec3 ng = front ? sp.ng : -sp.ng;  // both normals on the side the ray comes from
-  Vec3 ns = front ? h.sh.ns : -h.sh.ns;
+  Vec3 ns = front ? sh.ns : -sh.ns;
   if (m.shading == scene::ShadingMode::Flat) ns = ng;
   const Vec3 v = -ray.d;
-  const Color base = h.sh.base;
+  const Color base = sh.base;
   const float kt = m.transparency, kr = m.reflectivity;
   // Blend: the surface takes alpha of the result, the ray continuing behind it the rest.
-  const bool blend = m.alpha_mode == scene::AlphaMode::Blend && h.sh.alpha < 1 && layer < kMaxAlphaLayers;
-  const float coverage = blend ? std::fmax(h.sh.alpha, 0.0f) : 1.0f;
+  const bool blend = m.alpha_mode == scene::AlphaMode::Blend && sh.alpha < 1 && layer < kMaxAlphaLayers;
+  const float coverage = blend ? std::fmax(sh.alpha, 0.0f) : 1.0f;
   const RayCone out_cone = continue_cone(cone, h.distance);
 
   Color result;
@@ -80,7 +81,7 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
       result += shading::phong(spec, base, sp.p, ns, v, lights, ambient) * kt;
     }
   }
-  result += h.sh.emission;
+  result += sh.emission;
 
   const auto trace = [&](Vec3 dir, float k, uint64_t& counter) -> Color {
     const float w = weight * coverage * k;
