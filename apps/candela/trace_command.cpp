@@ -199,13 +199,14 @@ void print_gi_stats(const trace::GiStats& s) {
   std::fprintf(stderr,
                "scene:     %zu instances (%zu analytic), %zu triangles   build %.2f ms\n"
                "photons:   %zu global, %zu caustic stored   %.2f ms\n"
-               "rays:      %llu camera, %llu bounce/gather, %llu shadow = %llu\n"
+               "rays:      %llu camera, %llu bounce/gather, %llu shadow = %llu; %llu alpha pass-throughs\n"
                "render:    %llu samples in %.2f ms on %d threads: %.3f Msamples/s, %.2f Mrays/s\n"
                "variance:  mean per-pixel variance of the luminance estimate %.3g (std error %.3g)\n",
                s.build.instances, s.build.instances_analytic, s.build.triangles, s.ms_build, s.photons_global,
                s.photons_caustic, s.ms_photons, static_cast<unsigned long long>(s.rays.camera),
                static_cast<unsigned long long>(s.rays.bounce), static_cast<unsigned long long>(s.rays.shadow),
-               static_cast<unsigned long long>(s.rays.total()), static_cast<unsigned long long>(s.samples), s.ms_render,
+               static_cast<unsigned long long>(s.rays.total()), static_cast<unsigned long long>(s.rays.alpha),
+               static_cast<unsigned long long>(s.samples), s.ms_render,
                s.threads, s.samples_per_s() / 1e6, s.ms_render > 0 ? s.rays.total() / (s.ms_render * 1e3) : 0,
                s.mean_variance, std::sqrt(s.mean_variance));
   if (s.rays.nonfinite)

@@ -63,11 +63,7 @@ SurfaceShading shade_textured(const TraceScene& s, const SurfacePoint& sp, Vec3 
                               float cone_width) {
   const scene::Scene& sc = *s.scene;
   const scene::Material& m = sc.materials[sp.material];
-  SurfaceShading out;
-  out.base = shading::checker_color(m, sp.p_object) * sp.vertex_color;
-  out.alpha = m.opacity;
-  out.ns = sp.ns;
-  out.emission = m.emissive;
+  SurfaceShading out = untextured_shading(m, sp);
   const float cos = dot(normalize(dir), sp.ng);
   if (const scene::Texture* tex = texture_of(sc, m.color_texture)) {
     const scene::Texel t = lookup(*tex, m.color_texture, sp, cos, cone_width, &out.lod);

@@ -31,6 +31,16 @@ struct SurfaceShading {
   float lod = 0;  // the colour texture's level (0 without one): what the ray cone chose
 };
 
+// The material without its textures (what the textured case starts from).
+inline SurfaceShading untextured_shading(const scene::Material& m, const SurfacePoint& sp) {
+  SurfaceShading out;
+  out.base = shading::checker_color(m, sp.p_object) * sp.vertex_color;
+  out.alpha = m.opacity;
+  out.ns = sp.ns;
+  out.emission = m.emissive;
+  return out;
+}
+
 // The textured case, out of line; shade_surface below is inline so that untextured hits (one
 // branch) cost what the plain colour did before textures.
 SurfaceShading shade_textured(const TraceScene& s, const SurfacePoint& sp, Vec3 dir,
@@ -39,13 +49,7 @@ SurfaceShading shade_textured(const TraceScene& s, const SurfacePoint& sp, Vec3 
 inline SurfaceShading shade_surface(const TraceScene& s, const SurfacePoint& sp, Vec3 dir,
                                     float cone_width) {
   if (sp.textured) return shade_textured(s, sp, dir, cone_width);
-  const scene::Material& m = s.scene->materials[sp.material];
-  SurfaceShading out;
-  out.base = shading::checker_color(m, sp.p_object) * sp.vertex_color;
-  out.alpha = m.opacity;
-  out.ns = sp.ns;
-  out.emission = m.emissive;
-  return out;
+  return untextured_shading(s.scene->materials[sp.material], sp);
 }
 
 // Alpha at sp for an alpha-tested shadow query (colour texture at level 0; opacity alone
