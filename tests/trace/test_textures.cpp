@@ -4,10 +4,12 @@
 // background; the ray cone's level rises with distance along a receding plane and agrees with
 // the rasterizer's derivative-based level near the camera; a flat normal map changes nothing
 // and a tilted one tilts the shading normal by its angle; the path tracer skips Mask holes and
-// passes Blend surfaces with probability 1 - alpha.
+// passes Blend surfaces with probability 1 - alpha; textured, alpha-tested pictures are
+// bit-identical for any thread count.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "cli/golden.h"
 #include "raster/pipeline.h"
@@ -143,6 +145,23 @@ TEST(TraceTexture, MaskCutsExactlyTheTransparentTexels) {
           << x << "," << y;
     }
   EXPECT_EQ(stats.rays.alpha, holes);  // one pass-through per hole pixel, none elsewhere
+}
+
+TEST(TraceTexture, TexturedAlphaPicturesAreTheSameForAnyThreadCount) {
+  scene::Scene sc = mask_scene();
+  sc.materials[0].color_texture.filter = scene::Filter::Trilinear;
+  sc.camera.projection = scene::Projection::Perspective;  // cones with spread, many levels
+  sc.camera.eye = {0.5f, -1.5f, 2};
+  sc.materials[0].two_sided = true;
+  TraceSettings s;
+  s.spp = 4;
+  TraceImage one, three;
+  s.threads = 1;
+  ASSERT_TRUE(render_trace(sc, s, 48, 40, one).ok());
+  s.threads = 3;
+  ASSERT_TRUE(render_trace(sc, s, 48, 40, three).ok());
+  EXPECT_EQ(std::memcmp(one.pixels.data(), three.pixels.data(), one.pixels.size() * sizeof(Color)),
+            0);
 }
 
 TEST(TraceTexture, ShadowRaysPassThroughMaskHoles) {
