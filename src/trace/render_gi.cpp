@@ -95,6 +95,7 @@ PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t
   const size_t tiles = size_t(tiles_x) * tiles_y;
   std::vector<PathCounts> tile_counts(tiles);
   std::atomic<size_t> done{0};
+  const CameraCone camera_cone = make_camera_cone(f.camera);
   executor.parallel_for(tiles, 1, [&](size_t begin, size_t end) {
     for (size_t t = begin; t < end; ++t) {
       PathCounts& counts = tile_counts[t];
@@ -114,7 +115,7 @@ PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t
                                                        : Vec2{off.x - 0.5f, off.y - 0.5f};
             const Ray ray = camera_ray(f.camera, static_cast<float>(x) + 0.5f + off.x,
                                        static_cast<float>(y) + 0.5f + off.y);
-            const RayCone cone = camera_ray_cone(f.camera, ray);
+            const RayCone cone = camera_ray_cone(camera_cone, ray);
             const Color c = settings.method == GiMethod::Photon
                                 ? photon_radiance(f.scene, *f.photons, settings.photon, settings.path, ray, cone, rng, counts)
                                 : path_radiance(f.scene, settings.path, ray, cone, rng, counts);
