@@ -210,6 +210,7 @@ int run_bench(const BenchOptions& o) {
   if (wanted("fill")) rc |= bench_fill(o);
   if (wanted("setup")) rc |= bench_setup(o);
   if (wanted("trace")) rc |= run_trace_bench({o.threads, o.frames, o.warmup, o.data_dir, ""});
+  if (wanted("radiosity")) rc |= run_radiosity_bench(o.threads);
   if (std::find(o.only.begin(), o.only.end(), "trace-verify") != o.only.end())  // opt-in: slow
     rc |= run_trace_verify(o.data_dir, o.threads.empty() ? 0 : o.threads.back());
   return rc;

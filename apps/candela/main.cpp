@@ -1,7 +1,7 @@
 // The candela command line: parse arguments, then hand over to one subcommand.
 //   candela render [SCENE] -o OUT.png [options]   (no scene: the built-in demo)
 //   candela draw DRAWING.svg -o OUT.png [--width W --height H]
-//   candela bench [--only mesh,fill,setup] [--threads 1,2]
+//   candela bench [--only mesh,fill,setup,trace,radiosity] [--threads 1,2]
 // Exit status: 0 success, 1 bad input, 2 usage.
 #include <CLI/CLI.hpp>
 
@@ -21,8 +21,8 @@ int main(int argc, char** argv) {
   CLI::App* draw = add_draw_command(cli, dopt);
 
   BenchOptions bo;
-  auto* bench = cli.add_subcommand("bench", "benchmarks: mesh (bunny), fill, setup (rasterizer); trace (ray tracer)");
-  bench->add_option("--only", bo.only, "benchmarks to run: mesh, fill, setup, trace; trace-verify (opt-in)")->delimiter(',');
+  auto* bench = cli.add_subcommand("bench", "benchmarks: mesh (bunny), fill, setup (rasterizer); trace (ray tracer); radiosity (Cornell solve)");
+  bench->add_option("--only", bo.only, "benchmarks to run: mesh, fill, setup, trace, radiosity; trace-verify (opt-in)")->delimiter(',');
   bench->add_option("--threads", bo.threads, "thread counts")->delimiter(',')->check(CLI::PositiveNumber);
   bench->add_option("--frames", bo.frames, "measured frames (median reported)")->check(CLI::PositiveNumber);
   bench->add_option("--warmup", bo.warmup, "frames before measuring")->check(CLI::NonNegativeNumber);

@@ -309,12 +309,14 @@ int run_radiosity(const scene::Scene& scene, const TraceOptions& o, const std::s
     else
       std::fprintf(stderr,
                    "radiosity: %zu patches (max area %g), %zu surfaces, %zu vertices   subdivide %.2f ms\n"
-                   "solve:     %zu shots, %zu hemicube renders (%d px)  %.2f ms\n"
+                   "solve:     %zu shots in %.2f ms: form factors %.2f ms, shooting %.2f ms\n"
+                   "hemicube:  %d px, %zu faces rendered (top %dx%d, sides %dx%d), %.3g fragments\n"
                    "unshot:    %.4g of the emitted power (threshold %g)   ambient %.4g %.4g %.4g\n",
-                   st.patches, o.patch_area, st.surfaces, st.vertices, st.ms_subdivide, st.shots, st.hemicube_renders,
-                   o.hemicube_res, st.ms_solve, st.unshot_fraction(), o.radiosity_threshold, st.ambient.x,
-                   st.ambient.y, st.ambient.z);
-    std::fprintf(stderr, "draw:      %dx%d Gouraud in %.2f ms\n", width, height, ms_draw);
+                   st.patches, o.patch_area, st.surfaces, st.vertices, st.ms_subdivide, st.shots, st.ms_solve,
+                   st.ms_form_factors, st.ms_shoot, st.hemicube_res, st.hemicube_renders, st.hemicube_res,
+                   st.hemicube_res, st.hemicube_res, st.hemicube_res / 2, double(st.hemicube_fragments),
+                   st.unshot_fraction(), o.radiosity_threshold, st.ambient.x, st.ambient.y, st.ambient.z);
+    std::fprintf(stderr, "display:   %dx%d Gouraud in %.2f ms\n", width, height, ms_draw);
   }
   return 0;
 }

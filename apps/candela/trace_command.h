@@ -65,6 +65,10 @@ struct TraceBenchOptions {
 // or 1 when the data is missing.
 int run_trace_bench(const TraceBenchOptions& options);
 
+// `candela bench --only radiosity` (radiosity_bench.cpp): the default radiosity solve of
+// examples/cornell_diffuse.json at each thread count. Returns 0, or 1 when the scene is missing.
+int run_radiosity_bench(const std::vector<int>& threads);
+
 // `candela bench --only trace-verify` (opt-in, about a minute): BVH, grid and brute force on
 // 100,000 seeded random rays on the bunny (ray_bench.h, verify_accels). Returns 0 when all agree.
 int run_trace_verify(const std::string& data_dir, int threads);

@@ -1,4 +1,4 @@
-// Hemicube form factors drawn by the rasterizer (see hemicube.h).
+// Hemicube form factors drawn as item buffers by the rasterizer's stages (see hemicube.h).
 #include "trace/hemicube.h"
 
 #include <algorithm>
@@ -6,67 +6,53 @@
 #include <numbers>
 #include <string>
 
-#include "raster/pipeline.h"
-
 namespace candela::trace {
 
-HemicubeScene make_hemicube_scene(const PatchMesh& pm) {
-  HemicubeScene hs;
-  scene::Scene& s = hs.scene;
-  s.image.background = {0, 0, 0};
-  s.ambient_light = {0, 0, 0};
-  scene::Material m;
-  m.color = {1, 1, 1};
-  m.shading = scene::ShadingMode::Unlit;
-  m.two_sided = true;
-  s.materials.push_back(m);
-  scene::Mesh mesh;
-  mesh.positions.reserve(3 * pm.patches.size());
-  mesh.colors.reserve(3 * pm.patches.size());
+namespace {
+
+// A face's view coordinates as a signed permutation of the shooter frame (a, b, c) = (u, v, n)
+// components: x = sx * frame[ix], y = frame[iy] (up), d = sd * frame[id] (distance ahead). The
+// axes match raster::render's look-at cameras of the reference (hemicube_reference.cpp).
+struct FaceAxes {
+  int ix, iy, id;
+  float sx, sd;
+  bool top;
+};
+constexpr FaceAxes kFaces[kHemicubeFaces] = {
+    {1, 0, 2, 1, 1, true},     // top: looks along n, up u, right v
+    {1, 2, 0, -1, 1, false},   // +u: up n, right -v
+    {1, 2, 0, 1, -1, false},   // -u: up n, right v
+    {0, 2, 1, 1, 1, false},    // +v: up n, right u
+    {0, 2, 1, -1, -1, false},  // -v: up n, right -u
+};
+
+// OpenGL's perspective depth for distance d ahead: z_clip = A d - B, w = d (z_ndc -1 at near,
+// 1 at far). x_clip = x (90°: the face spans x/d in [-1, 1]); the top face's y_clip = y, a side
+// face's y_clip = 2y - d: the off-centre frustum over y/d in [0, 1], its upper half only.
+Vec4 to_clip(const Vec3& p, const FaceAxes& f, float A, float B) {
+  const float x = f.sx * p[f.ix], y = p[f.iy], d = f.sd * p[f.id];
+  return {x, f.top ? y : 2 * y - d, A * d - B, d};
+}
+
+}  // namespace
+
+HemicubeDepth hemicube_depth(const PatchMesh& pm) {
   Bounds3 b;
-  for (size_t k = 0; k < pm.patches.size(); ++k) {
-    const Color id = encode_patch_id(uint32_t(k));
-    for (const Vec3& v : pm.patches[k].p) {
-      mesh.indices.push_back(uint32_t(mesh.positions.size()));
-      mesh.positions.push_back(v);
-      mesh.colors.push_back(id);
-      b.extend(v);
-    }
-  }
-  s.meshes.push_back(std::move(mesh));
-  scene::Node node;
-  node.mesh = 0;
-  node.material = 0;
-  s.nodes.push_back(node);
-  s.roots.push_back(0);
+  for (const Patch& p : pm.patches)
+    for (const Vec3& v : p.p) b.extend(v);
   const float diag = b.empty() ? 1.0f : std::max(length(b.diagonal()), 1e-6f);
-  hs.near = 1e-3f * diag;
-  hs.far = 2.0f * diag;
-  return hs;
+  return {1e-3f * diag, 2.0f * diag};
 }
 
-Color encode_patch_id(uint32_t k) {
-  const uint32_t id = k + 1;  // 0 is the background
-  return {float(id & 0xFFFu), float(id >> 12), 0};
-}
-
-uint32_t decode_patch_id(float r, float g) {
-  const float rr = std::round(r), gg = std::round(g);
-  if (!(std::fabs(r - rr) < 0.25f && std::fabs(g - gg) < 0.25f) || rr < 0 || gg < 0) return 0;
-  return uint32_t(rr) + (uint32_t(gg) << 12);
-}
-
-Result<Hemicube> make_hemicube(int res, int threads) {
+Result<Hemicube> make_hemicube(int res, int threads, const PatchMesh& pm) {
   if (res < 2 || res % 2 || res > 4096)
     return Error{"", 0, "radiosity: the hemicube resolution must be even, in [2, 4096], got " + std::to_string(res)};
-  auto fb = raster::make_framebuffer(res, res);
-  if (!fb) return fb.error();
   Hemicube h;
   h.res = res;
-  h.threads = threads;
-  h.fb = std::move(fb).value();
+  h.depth = hemicube_depth(pm);
+  h.executor = std::make_unique<parallel::Executor>(threads);
   h.top.assign(size_t(res) * res, 0);
-  h.side.assign(size_t(res) * res, 0);
+  h.side.assign(size_t(res) * (res / 2), 0);
   const double da = 4.0 / (double(res) * res), pi = std::numbers::pi;
   double sum = 0;
   for (int y = 0; y < res; ++y)
@@ -76,7 +62,7 @@ Result<Hemicube> make_hemicube(int res, int threads) {
       h.top[size_t(y) * res + x] = float(da / (pi * r * r));
       sum += da / (pi * r * r);
       if (v > 0) {
-        h.side[size_t(y) * res + x] = float(v * da / (pi * r * r));
+        h.side[size_t(y - res / 2) * res + x] = float(v * da / (pi * r * r));
         sum += 4 * v * da / (pi * r * r);
       }
     }
@@ -85,59 +71,66 @@ Result<Hemicube> make_hemicube(int res, int threads) {
   return h;
 }
 
-Result<double> hemicube_form_factors(HemicubeScene& hs, const PatchMesh& pm, uint32_t shooter, Hemicube& cube,
-                                     std::vector<float>& F) {
-  F.assign(pm.patches.size(), 0.0f);
+double hemicube_form_factors(const PatchMesh& pm, uint32_t shooter, Hemicube& cube, std::vector<float>& F) {
+  const size_t n = pm.patches.size();
+  F.assign(n, 0.0f);
   const Patch& sp = pm.patches[shooter];
-  const Vec3 n = sp.normal;
+  const Vec3 nrm = sp.normal;
   // A tangent frame (u, v, n); the faces' roll does not matter, the weights are symmetric.
-  const Vec3 helper = std::fabs(n.x) < 0.6f ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  const Vec3 u = normalize(cross(helper, n)), v = cross(n, u);
-  const Vec3 eye = sp.centre + n * (0.5f * hs.near);
-  const struct {
-    Vec3 dir, up;
-    bool top;
-  } faces[5] = {{n, u, true}, {u, n, false}, {-u, n, false}, {v, n, false}, {-v, n, false}};
-  raster::RasterSettings rs;
-  rs.threads = cube.threads;
-  rs.cull = raster::CullMode::None;
-  rs.shading = scene::ShadingMode::Unlit;
-  // Only the camera changes from face to face; it is restored afterwards.
-  scene::Scene& s = hs.scene;
-  const scene::Camera saved = s.camera;
-  std::vector<uint32_t> seen;
+  const Vec3 helper = std::fabs(nrm.x) < 0.6f ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  const Vec3 u = normalize(cross(helper, nrm)), v = cross(nrm, u);
+  const Vec3 eye = sp.centre + nrm * (0.5f * cube.depth.near);
+
+  // Once per shot: corners into the shooter's frame; drop what lies wholly below its plane
+  // (every face's near or bottom plane rejects it) and the shooter itself.
+  cube.corners.resize(3 * n);
+  cube.above.clear();
+  for (size_t k = 0; k < n; ++k) {
+    bool above = false;
+    for (int c = 0; c < 3; ++c) {
+      const Vec3 d = pm.patches[k].p[c] - eye;
+      const Vec3 q{dot(d, u), dot(d, v), dot(d, nrm)};
+      cube.corners[3 * k + c] = q;
+      above |= q.z > 0;
+    }
+    if (above && k != shooter) cube.above.push_back(uint32_t(k));
+  }
+
+  const float nr = cube.depth.near, fr = cube.depth.far;
+  const float A = (fr + nr) / (fr - nr), B = 2 * fr * nr / (fr - nr);
   const int res = cube.res;
-  for (const auto& f : faces) {
-    scene::Camera& c = s.camera;
-    c.projection = scene::Projection::Perspective;
-    c.opencv.reset();
-    c.eye = eye;
-    c.target = eye + f.dir;
-    c.up = f.up;
-    c.fov_y_deg = 90;
-    c.near = hs.near;
-    c.far = hs.far;
-    auto r = raster::render(s, rs, cube.fb, &cube.memory);
-    if (!r) {
-      s.camera = saved;
-      return r.error();
+  cube.executor->parallel_for(kHemicubeFaces, 1, [&](size_t begin, size_t end) {
+    for (size_t f = begin; f < end; ++f) {
+      const FaceAxes& ax = kFaces[f];
+      raster::ItemBuffer& buf = cube.faces[f];
+      raster::clear_item_buffer(buf, res, ax.top ? res : res / 2);
+      for (uint32_t k : cube.above) {
+        const Vec3* c = &cube.corners[3 * size_t(k)];
+        raster::draw_item_triangle(buf, to_clip(c[0], ax, A, B), to_clip(c[1], ax, A, B), to_clip(c[2], ax, A, B),
+                                   k + 1);
+      }
+    }
+  });
+
+  // Summed in a fixed order: faces in kFaces order, pixels row by row.
+  std::vector<uint32_t>& seen = cube.above;  // reused: the patches some pixel sees
+  seen.clear();
+  for (int f = 0; f < kHemicubeFaces; ++f) {
+    const raster::ItemBuffer& buf = cube.faces[f];
+    const std::vector<float>& w = kFaces[f].top ? cube.top : cube.side;
+    for (size_t px = 0; px < buf.id.size(); ++px) {
+      const uint32_t id = buf.id[px];
+      if (id == 0) continue;
+      if (F[id - 1] == 0) seen.push_back(id - 1);
+      F[id - 1] += w[px];
     }
     ++cube.renders;
-    const std::vector<float>& w = f.top ? cube.top : cube.side;
-    for (int y = f.top ? 0 : res / 2; y < res; ++y)
-      for (int x = 0; x < res; ++x) {
-        const size_t px = cube.fb.index(x, y);
-        const uint32_t id = decode_patch_id(cube.fb.r[px], cube.fb.g[px]);
-        if (id == 0 || id > F.size()) continue;
-        if (F[id - 1] == 0) seen.push_back(id - 1);
-        F[id - 1] += w[size_t(y) * res + x];
-      }
+    cube.fragments += buf.fragments;
   }
-  s.camera = saved;
   double sum = 0;
   for (uint32_t j : seen) {
     const Patch& pj = pm.patches[j];
-    if (j == shooter || dot(pj.normal, sp.centre - pj.centre) <= 0) {
+    if (dot(pj.normal, sp.centre - pj.centre) <= 0) {
       F[j] = 0;  // the back of a one-sided surface receives nothing
       continue;
     }

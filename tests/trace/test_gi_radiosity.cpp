@@ -93,15 +93,13 @@ TEST(GiRadiosity, FormFactorsSumToOneInsideAClosedBox) {
   ASSERT_TRUE(pm.ok()) << pm.error().to_string();
   EXPECT_EQ(pm->patches.size(), 6u * 32u);
   for (const Patch& p : pm->patches) EXPECT_LE(p.area, 0.05f * 1.0001f);
-  HemicubeScene hs = make_hemicube_scene(*pm);
-  auto cube = make_hemicube(64, 1);
+  auto cube = make_hemicube(64, 1, *pm);
   ASSERT_TRUE(cube.ok());
   std::vector<float> F;
   for (uint32_t i = 0; i < pm->patches.size(); i += 7) {
-    auto sum = hemicube_form_factors(hs, *pm, i, *cube, F);
-    ASSERT_TRUE(sum.ok()) << sum.error().to_string();
-    EXPECT_LE(*sum, 1.0 + 1e-5) << "patch " << i;
-    EXPECT_GE(*sum, 0.98) << "patch " << i;
+    const double sum = hemicube_form_factors(*pm, i, *cube, F);
+    EXPECT_LE(sum, 1.0 + 1e-5) << "patch " << i;
+    EXPECT_GE(sum, 0.98) << "patch " << i;
     EXPECT_EQ(F[i], 0.0f);
   }
 }
@@ -114,13 +112,12 @@ TEST(GiRadiosity, OpposedSquaresMatchTheAnalyticFormFactorAndReciprocity) {
   auto pm = subdivide_patches(s, 1.0f / 32);
   ASSERT_TRUE(pm.ok());
   ASSERT_EQ(pm->surfaces.size(), 2u);
-  HemicubeScene hs = make_hemicube_scene(*pm);
-  auto cube = make_hemicube(128, 1);
+  auto cube = make_hemicube(128, 1, *pm);
   ASSERT_TRUE(cube.ok());
   std::vector<float> F;
   double af[2] = {0, 0}, area[2] = {0, 0};  // sum_i A_i F_i,other of each square
   for (uint32_t i = 0; i < pm->patches.size(); ++i) {
-    ASSERT_TRUE(hemicube_form_factors(hs, *pm, i, *cube, F).ok());
+    hemicube_form_factors(*pm, i, *cube, F);
     const uint32_t si = pm->patches[i].surface;
     double to_other = 0;
     for (uint32_t j = 0; j < F.size(); ++j)

@@ -47,9 +47,8 @@ Result<RadiositySolution> solve_radiosity(const scene::Scene& scene, const Radio
   auto sub = subdivide_patches(scene, st.max_patch_area);
   if (!sub) return sub.error();
   const PatchMesh& pm = *sub;
-  auto cube = make_hemicube(st.hemicube_res, st.threads);
+  auto cube = make_hemicube(st.hemicube_res, st.threads, pm);
   if (!cube) return cube.error();
-  HemicubeScene hs = make_hemicube_scene(pm);
   stats.ms_subdivide = sw.milliseconds();
   stats.patches = pm.patches.size();
   stats.surfaces = pm.surfaces.size();
@@ -65,7 +64,9 @@ Result<RadiositySolution> solve_radiosity(const scene::Scene& scene, const Radio
   const size_t max_shots = st.max_shots ? st.max_shots : 50 * n;
   std::vector<float> F;
   double unshot = stats.emitted_power;
+  Stopwatch shoot_clock;
   while (n > 0 && stats.shots < max_shots) {
+    shoot_clock = Stopwatch{};
     size_t best = 0;
     double best_power = -1;
     unshot = 0;
@@ -75,8 +76,11 @@ Result<RadiositySolution> solve_radiosity(const scene::Scene& scene, const Radio
       if (p > best_power) best_power = p, best = i;
     }
     if (!(unshot > st.threshold * stats.emitted_power) || best_power <= 0) break;
-    auto sum = hemicube_form_factors(hs, pm, uint32_t(best), *cube, F);
-    if (!sum) return sum.error();
+    stats.ms_shoot += shoot_clock.milliseconds();
+    Stopwatch ff_clock;
+    hemicube_form_factors(pm, uint32_t(best), *cube, F);
+    stats.ms_form_factors += ff_clock.milliseconds();
+    shoot_clock = Stopwatch{};
     const Color shoot = dB[best];
     const float ai = pm.patches[best].area;
     dB[best] = {};
@@ -87,11 +91,14 @@ Result<RadiositySolution> solve_radiosity(const scene::Scene& scene, const Radio
       dB[j] += d;
     }
     ++stats.shots;
+    stats.ms_shoot += shoot_clock.milliseconds();
   }
   unshot = 0;
   for (size_t i = 0; i < n; ++i) unshot += luminance(dB[i]) * pm.patches[i].area;
   stats.unshot_power = unshot;
+  stats.hemicube_res = cube->res;
   stats.hemicube_renders = cube->renders;
+  stats.hemicube_fragments = cube->fragments;
 
   std::vector<Color> shown = B;
   if (st.ambient && pm.total_area > 0) {

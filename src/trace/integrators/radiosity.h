@@ -30,13 +30,18 @@ struct RadiositySettings {
   float threshold = 0.05f;         // stop when unshot power < threshold x emitted power
   size_t max_shots = 0;            // 0: 50 x the patch count
   bool ambient = false;            // add the ambient term to the displayed radiosity
-  int threads = 0;                 // rasterizer threads (0: all cores)
+  int threads = 0;                 // threads for the hemicube faces (0: all cores)
 };
 
 struct RadiosityStats {
   size_t patches = 0, surfaces = 0, vertices = 0;
-  size_t shots = 0, hemicube_renders = 0;
-  double ms_subdivide = 0, ms_solve = 0, ms_draw = 0;
+  size_t shots = 0;
+  int hemicube_res = 0;
+  size_t hemicube_renders = 0;    // faces drawn: 5 per shot (one full top, four half sides)
+  size_t hemicube_fragments = 0;  // pixel centres covered on those faces
+  // ms_solve = ms_form_factors (item buffers + summing F) + ms_shoot (choosing the shooter,
+  // distributing its power) + the ambient term.
+  double ms_subdivide = 0, ms_solve = 0, ms_form_factors = 0, ms_shoot = 0;
   double emitted_power = 0;   // sum of luminance(emission) x area
   double unshot_power = 0;    // what is left when the solve stops
   double unshot_fraction() const { return emitted_power > 0 ? unshot_power / emitted_power : 0; }
