@@ -106,6 +106,8 @@ double hemicube_form_factors(const PatchMesh& pm, uint32_t shooter, Hemicube& cu
       raster::clear_item_buffer(buf, res, ax.top ? res : res / 2);
       for (uint32_t k : cube.above) {
         const Vec3* c = &cube.corners[3 * size_t(k)];
+        // Wholly behind this face's eye plane: its near plane rejects it; cheaper said here.
+        if (ax.sd * c[0][ax.id] <= 0 && ax.sd * c[1][ax.id] <= 0 && ax.sd * c[2][ax.id] <= 0) continue;
         raster::draw_item_triangle(buf, to_clip(c[0], ax, A, B), to_clip(c[1], ax, A, B), to_clip(c[2], ax, A, B),
                                    k + 1);
       }
