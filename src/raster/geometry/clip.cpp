@@ -22,21 +22,6 @@
 
 namespace candela::raster {
 
-float clip_distance(const Vec4& p, int index) {
-  assert(index >= 0 && index < 6);
-  const float c = p[index / 2];
-  return (index % 2 == 0) ? p.w + c : p.w - c;
-}
-
-uint8_t clip_outcode(const Vec4& p) {
-  // A NaN anywhere poisons every distance that a later transform or lerp would compute.
-  if (std::isnan(p.x) || std::isnan(p.y) || std::isnan(p.z) || std::isnan(p.w)) return kClipAll;
-  uint8_t code = 0;
-  for (int i = 0; i < 6; ++i)
-    if (!(clip_distance(p, i) >= 0)) code |= static_cast<uint8_t>(1u << i);  // inf - inf too
-  return code;
-}
-
 namespace {
 
 void copy_vertex(const ClipVertex& from, int num_varyings, ClipVertex& to) {

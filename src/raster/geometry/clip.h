@@ -5,6 +5,8 @@
 // New vertices are interpolated at t = d_in / (d_in - d_out), always from the inside vertex
 // toward the outside one, so an edge shared by two triangles yields bit-identical vertices.
 #pragma once
+#include <cassert>
+#include <cmath>
 #include <cstdint>
 
 #include "core/vec.h"
@@ -37,9 +39,21 @@ enum ClipPlane : uint8_t {
 constexpr uint8_t kClipAll = 0x3f;
 
 // Signed distance of p to plane `index` (0..5, in the order of ClipPlane); inside when >= 0.
-float clip_distance(const Vec4& p, int index);
-// Bit i set when p is outside plane i. A NaN coordinate is outside every plane.
-uint8_t clip_outcode(const Vec4& p);
+inline float clip_distance(const Vec4& p, int index) {
+  assert(index >= 0 && index < 6);
+  const float c = p[index / 2];
+  return (index % 2 == 0) ? p.w + c : p.w - c;
+}
+// Bit i set when p is outside plane i. A NaN coordinate is outside every plane: it poisons
+// every distance that a later transform or lerp would compute. Inline: it runs per vertex
+// (and per corner of every item-buffer triangle).
+inline uint8_t clip_outcode(const Vec4& p) {
+  if (std::isnan(p.x) || std::isnan(p.y) || std::isnan(p.z) || std::isnan(p.w)) return kClipAll;
+  uint8_t code = 0;
+  for (int i = 0; i < 6; ++i)
+    if (!(clip_distance(p, i) >= 0)) code |= static_cast<uint8_t>(1u << i);  // inf - inf too
+  return code;
+}
 
 // Clips triangle (a, b, c) against the planes in `planes` (a mask of ClipPlane bits; the
 // pipeline passes the union of the vertices' outcodes). Copies only the first num_varyings
