@@ -34,6 +34,22 @@ Vec4 to_clip(const Vec3& p, const FaceAxes& f, float A, float B) {
   return {x, f.top ? y : 2 * y - d, A * d - B, d};
 }
 
+// Bits 5f .. 5f + 4: which planes of face f's view volume point q (shooter frame) is outside:
+// behind the eye (d <= 0), right (x > d), left (-x > d), top (y > d), bottom (top face -y > d,
+// side faces y < 0). The same planes as the clip coordinates of to_clip; a triangle outside
+// one of them covers no pixel centre of that face, which all lie half a pixel inside.
+uint32_t frustum_outcodes(const Vec3& q) {
+  uint32_t code = 0;
+  for (int f = 0; f < kHemicubeFaces; ++f) {
+    const FaceAxes& ax = kFaces[f];
+    const float x = ax.sx * q[ax.ix], y = q[ax.iy], d = ax.sd * q[ax.id];
+    const uint32_t bits = uint32_t(d <= 0) | uint32_t(x > d) << 1 | uint32_t(-x > d) << 2 | uint32_t(y > d) << 3 |
+                          uint32_t(ax.top ? -y > d : y < 0) << 4;
+    code |= bits << (5 * f);
+  }
+  return code;
+}
+
 }  // namespace
 
 HemicubeDepth hemicube_depth(const PatchMesh& pm) {
@@ -81,19 +97,23 @@ double hemicube_form_factors(const PatchMesh& pm, uint32_t shooter, Hemicube& cu
   const Vec3 u = normalize(cross(helper, nrm)), v = cross(nrm, u);
   const Vec3 eye = sp.centre + nrm * (0.5f * cube.depth.near);
 
-  // Once per shot: corners into the shooter's frame; drop what lies wholly below its plane
-  // (every face's near or bottom plane rejects it) and the shooter itself.
+  // Once per shot: corners into the shooter's frame, and every patch onto the list of each face
+  // whose view volume it may reach: a patch all of whose corners lie outside one plane of a
+  // face (the frustum's, in frame coordinates) is skipped there before any clip coordinate is
+  // made; one wholly below the shooter's plane reaches no face. The shooter itself is left out.
   cube.corners.resize(3 * n);
-  cube.above.clear();
+  for (std::vector<uint32_t>& list : cube.lists) list.clear();
   for (size_t k = 0; k < n; ++k) {
-    bool above = false;
+    uint32_t outside = ~0u;  // bit 5f + p: every corner so far is outside plane p of face f
     for (int c = 0; c < 3; ++c) {
       const Vec3 d = pm.patches[k].p[c] - eye;
       const Vec3 q{dot(d, u), dot(d, v), dot(d, nrm)};
       cube.corners[3 * k + c] = q;
-      above |= q.z > 0;
+      outside &= frustum_outcodes(q);
     }
-    if (above && k != shooter) cube.above.push_back(uint32_t(k));
+    if (k == shooter) continue;
+    for (int f = 0; f < kHemicubeFaces; ++f)
+      if (((outside >> (5 * f)) & 0x1fu) == 0) cube.lists[f].push_back(uint32_t(k));
   }
 
   const float nr = cube.depth.near, fr = cube.depth.far;
@@ -104,10 +124,8 @@ double hemicube_form_factors(const PatchMesh& pm, uint32_t shooter, Hemicube& cu
       const FaceAxes& ax = kFaces[f];
       raster::ItemBuffer& buf = cube.faces[f];
       raster::clear_item_buffer(buf, res, ax.top ? res : res / 2);
-      for (uint32_t k : cube.above) {
+      for (uint32_t k : cube.lists[f]) {
         const Vec3* c = &cube.corners[3 * size_t(k)];
-        // Wholly behind this face's eye plane: its near plane rejects it; cheaper said here.
-        if (ax.sd * c[0][ax.id] <= 0 && ax.sd * c[1][ax.id] <= 0 && ax.sd * c[2][ax.id] <= 0) continue;
         raster::draw_item_triangle(buf, to_clip(c[0], ax, A, B), to_clip(c[1], ax, A, B), to_clip(c[2], ax, A, B),
                                    k + 1);
       }
@@ -115,7 +133,7 @@ double hemicube_form_factors(const PatchMesh& pm, uint32_t shooter, Hemicube& cu
   });
 
   // Summed in a fixed order: faces in kFaces order, pixels row by row.
-  std::vector<uint32_t>& seen = cube.above;  // reused: the patches some pixel sees
+  std::vector<uint32_t>& seen = cube.seen;
   seen.clear();
   for (int f = 0; f < kHemicubeFaces; ++f) {
     const raster::ItemBuffer& buf = cube.faces[f];

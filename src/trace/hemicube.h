@@ -6,8 +6,8 @@
 // rasterizer stages as item buffers (raster/item_buffer.h: clip, viewport, setup, scan, depth
 // less; patch index + 1 per pixel, no shading, no AOVs, no scene flattening):
 // - once per shot every patch corner goes into the shooter's frame (u, v, n); a face's clip
-//   coordinates are then a signed permutation of those plus the projection, and patches wholly
-//   below the shooter's plane are dropped for all five faces at once;
+//   coordinates are then a signed permutation of those plus the projection, and each face gets
+//   the list of patches not wholly outside one of its frustum planes (tested in the frame);
 // - the top face is res x res; each side face only its upper half, res x res/2, through an
 //   off-centre (asymmetric) frustum whose bottom plane is the shooter's plane: the lower half
 //   never counts, so it is never drawn. Its pixel centres are those of the old upper half;
@@ -46,7 +46,8 @@ struct Hemicube {
   std::vector<float> side;  // res x res/2: the upper half of a side face, row 0 at the shooter's plane
   raster::ItemBuffer faces[kHemicubeFaces];
   std::vector<Vec3> corners;     // per shot: patch corners in the shooter's frame (u, v, n)
-  std::vector<uint32_t> above;   // per shot: patches not wholly below the shooter's plane
+  std::vector<uint32_t> lists[kHemicubeFaces];  // per shot: the patches each face may see
+  std::vector<uint32_t> seen;    // per shot: the patches some pixel sees
   std::unique_ptr<parallel::Executor> executor;
   size_t renders = 0;    // faces drawn so far
   size_t fragments = 0;  // pixel centres covered so far, all faces
