@@ -2,6 +2,7 @@
 #include "trace/hemicube.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -67,6 +68,20 @@ Result<Hemicube> make_hemicube(int res, int threads, const PatchMesh& pm) {
   h.res = res;
   h.depth = hemicube_depth(pm);
   h.executor = std::make_unique<parallel::Executor>(threads);
+  // The welded vertices of all surfaces, one array; patch corners index into it (a patch's
+  // corners are its surface's welded positions, bit for bit: radiosity_patches.cpp).
+  std::vector<uint32_t> first(pm.surfaces.size());
+  for (size_t s = 0; s < pm.surfaces.size(); ++s) {
+    first[s] = uint32_t(h.vertices.size());
+    h.vertices.insert(h.vertices.end(), pm.surfaces[s].positions.begin(), pm.surfaces[s].positions.end());
+  }
+  h.corner_vertex.resize(3 * pm.patches.size());
+  for (size_t k = 0; k < pm.patches.size(); ++k)
+    for (int c = 0; c < 3; ++c) {
+      const Patch& p = pm.patches[k];
+      h.corner_vertex[3 * k + c] = first[p.surface] + p.v[c];
+      assert(h.vertices[h.corner_vertex[3 * k + c]] == p.p[c]);
+    }
   h.top.assign(size_t(res) * res, 0);
   h.side.assign(size_t(res) * (res / 2), 0);
   const double da = 4.0 / (double(res) * res), pi = std::numbers::pi;
@@ -97,20 +112,24 @@ double hemicube_form_factors(const PatchMesh& pm, uint32_t shooter, Hemicube& cu
   const Vec3 u = normalize(cross(helper, nrm)), v = cross(nrm, u);
   const Vec3 eye = sp.centre + nrm * (0.5f * cube.depth.near);
 
-  // Once per shot: corners into the shooter's frame, and every patch onto the list of each face
-  // whose view volume it may reach: a patch all of whose corners lie outside one plane of a
-  // face (the frustum's, in frame coordinates) is skipped there before any clip coordinate is
-  // made; one wholly below the shooter's plane reaches no face. The shooter itself is left out.
-  cube.corners.resize(3 * n);
+  // Once per shot: the welded vertices into the shooter's frame with their frustum outcodes,
+  // and every patch onto the list of each face whose view volume it may reach: a patch all of
+  // whose corners lie outside one plane of a face (in frame coordinates) is skipped there
+  // before any clip coordinate is made; one wholly below the shooter's plane reaches no face.
+  // The shooter itself is left out.
+  const size_t nv = cube.vertices.size();
+  cube.frame.resize(nv);
+  cube.outcodes.resize(nv);
+  for (size_t i = 0; i < nv; ++i) {
+    const Vec3 d = cube.vertices[i] - eye;
+    cube.frame[i] = {dot(d, u), dot(d, v), dot(d, nrm)};
+    cube.outcodes[i] = frustum_outcodes(cube.frame[i]);
+  }
   for (std::vector<uint32_t>& list : cube.lists) list.clear();
   for (size_t k = 0; k < n; ++k) {
-    uint32_t outside = ~0u;  // bit 5f + p: every corner so far is outside plane p of face f
-    for (int c = 0; c < 3; ++c) {
-      const Vec3 d = pm.patches[k].p[c] - eye;
-      const Vec3 q{dot(d, u), dot(d, v), dot(d, nrm)};
-      cube.corners[3 * k + c] = q;
-      outside &= frustum_outcodes(q);
-    }
+    const uint32_t* c = &cube.corner_vertex[3 * k];
+    // Bit 5f + p: all three corners are outside plane p of face f.
+    const uint32_t outside = cube.outcodes[c[0]] & cube.outcodes[c[1]] & cube.outcodes[c[2]];
     if (k == shooter) continue;
     for (int f = 0; f < kHemicubeFaces; ++f)
       if (((outside >> (5 * f)) & 0x1fu) == 0) cube.lists[f].push_back(uint32_t(k));
@@ -125,9 +144,9 @@ double hemicube_form_factors(const PatchMesh& pm, uint32_t shooter, Hemicube& cu
       raster::ItemBuffer& buf = cube.faces[f];
       raster::clear_item_buffer(buf, res, ax.top ? res : res / 2);
       for (uint32_t k : cube.lists[f]) {
-        const Vec3* c = &cube.corners[3 * size_t(k)];
-        raster::draw_item_triangle(buf, to_clip(c[0], ax, A, B), to_clip(c[1], ax, A, B), to_clip(c[2], ax, A, B),
-                                   k + 1);
+        const uint32_t* c = &cube.corner_vertex[3 * size_t(k)];
+        const Vec3 &p0 = cube.frame[c[0]], &p1 = cube.frame[c[1]], &p2 = cube.frame[c[2]];
+        raster::draw_item_triangle(buf, to_clip(p0, ax, A, B), to_clip(p1, ax, A, B), to_clip(p2, ax, A, B), k + 1);
       }
     }
   });

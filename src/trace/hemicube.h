@@ -5,7 +5,7 @@
 // The five faces are 90° perspective views from the shooter's centre, drawn by candela's own
 // rasterizer stages as item buffers (raster/item_buffer.h: clip, viewport, setup, scan, depth
 // less; patch index + 1 per pixel, no shading, no AOVs, no scene flattening):
-// - once per shot every patch corner goes into the shooter's frame (u, v, n); a face's clip
+// - once per shot every welded vertex goes into the shooter's frame (u, v, n); a face's clip
 //   coordinates are then a signed permutation of those plus the projection, and each face gets
 //   the list of patches not wholly outside one of its frustum planes (tested in the frame);
 // - the top face is res x res; each side face only its upper half, res x res/2, through an
@@ -45,7 +45,10 @@ struct Hemicube {
   std::vector<float> top;   // delta form factors, res x res, row-major, row 0 at the bottom
   std::vector<float> side;  // res x res/2: the upper half of a side face, row 0 at the shooter's plane
   raster::ItemBuffer faces[kHemicubeFaces];
-  std::vector<Vec3> corners;     // per shot: patch corners in the shooter's frame (u, v, n)
+  std::vector<Vec3> vertices;          // the welded vertices of all surfaces, world space
+  std::vector<uint32_t> corner_vertex;  // 3 per patch: its corners in `vertices`
+  std::vector<Vec3> frame;              // per shot: vertices in the shooter's frame (u, v, n)
+  std::vector<uint32_t> outcodes;       // per shot: per vertex, the frustum planes it is outside
   std::vector<uint32_t> lists[kHemicubeFaces];  // per shot: the patches each face may see
   std::vector<uint32_t> seen;    // per shot: the patches some pixel sees
   std::unique_ptr<parallel::Executor> executor;
