@@ -10,7 +10,7 @@
 //   the list of patches not wholly outside one of its frustum planes (tested in the frame);
 // - the top face is res x res; each side face only its upper half, res x res/2, through an
 //   off-centre (asymmetric) frustum whose bottom plane is the shooter's plane: the lower half
-//   never counts, so it is never drawn. Its pixel centres are those of the old upper half;
+//   never counts, so it is never drawn. Its pixel centres are those of a full face's upper half;
 // - the faces are independent buffers drawn in parallel, then summed into F in a fixed order
 //   (top, +u, -u, +v, -v; rows bottom up), so F is bit-identical for any thread count.
 // Delta form factors for a face pixel at (x, y) on the plane at distance 1 (pixel area dA):
