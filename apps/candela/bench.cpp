@@ -211,6 +211,7 @@ int run_bench(const BenchOptions& o) {
   if (wanted("fill")) rc |= bench_fill(o);
   if (wanted("setup")) rc |= bench_setup(o);
   if (wanted("trace")) rc |= run_trace_bench({o.threads, o.frames, o.warmup, o.data_dir, ""});
+  if (wanted("radiosity")) rc |= run_radiosity_bench(o.threads);
   const auto named = [&](const char* name) { return std::find(o.only.begin(), o.only.end(), name) != o.only.end(); };
   if (named("gi") || named("gi-path") || named("gi-rms") || named("gi-photon")) {  // opt-in: minutes
     GiBenchOptions g{o.threads, o.frames, o.warmup, o.examples_dir, o.gi_reference_spp};
