@@ -4,6 +4,8 @@
 // out and counted; instances share one build and transform rays into object space.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <random>
 
 #include "parallel/parallel_for.h"
@@ -104,23 +106,66 @@ TEST(Bvh, SameTreeForAnyThreadCountAndBoundedDepth) {
   EXPECT_GT(a.build.sah_cost, 1.0);
 }
 
-TEST(Bvh, PairNodesMirrorTheTree) {
-  EXPECT_EQ(sizeof(PairNode), 64u);
+TEST(Bvh, WideNodesHoldEveryLeafOnce) {
+  EXPECT_EQ(sizeof(WideNode), 128u);
   parallel::Executor ex(1);
   const MeshAccel a = build_mesh_accel(scene::make_uv_sphere(1, 32, 16), AccelKind::Bvh, ex);
-  EXPECT_EQ(a.pair.nodes.size(), a.build.nodes - a.build.leaves);  // one per interior node
   EXPECT_EQ(a.coords.size(), 9 * a.size());
-  // A single triangle is a root leaf: no pair nodes, and it is still hit.
+  // Every binary leaf is a leaf slot of exactly one wide node, so the slots cover every triangle
+  // once; each wide node but the root replaces at least one binary interior node.
+  std::vector<int> seen(a.size(), 0);
+  size_t leaves = 0;
+  for (const WideNode& n : a.wide.nodes)
+    for (int c = 0; c < kWideBvhWidth; ++c) {
+      if (!(n.leaves >> c & 1)) continue;
+      ASSERT_TRUE(n.used >> c & 1);
+      ++leaves;
+      for (uint32_t k = 0; k < n.count[c]; ++k) ++seen[n.child[c] + k];
+    }
+  EXPECT_EQ(leaves, a.build.leaves);
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), std::ptrdiff_t(a.size()));
+  EXPECT_LT(a.wide.nodes.size(), a.build.nodes - a.build.leaves);
+  // A single triangle is a root leaf: no wide nodes, and it is still hit.
   scene::Mesh one;
   one.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   one.indices = {0, 1, 2};
   const MeshAccel b = build_mesh_accel(one, AccelKind::Bvh, ex);
-  EXPECT_TRUE(b.pair.nodes.empty());
-  EXPECT_EQ(b.pair.root_count, 1u);
+  EXPECT_TRUE(b.wide.nodes.empty());
+  EXPECT_EQ(b.wide.root_count, 1u);
   MeshHit h;
   EXPECT_TRUE(intersect_mesh(b, make_mesh_ray({0.2f, 0.2f, 1}, {0, 0, -1}), h));
   EXPECT_TRUE(occluded_mesh(b, make_mesh_ray({0.2f, 0.2f, 1}, {0, 0, -1}), 2));
   EXPECT_FALSE(occluded_mesh(b, make_mesh_ray({0.2f, 0.2f, 1}, {0, 0, -1}), 0.5f));
+}
+
+// The SSE slab test of four boxes and its scalar twin (hit_box per slot) give the same mask,
+// also for axis-parallel rays (infinite reciprocals) and origins on slab planes (NaN products).
+TEST(Bvh, WideSlabTestMatchesScalarTwin) {
+  parallel::Executor ex(1);
+  const MeshAccel a = build_mesh_accel(scene::make_torus(1, 0.3f, 48, 24), AccelKind::Bvh, ex);
+  ASSERT_FALSE(a.wide.nodes.empty());
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-1.5f, 1.5f);
+  size_t hits = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const WideNode& n = a.wide.nodes[size_t(i) % a.wide.nodes.size()];
+    Vec3 o{u(rng), u(rng), u(rng)};
+    Vec3 d = random_unit(rng);
+    if (i % 4 == 0) {  // towards slot 0's box, which then is hit
+      const Vec3 c{(n.b[0] + n.b[4]) / 2, (n.b[8] + n.b[12]) / 2, (n.b[16] + n.b[20]) / 2};
+      d = normalize(c - o);
+    }
+    if (i % 4 == 1) d = Vec3{0, 0, 0}, d[i % 3] = (i & 8) ? 1.0f : -1.0f;  // axis-parallel
+    if (i % 4 == 2) o[i % 3] = n.b[8 * (i % 3)];                          // on a slab plane
+    if (i % 8 == 3) d.x = -0.0f;
+    const BoxRay br = make_box_ray(o, d);
+    const float t_max = (i % 3 == 0) ? kInfinity : 2.0f;
+    __m128 tn;
+    const unsigned wide = hit_wide(n, make_wide_ray(br), t_max, tn);
+    ASSERT_EQ(wide, hit_wide_scalar(n, br, t_max)) << "ray " << i;
+    hits += std::popcount(wide);
+  }
+  EXPECT_GT(hits, 1000u);
 }
 
 TEST(Bvh, ManyIdenticalTrianglesStayShallow) {

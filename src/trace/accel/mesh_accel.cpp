@@ -1,9 +1,12 @@
 // Per-mesh acceleration (see mesh_accel.h): validation, build and the three query loops.
 // Nearest hit walks the 32-byte nodes (bvh.h: near child first by the split axis sign, which
-// measured faster for coherent camera rays). Any hit walks the pair nodes with a fixed stack:
-// both children are slab-tested from one cache line, leaf children are intersected on the spot
-// (the walk ends at the first hit), and of two interior children the nearer is taken first.
+// measured faster for coherent camera rays). Any hit walks the 4-wide nodes with a fixed stack:
+// the four children are slab-tested at once, leaf children are intersected on the spot (the
+// walk ends at the first hit), and of several interior children the nearest is taken next and
+// the rest are stacked unsorted (an any-hit walk needs no order, only a good first guess).
 #include "trace/accel/mesh_accel.h"
+
+#include <bit>
 
 #include "core/timer.h"
 
@@ -58,7 +61,7 @@ MeshAccel build_mesh_accel(const scene::Mesh& mesh, AccelKind kind, parallel::Ex
       m.coords[9 * i + 3 * k] = p.x, m.coords[9 * i + 3 * k + 1] = p.y, m.coords[9 * i + 3 * k + 2] = p.z;
     }
   }
-  if (kind == AccelKind::Bvh) m.pair = make_pair_bvh(m.bvh);
+  if (kind == AccelKind::Bvh) m.wide = make_wide_bvh(m.bvh);
   if (kind == AccelKind::Grid) {
     Stopwatch sw;
     m.grid = build_grid(m.vertices);
@@ -107,39 +110,37 @@ namespace {
 }
 
 bool any_in_bvh(const MeshAccel& m, const MeshRay& r, float t_max) {
-  const PairBvh& bvh = m.pair;
+  const WideBvh& bvh = m.wide;
   if (bvh.nodes.empty()) return any_in_range(m, r.tri, nullptr, 0, bvh.root_count, t_max);
-  const PairNode* nodes = bvh.nodes.data();
-  const PairRay pr = r.box;
-  uint32_t stack[kMaxBvhDepth];
+  const WideNode* nodes = bvh.nodes.data();
+  const WideRay wr = make_wide_ray(r.node);
+  // Each wide node on the path leaves at most three children behind.
+  uint32_t stack[(kWideBvhWidth - 1) * kMaxBvhDepth];
   int sp = 0;
   uint32_t i = 0;
   for (;;) {
-    const PairNode& n = nodes[i];
-    float t0, t1;
-    const unsigned mask = hit_pair(n, pr, t_max, t0, t1);
-    unsigned inner = 0;
-    if (mask & 1) {
-      if (n.count[0] == 0)
-        inner |= 1;
-      else if (any_in_range(m, r.tri, nullptr, n.child[0], n.count[0], t_max))
-        return true;
+    const WideNode& n = nodes[i];
+    __m128 tn;
+    const unsigned mask = hit_wide(n, wr, t_max, tn);
+    for (unsigned l = mask & n.leaves; l != 0; l &= l - 1) {
+      const int c = std::countr_zero(l);
+      if (any_in_range(m, r.tri, nullptr, n.child[c], n.count[c], t_max)) return true;
     }
-    if (mask & 2) {
-      if (n.count[1] == 0)
-        inner |= 2;
-      else if (any_in_range(m, r.tri, nullptr, n.child[1], n.count[1], t_max))
-        return true;
-    }
-    if (inner == 3) {
-      const unsigned near = t1 < t0;
-      stack[sp++] = n.child[near ^ 1];
-      i = n.child[near];
-    } else if (inner != 0) {
-      i = n.child[inner >> 1];
-    } else {
+    const unsigned inner = mask & ~n.leaves;
+    if (inner == 0) {
       if (sp == 0) return false;
       i = stack[--sp];
+    } else if ((inner & (inner - 1)) == 0) {
+      i = n.child[std::countr_zero(inner)];
+    } else {
+      alignas(16) float t[kWideBvhWidth];
+      _mm_store_ps(t, tn);
+      int near = std::countr_zero(inner);
+      for (unsigned k = inner & (inner - 1); k != 0; k &= k - 1)
+        if (t[std::countr_zero(k)] < t[near]) near = std::countr_zero(k);
+      for (unsigned k = inner & ~(1u << near); k != 0; k &= k - 1)
+        stack[sp++] = n.child[std::countr_zero(k)];
+      i = n.child[near];
     }
   }
 }

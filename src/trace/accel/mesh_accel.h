@@ -2,8 +2,9 @@
 // it. In: a scene::Mesh and the structure to use. Out: the mesh's valid triangles (finite
 // vertices, indices in range, non-zero area; the rest are dropped and counted) as vertex
 // triples in the structure's order, with their original triangle indices, and a BVH, a uniform
-// grid or nothing (brute force); any-hit queries walk the BVH as pair nodes (pair_bvh.h), and
-// every structure reads the triangles from one packed array (nine floats each, in leaf order).
+// grid or nothing (brute force); any-hit queries walk the BVH collapsed to 4-wide nodes
+// (wide_bvh.h), and every structure reads the triangles from one packed array (nine floats
+// each, in leaf order).
 // Nearest-hit queries break ties in t by the smaller triangle
 // index, so all three structures return the same (t, triangle) for every ray.
 #pragma once
@@ -16,7 +17,7 @@
 #include "trace/accel/bvh_build.h"
 #include "trace/accel/grid.h"
 #include "trace/accel/intersect_triangle.h"
-#include "trace/accel/pair_bvh.h"
+#include "trace/accel/wide_bvh.h"
 
 namespace candela::trace {
 
@@ -28,7 +29,7 @@ struct MeshAccel {
   std::vector<float> coords;        // the same vertices packed, nine floats per triangle
   std::vector<uint32_t> triangles;  // original triangle index of each kept triangle
   Bvh bvh;
-  PairBvh pair;                     // bvh as pair nodes, which any-hit queries walk
+  WideBvh wide;                     // bvh as 4-wide nodes, which any-hit queries walk
   Grid grid;
   BvhBuildStats build;
   Bounds3 bounds;
@@ -41,14 +42,13 @@ MeshAccel build_mesh_accel(const scene::Mesh& mesh, AccelKind kind, parallel::Ex
 
 // An object-space ray prepared for both box and triangle tests.
 struct MeshRay {
-  BoxRay node;   // for the 32-byte nodes
-  PairRay box;   // for the pair nodes
+  BoxRay node;   // for the 32-byte nodes (and, widened, the 4-wide ones)
   TriangleRay tri;
   Vec3 o, d;
 };
 inline MeshRay make_mesh_ray(Vec3 o, Vec3 d) {
   const BoxRay b = make_box_ray(o, d);
-  return {b, make_pair_ray(b), make_triangle_ray(o, d), o, d};
+  return {b, make_triangle_ray(o, d), o, d};
 }
 
 struct MeshHit {
