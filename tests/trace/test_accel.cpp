@@ -112,18 +112,21 @@ TEST(Bvh, WideNodesHoldEveryLeafOnce) {
   const MeshAccel a = build_mesh_accel(scene::make_uv_sphere(1, 32, 16), AccelKind::Bvh, ex);
   EXPECT_EQ(a.coords.size(), 9 * a.size());
   // Every binary leaf is a leaf slot of exactly one wide node, so the slots cover every triangle
-  // once; each wide node but the root replaces at least one binary interior node.
-  std::vector<int> seen(a.size(), 0);
-  size_t leaves = 0;
+  // once, each in its own blocks; each wide node but the root replaces at least one binary
+  // interior node.
+  size_t leaves = 0, triangles = 0;
+  std::vector<int> block_owners(a.wide.triangles.size(), 0);
   for (const WideNode& n : a.wide.nodes)
     for (int c = 0; c < kWideBvhWidth; ++c) {
       if (!(n.leaves >> c & 1)) continue;
       ASSERT_TRUE(n.used >> c & 1);
       ++leaves;
-      for (uint32_t k = 0; k < n.count[c]; ++k) ++seen[n.child[c] + k];
+      triangles += n.count[c];
+      for (uint32_t b = 0; b < triangle4_blocks(n.count[c]); ++b) ++block_owners.at(n.child[c] + b);
     }
   EXPECT_EQ(leaves, a.build.leaves);
-  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), std::ptrdiff_t(a.size()));
+  EXPECT_EQ(triangles, a.size());
+  EXPECT_EQ(std::count(block_owners.begin(), block_owners.end(), 1), std::ptrdiff_t(block_owners.size()));
   EXPECT_LT(a.wide.nodes.size(), a.build.nodes - a.build.leaves);
   // A single triangle is a root leaf: no wide nodes, and it is still hit.
   scene::Mesh one;

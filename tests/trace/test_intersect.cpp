@@ -4,11 +4,13 @@
 // boxes return the expected t.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <random>
 
 #include "parallel/parallel_for.h"
 #include "scene/shapes.h"
 #include "trace/accel/intersect_shapes.h"
+#include "trace/accel/intersect_triangle4.h"
 #include "trace/accel/mesh_accel.h"
 
 using namespace candela;
@@ -20,9 +22,12 @@ Vec3 random_unit(std::mt19937& rng);                                 // test_uti
 namespace {
 
 
+// Both queries: the nearest-hit walk and the any-hit walk (4-wide nodes, four triangles a test).
 bool hits(const MeshAccel& m, Vec3 o, Vec3 d) {
   MeshHit h;
-  return intersect_mesh(m, make_mesh_ray(o, d), h);
+  const MeshRay r = make_mesh_ray(o, d);
+  const bool nearest = intersect_mesh(m, r, h);
+  return nearest && occluded_mesh(m, r, kInfinity);
 }
 
 }  // namespace
@@ -49,6 +54,42 @@ TEST(Watertight, RaysAtSharedVerticesAndEdgesNeverEscape) {
     }
     EXPECT_GE(tested, 72u);  // the cube: 12 triangles, 3 corners and 3 midpoints each
   }
+}
+
+// The four-lane triangle test and its scalar twin agree lane by lane: on random rays and on rays
+// aimed exactly at the shared vertices and edge midpoints of a cube (the double fallback).
+TEST(Triangle4, LanesMatchTheScalarTest) {
+  const scene::Mesh cube = scene::make_cube(2);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u(-0.9f, 0.9f);
+  size_t hit_lanes = 0, rays = 0;
+  for (size_t first = 0; first + 4 <= cube.triangle_count(); first += 4) {
+    Triangle4 q;
+    for (int lane = 0; lane < 4; ++lane)
+      for (int v = 0; v < 3; ++v)
+        for (int a = 0; a < 3; ++a)
+          q.p[v][a][lane] = cube.positions[cube.indices[3 * (first + lane) + v]][a];
+    const auto check = [&](Vec3 o, Vec3 d, float t_max) {
+      const TriangleRay r = make_triangle_ray(o, d);
+      const unsigned mask = intersect_triangle4(r, q, t_max);
+      for (int lane = 0; lane < 4; ++lane) {
+        float p[9];
+        triangle4_lane(q, lane, p);
+        TriangleHit h;
+        ASSERT_EQ(bool(mask >> lane & 1), intersect_triangle(r, p, t_max, h)) << "lane " << lane;
+      }
+      hit_lanes += std::popcount(mask);
+      ++rays;
+    };
+    for (int i = 0; i < 2000; ++i) check({u(rng), u(rng), u(rng)}, random_unit(rng), i % 2 ? 1.5f : kInfinity);
+    for (int lane = 0; lane < 4; ++lane)
+      for (int v = 0; v < 3; ++v) {
+        const Vec3 a{q.p[v][0][lane], q.p[v][1][lane], q.p[v][2][lane]};
+        const Vec3 b{q.p[(v + 1) % 3][0][lane], q.p[(v + 1) % 3][1][lane], q.p[(v + 1) % 3][2][lane]};
+        for (const Vec3 target : {a, (a + b) * 0.5f}) check({0.1f, 0.2f, 0.3f}, target - Vec3{0.1f, 0.2f, 0.3f}, kInfinity);
+      }
+  }
+  EXPECT_GT(hit_lanes, rays / 4);
 }
 
 // 200,000 seeded random rays (the "millions", scaled to run in well under a second;

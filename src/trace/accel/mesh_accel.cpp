@@ -1,8 +1,8 @@
 // Per-mesh acceleration (see mesh_accel.h): validation, build and the three query loops.
 // Nearest hit walks the 32-byte nodes (bvh.h: near child first by the split axis sign, which
 // measured faster for coherent camera rays). Any hit walks the 4-wide nodes with a fixed stack:
-// the four children are slab-tested at once, leaf children are intersected on the spot (the
-// walk ends at the first hit), and of several interior children the nearest is taken next and
+// the four children are slab-tested at once, leaf children are intersected on the spot, four
+// triangles at a time from their packed blocks (the walk ends at the first hit), and of several interior children the nearest is taken next and
 // the rest are stacked unsorted (an any-hit walk needs no order, only a good first guess).
 #include "trace/accel/mesh_accel.h"
 
@@ -61,7 +61,7 @@ MeshAccel build_mesh_accel(const scene::Mesh& mesh, AccelKind kind, parallel::Ex
       m.coords[9 * i + 3 * k] = p.x, m.coords[9 * i + 3 * k + 1] = p.y, m.coords[9 * i + 3 * k + 2] = p.z;
     }
   }
-  if (kind == AccelKind::Bvh) m.wide = make_wide_bvh(m.bvh);
+  if (kind == AccelKind::Bvh) m.wide = make_wide_bvh(m.bvh, m.coords);
   if (kind == AccelKind::Grid) {
     Stopwatch sw;
     m.grid = build_grid(m.vertices);
@@ -124,7 +124,9 @@ bool any_in_bvh(const MeshAccel& m, const MeshRay& r, float t_max) {
     const unsigned mask = hit_wide(n, wr, t_max, tn);
     for (unsigned l = mask & n.leaves; l != 0; l &= l - 1) {
       const int c = std::countr_zero(l);
-      if (any_in_range(m, r.tri, nullptr, n.child[c], n.count[c], t_max)) return true;
+      const Triangle4* q = bvh.triangles.data() + n.child[c];
+      for (uint32_t b = 0; b < triangle4_blocks(n.count[c]); ++b)
+        if (intersect_triangle4(r.tri, q[b], t_max) != 0) return true;
     }
     const unsigned inner = mask & ~n.leaves;
     if (inner == 0) {

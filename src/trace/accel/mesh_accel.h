@@ -3,8 +3,8 @@
 // vertices, indices in range, non-zero area; the rest are dropped and counted) as vertex
 // triples in the structure's order, with their original triangle indices, and a BVH, a uniform
 // grid or nothing (brute force); any-hit queries walk the BVH collapsed to 4-wide nodes
-// (wide_bvh.h), and every structure reads the triangles from one packed array (nine floats
-// each, in leaf order).
+// (wide_bvh.h) with their own copy of the triangles in blocks of four; every structure reads
+// the triangles from one packed array (nine floats each, in leaf order).
 // Nearest-hit queries break ties in t by the smaller triangle
 // index, so all three structures return the same (t, triangle) for every ray.
 #pragma once

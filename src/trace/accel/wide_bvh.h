@@ -2,8 +2,9 @@
 // Wald, Benthin and Boulos 2008, "Getting rid of packets", and Dammertz et al. 2008, "Shallow
 // bounding volume hierarchies"). In: a Bvh. Out: WideNodes, depth-first, each holding the boxes
 // of up to four children as structure of arrays, so one SSE slab test covers all four; a child
-// is another WideNode or a leaf, named by its first primitive and count. A root that is itself
-// a leaf has no nodes, only root_count. Collapse rule: open the interior child of largest
+// is another WideNode or a leaf: its triangles, copied in leaf order into blocks of four
+// (Triangle4, intersect_triangle4.h), named by the first block and the triangle count. A root
+// that is itself a leaf has no nodes, only root_count. Collapse rule: open the interior child of largest
 // surface area until the node has four children or only leaves. The slab test is pbrt's (t_far
 // widened by 1 + 2 gamma(3), bvh.h) with, lane by lane, the same float operations as hit_box,
 // so the wide tree culls no box the ray meets and every structure keeps returning the same
@@ -13,9 +14,11 @@
 #include <emmintrin.h>
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "trace/accel/bvh.h"
+#include "trace/accel/intersect_triangle4.h"
 
 namespace candela::trace {
 
@@ -23,7 +26,7 @@ constexpr int kWideBvhWidth = 4;
 
 struct alignas(64) WideNode {
   float b[24];         // b[8 axis + 4 side + lane]: side 0 the low plane, 1 the high plane
-  uint32_t child[4];   // interior child: its WideNode; leaf child: its first primitive
+  uint32_t child[4];   // interior child: its WideNode; leaf child: its first Triangle4
   uint16_t count[4];   // 0 for an interior child, else the leaf's primitive count
   uint32_t used = 0;   // bit c: slot c holds a child (empty slots have empty boxes too)
   uint32_t leaves = 0; // bit c: slot c is a leaf
@@ -32,10 +35,14 @@ static_assert(sizeof(WideNode) == 128, "wide nodes are two cache lines");
 
 struct WideBvh {
   std::vector<WideNode> nodes;  // nodes[0] holds the root's children; empty for a root leaf
+  std::vector<Triangle4> triangles;  // the leaves' triangles, ceil(count / 4) blocks a leaf
   uint32_t root_count = 0;      // primitives of a root that is a leaf (from 0)
 };
 
-WideBvh make_wide_bvh(const Bvh& bvh);
+// coords: nine floats per primitive, in the Bvh's order.
+WideBvh make_wide_bvh(const Bvh& bvh, std::span<const float> coords);
+
+constexpr uint32_t triangle4_blocks(uint32_t count) { return (count + 3) / 4; }
 
 // A ray prepared for the wide slab test: origin and reciprocal direction in all four lanes, and
 // per axis the offset in WideNode::b of the near and the far planes (the low plane for a
