@@ -4,11 +4,12 @@
 // - color = baseColorFactor.rgb, color_texture = baseColorTexture (decoded sRGB -> linear),
 //   opacity = baseColorFactor.a; kd = 1 and ka = 1 for every material (the Phong model has no
 //   environment light, so a metal keeps its base colour as diffuse instead of going black).
-// - Specular: F0 = lerp(0.04, baseColor, metallic) (the glTF BRDF's reflectance at normal
-//   incidence); specular_color = F0 / max(F0). Shininess from roughness by the Blinn-Phong
-//   equivalent of the GGX lobe: alpha = roughness^2, shininess = 2 / alpha^2 - 2, clamped to
-//   [1, 4096]; ks = max(F0) times the normalised lobe's peak (n + 8) / (8 pi), at most 1. reflectivity = metallic * (1 - roughness) for the ray tracer, which
-//   also reads metallic and roughness. metallicRoughnessTexture and occlusionTexture are not used.
+// - Specular: shading::metal_roughness_specular (shading/metal_roughness.h, the one rule both
+//   renderers also apply per fragment / hit) of baseColor, metallicFactor and roughnessFactor
+//   gives specular_color, ks, shininess (Blinn-Phong) and reflectivity; metallic and roughness
+//   are kept as the factors. metallicRoughnessTexture (linear: B = metallic, G = roughness,
+//   times the factors) -> metallic_roughness_texture; occlusionTexture (linear, R, strength)
+//   -> occlusion_texture and occlusion_strength (ao = 1 + strength (R - 1), ambient term only).
 // - emissive = emissiveFactor (* KHR_materials_emissive_strength), emissive_texture (sRGB);
 //   normal_texture = normalTexture (linear); alphaMode / alphaCutoff / doubleSided -> alpha_mode,
 //   alpha_cutoff, two_sided; transmissionFactor -> transparency, ior -> ior; unlit -> Unlit.
@@ -23,6 +24,7 @@
 #include <cmath>
 
 #include "io/texture_file.h"
+#include "shading/metal_roughness.h"
 
 namespace candela::io::gltf_detail {
 namespace {
@@ -131,17 +133,19 @@ scene::Material convert_material(MaterialContext& ctx, const tinygltf::Material&
   m.roughness = factor(pbr.roughnessFactor, 1, 0, 1);
   m.ka = 1;
   m.kd = 1;
-  const Color f0 = lerp(Color{0.04f, 0.04f, 0.04f}, base, m.metallic);
-  const float f0_max = std::max({f0.x, f0.y, f0.z});
-  m.specular_color = f0_max > 0 ? f0 / f0_max : Color{1, 1, 1};
-  const float alpha = std::max(m.roughness * m.roughness, 1e-3f);
-  m.shininess = std::clamp(2.0f / (alpha * alpha) - 2.0f, 1.0f, 4096.0f);
-  // Our Phong lobe peaks at ks; the energy-normalised Blinn-Phong lobe peaks at
-  // (n + 8) / (8 pi), far below 1 for rough surfaces: scale by it (at most 1), or a rough metal
-  // gets a full-strength lobe as wide as its diffuse term and washes out.
-  m.ks = f0_max * std::min(1.0f, (m.shininess + 8) / (8 * kPi));
+  const shading::SpecularTerms spec =
+      shading::metal_roughness_specular(base, m.metallic, m.roughness);
+  m.specular_color = spec.specular_color;
+  m.ks = spec.ks;
+  m.shininess = spec.shininess;
+  m.reflectivity = spec.reflectivity;
+  m.metallic_roughness_texture =
+      texture_ref(ctx, pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+                  pbr.metallicRoughnessTexture.extensions, false);
+  m.occlusion_texture = texture_ref(ctx, g.occlusionTexture.index, g.occlusionTexture.texCoord,
+                                    g.occlusionTexture.extensions, false);
+  m.occlusion_strength = factor(g.occlusionTexture.strength, 1, 0, 1);
   m.blinn = true;
-  m.reflectivity = m.metallic * (1 - m.roughness);
   if (g.emissiveFactor.size() == 3)
     m.emissive = {factor(g.emissiveFactor[0], 0, 0, 1), factor(g.emissiveFactor[1], 0, 0, 1),
                   factor(g.emissiveFactor[2], 0, 0, 1)};

@@ -61,6 +61,9 @@ struct DrawState {
   const scene::Texture* color_texture = nullptr;
   const scene::Texture* emissive_texture = nullptr;
   const scene::Texture* normal_texture = nullptr;  // Phong only: needs the per-pixel normal
+  // Phong only (per-pixel lighting): per-fragment specular terms and ambient occlusion.
+  const scene::Texture* metallic_roughness_texture = nullptr;
+  const scene::Texture* occlusion_texture = nullptr;
   uint32_t node = 0;
   uint32_t material_index = 0;
 };

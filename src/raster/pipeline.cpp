@@ -265,10 +265,15 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
     };
     draw.color_texture = texture_of(draw.material->color_texture);
     draw.emissive_texture = texture_of(draw.material->emissive_texture);
-    if (draw.shading == scene::ShadingMode::Phong) draw.normal_texture = texture_of(draw.material->normal_texture);
+    if (draw.shading == scene::ShadingMode::Phong) {
+      draw.normal_texture = texture_of(draw.material->normal_texture);
+      draw.metallic_roughness_texture = texture_of(draw.material->metallic_roughness_texture);
+      draw.occlusion_texture = texture_of(draw.material->occlusion_texture);
+    }
     const uint32_t aovs = fb.aov.enabled;
     LayoutNeeds needs;
-    needs.textured = draw.color_texture || draw.emissive_texture || draw.normal_texture;
+    needs.textured = draw.color_texture || draw.emissive_texture || draw.normal_texture ||
+                     draw.metallic_roughness_texture || draw.occlusion_texture;
     needs.geometry = (aovs & (kAovDepth | kAovDistance | kAovNormalWorld | kAovNormalView)) != 0;
     needs.albedo = (aovs & kAovAlbedo) != 0;
     needs.uv = (aovs & kAovUv) != 0;

@@ -89,7 +89,14 @@ struct Material {
   float opacity = 1.0f;               // alpha, times the texture's and the vertex colour's
   AlphaMode alpha_mode = AlphaMode::Opaque;
   float alpha_cutoff = 0.5f;          // Mask: fragments with alpha below are discarded
-  float metallic = 0.0f, roughness = 1.0f;  // used by the ray tracer's reflection
+  float metallic = 0.0f, roughness = 1.0f;  // the glTF factors ks..reflectivity came from
+  // glTF metallicRoughnessTexture (linear; B = metallic, G = roughness, times the factors
+  // above): where set, both renderers re-derive specular_color, ks, shininess and reflectivity
+  // per fragment / hit by shading::metal_roughness_specular instead of using the fields.
+  TextureRef metallic_roughness_texture;
+  // glTF occlusionTexture (linear, R channel): the ambient term times 1 + strength * (R - 1).
+  TextureRef occlusion_texture;
+  float occlusion_strength = 1.0f;
   // Global illumination: the scattering model; emissive (above) makes any surface an area light
   // emitting that radiance from its front side (both sides when two_sided).
   BsdfKind bsdf = BsdfKind::Auto;

@@ -36,9 +36,15 @@ std::vector<ShadingLight> prepare_lights(std::span<const scene::Light> lights,
   return out;
 }
 
-Color phong(const scene::Material& m, Color base, Vec3 p, Vec3 n, Vec3 v,
-            std::span<const ShadingLight> lights, Color ambient) {
-  Color result = ambient * base * m.ka;
+namespace {
+
+// One body for both entry points; inlined into each, so the material's own terms compile to
+// what they did before per-point terms existed.
+[[gnu::always_inline]] inline Color phong_lit(float ka, float kd, Color specular_color, float ks,
+                                              float shininess, bool blinn, Color base, Vec3 p,
+                                              Vec3 n, Vec3 v, std::span<const ShadingLight> lights,
+                                              Color ambient) {
+  Color result = ambient * base * ka;
   for (const ShadingLight& light : lights) {
     Vec3 l = light.to_light;
     float scale = 1;
@@ -61,20 +67,34 @@ Color phong(const scene::Material& m, Color base, Vec3 p, Vec3 n, Vec3 v,
     }
     const float n_dot_l = dot(n, l);
     if (n_dot_l <= 0) continue;
-    Color c = base * (m.kd * n_dot_l);
-    if (m.ks > 0) {
+    Color c = base * (kd * n_dot_l);
+    if (ks > 0) {
       float s;
-      if (m.blinn) {
+      if (blinn) {
         s = std::max(0.0f, dot(n, normalize(l + v)));
       } else {
         const Vec3 r = n * (2 * n_dot_l) - l;
         s = std::max(0.0f, dot(r, v));
       }
-      if (s > 0) c += m.specular_color * (m.ks * std::pow(s, m.shininess));
+      if (s > 0) c += specular_color * (ks * std::pow(s, shininess));
     }
     result += c * light.radiance * scale;
   }
   return result;
+}
+
+}  // namespace
+
+Color phong(const scene::Material& m, Color base, Vec3 p, Vec3 n, Vec3 v,
+            std::span<const ShadingLight> lights, Color ambient) {
+  return phong_lit(m.ka, m.kd, m.specular_color, m.ks, m.shininess, m.blinn, base, p, n, v, lights,
+                   ambient);
+}
+
+Color phong(const scene::Material& m, const SpecularTerms& spec, float occlusion, Color base,
+            Vec3 p, Vec3 n, Vec3 v, std::span<const ShadingLight> lights, Color ambient) {
+  return phong_lit(m.ka * occlusion, m.kd, spec.specular_color, spec.ks, spec.shininess, m.blinn,
+                   base, p, n, v, lights, ambient);
 }
 
 }  // namespace candela::shading

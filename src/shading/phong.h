@@ -11,6 +11,7 @@
 #include "core/mat4.h"
 #include "core/vec.h"
 #include "scene/scene.h"
+#include "shading/metal_roughness.h"
 
 namespace candela::shading {
 
@@ -35,5 +36,10 @@ std::vector<ShadingLight> prepare_lights(std::span<const scene::Light> lights,
 // two-sided materials flip them first.
 Color phong(const scene::Material& m, Color base, Vec3 p, Vec3 n, Vec3 v,
             std::span<const ShadingLight> lights, Color ambient);
+
+// The same with per-point specular terms (a metal-roughness texel) in place of the material's
+// and the ambient term times `occlusion` (glTF: occlusion darkens indirect light only).
+Color phong(const scene::Material& m, const SpecularTerms& spec, float occlusion, Color base,
+            Vec3 p, Vec3 n, Vec3 v, std::span<const ShadingLight> lights, Color ambient);
 
 }  // namespace candela::shading

@@ -54,16 +54,21 @@ Vec3 sample_cosine_hemisphere(Vec3 n, float u1, float u2) {
 }
 
 Bsdf make_bsdf(const scene::Material& m, Color base, Vec3 ng, Vec3 ns, Vec3 wo) {
+  return make_bsdf(m, shading::specular_terms(m), base, ng, ns, wo);
+}
+
+Bsdf make_bsdf(const scene::Material& m, const shading::SpecularTerms& st, Color base, Vec3 ng,
+               Vec3 ns, Vec3 wo) {
   Bsdf b;
   const bool front = dot(ng, wo) >= 0;
   b.ng = front ? ng : -ng;
   b.n = front ? ns : -ns;
   if (dot(b.n, b.ng) <= 0) b.n = b.ng;
-  b.exponent = std::max(0.0f, m.shininess);
+  b.exponent = std::max(0.0f, st.shininess);
   b.n_i = front ? 1.0f : m.ior;
   b.n_t = front ? m.ior : 1.0f;
   b.eta = b.n_i / b.n_t;
-  const Color spec = clamp01(m.specular_color);
+  const Color spec = clamp01(st.specular_color);
   switch (m.bsdf) {
     case scene::BsdfKind::Diffuse:
       b.diffuse = clamp01(base);
@@ -79,10 +84,10 @@ Bsdf make_bsdf(const scene::Material& m, Color base, Vec3 ng, Vec3 ns, Vec3 wo) 
       float kt = 0, kr = 0;
       if (m.bsdf == scene::BsdfKind::Auto) {
         kt = std::clamp(m.transparency, 0.0f, 1.0f);
-        kr = std::clamp(m.reflectivity, 0.0f, 1.0f - kt);
+        kr = std::clamp(st.reflectivity, 0.0f, 1.0f - kt);
       }
       const float rest = 1 - kt - kr;
-      Color d = clamp01(base * m.kd) * rest, g = spec * (std::max(0.0f, m.ks) * rest);
+      Color d = clamp01(base * m.kd) * rest, g = spec * (std::max(0.0f, st.ks) * rest);
       const float total = max_component(d + g);
       if (total > rest && total > 0) d = d * (rest / total), g = g * (rest / total);
       b.diffuse = d, b.glossy = g;

@@ -4,7 +4,9 @@
 // (raster/fragment/output.cpp): base = checker-or-colour x vertex colour x colour texture rgb,
 // alpha = opacity x colour texture alpha, emission = emissive x emissive texture, and a
 // tangent-space normal map on a frame built from the surface's dP/du, dP/dv orthogonalised
-// (Gram-Schmidt) against the interpolated shading normal. Textures are sampled through
+// (Gram-Schmidt) against the interpolated shading normal; the specular terms are the
+// material's, or per hit from a metal-roughness texture (shading/metal_roughness.h), and
+// occlusion the occlusion texture's ambient factor. Textures are sampled through
 // shading/texture.h at the ray cone's level of detail.
 // Alpha follows the material's alpha mode: Opaque ignores it, Mask makes the surface absent
 // where alpha < alpha_cutoff, Blend lets the integrator mix (Whitted) or pass stochastically
@@ -13,6 +15,7 @@
 #include <cstdint>
 
 #include "shading/checker.h"
+#include "shading/metal_roughness.h"
 #include "trace/ray_cone.h"
 #include "trace/ray_offset.h"
 #include "trace/sampling/rng.h"
@@ -29,6 +32,10 @@ struct SurfaceShading {
   Vec3 ns;  // unit, on the same side as SurfacePoint::ng (like SurfacePoint::ns)
   Color emission;
   float lod = 0;  // the colour texture's level (0 without one): what the ray cone chose
+  // The material's specular terms, or under a metal-roughness texture the texel's
+  // (shading/metal_roughness.h, base colour = `base` above); every integrator reads these.
+  shading::SpecularTerms spec;
+  float occlusion = 1;  // the occlusion texture's ambient factor (Whitted's ambient term only)
 };
 
 // The material without its textures (what the textured case starts from).
@@ -38,6 +45,7 @@ inline SurfaceShading untextured_shading(const scene::Material& m, const Surface
   out.alpha = m.opacity;
   out.ns = sp.ns;
   out.emission = m.emissive;
+  out.spec = shading::specular_terms(m);
   return out;
 }
 

@@ -83,7 +83,9 @@ Result<TraceScene> build_trace_scene(const scene::Scene& sc, AccelKind accel, bo
     {
       const scene::Material& mat = sc.materials[ti.material];
       const auto has = [&](const scene::TextureRef& r) { return r.valid() && r.texture < sc.textures.size(); };
-      ti.textured = has(mat.color_texture) || has(mat.normal_texture) || has(mat.emissive_texture);
+      ti.textured = has(mat.color_texture) || has(mat.normal_texture) ||
+                    has(mat.emissive_texture) || has(mat.metallic_roughness_texture) ||
+                    has(mat.occlusion_texture);
       ti.alpha_tested = mat.alpha_mode != scene::AlphaMode::Opaque &&
                         (has(mat.color_texture) || !(mat.opacity >= mat.alpha_cutoff));
     }

@@ -1,6 +1,7 @@
-// glTF assets through the Whitted ray tracer: the DamagedHelmet (base colour, normal and
-// emissive textures) matches its golden image at 256x192, 1 sample per pixel (the raster
-// golden's size) and looks like the rasterizer's golden image of it. Metric (tests/cli/golden.h):
+// glTF assets through the Whitted ray tracer: the DamagedHelmet (base colour, normal,
+// emissive, metal-roughness and occlusion textures) matches its golden image at 256x192, 1
+// sample per pixel (the raster golden's size) and, without mirror rays (which the rasterizer
+// does not have), looks like the rasterizer's golden image of it. Metric (tests/cli/golden.h):
 // RMSE at most 1.0 and at most 0.2% of pixels off by more than 8. Skipped with a message when
 // ../shared/data is absent; CANDELA_UPDATE_GOLDEN=1 rewrites the reference.
 #include <gtest/gtest.h>
@@ -41,7 +42,13 @@ TEST(GltfTrace, DamagedHelmetMatchesItsWhittedGoldenImage) {
   EXPECT_LE(d.large_fraction, 0.002);
   auto raster = io::read_png(std::string(CANDELA_GOLDEN) + "/damaged_helmet.png");
   ASSERT_TRUE(raster) << raster.error().to_string();
-  const test::ImageDiff look = test::compare(image, *raster);
+  // The metal parts mirror the helmet and the background (14% of pixels off by more than 8
+  // against the rasterizer with them): compare the picture without secondary rays.
+  TraceSettings direct = s;
+  direct.max_depth = 0;
+  TraceImage direct_img;
+  ASSERT_TRUE(render_trace(*sc, direct, 256, 192, direct_img).ok());
+  const test::ImageDiff look = test::compare(to_srgb8(direct_img), *raster);
   // The same look as the rasterizer's golden (4x MSAA, no shadows): measured 4.3% of pixels off
   // by more than 8, on silhouettes (1 sample against 4) and in the ray tracer's shadows; a
   // missing, flipped or mis-filtered texture puts most of the helmet off.

@@ -120,7 +120,22 @@ struct PixelWriter {
         for (int k = 0; k < 3; ++k) interp.derivatives(x, l.position + k, var[l.position + k], dp_dx[k], dp_dy[k]);
         n = perturb_normal(n, dp_dx, dp_dy, t.dx, t.dy, {texel.r, texel.g, texel.b});
       }
-      c = shade_phong_fragment(draw, var, base, n, ctx.lights, ctx.ambient);
+      if (draw.metallic_roughness_texture || draw.occlusion_texture) {
+        shading::SpecularTerms spec = shading::specular_terms(m);
+        float ao = 1;
+        if (draw.metallic_roughness_texture) {  // B = metallic, G = roughness, times the factors
+          const scene::Texel t = sample_texture(*draw.metallic_roughness_texture,
+                                                m.metallic_roughness_texture, x, var);
+          spec = shading::metal_roughness_specular(base, m.metallic * t.b, m.roughness * t.g);
+        }
+        if (draw.occlusion_texture)
+          ao = shading::occlusion_factor(
+              sample_texture(*draw.occlusion_texture, m.occlusion_texture, x, var).r,
+              m.occlusion_strength);
+        c = shade_phong_fragment(draw, var, base, n, spec, ao, ctx.lights, ctx.ambient);
+      } else {
+        c = shade_phong_fragment(draw, var, base, n, ctx.lights, ctx.ambient);
+      }
     } else {
       c = Color{var[l.color], var[l.color + 1], var[l.color + 2]} * tint;
     }

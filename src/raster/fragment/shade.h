@@ -1,6 +1,8 @@
 // Stage 9, shading a fragment from its interpolated varyings (layouts in draw_state.h):
 // colour-carrying modes return the interpolated colour; Phong renormalises the interpolated
-// normal and evaluates the Phong model per pixel. Also the face colour of flat shading.
+// normal and evaluates the Phong model per pixel, with the material's specular terms or, under
+// a metal-roughness texture, the per-fragment ones (shading/metal_roughness.h), and the ambient
+// term times the occlusion texture's factor. Also the face colour of flat shading.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -43,6 +45,17 @@ inline Color shade_phong_fragment(const DrawState& d, const float* var, Color ba
   const VaryingLayout& l = d.layout;
   const Vec3 p{var[l.position], var[l.position + 1], var[l.position + 2]};
   return shading::phong(*d.material, base, p, n, view_direction(p, d.orthographic), lights, ambient);
+}
+
+// The same with per-fragment specular terms and ambient occlusion (metal-roughness and
+// occlusion textures).
+inline Color shade_phong_fragment(const DrawState& d, const float* var, Color base, Vec3 n,
+                                  const shading::SpecularTerms& spec, float occlusion,
+                                  std::span<const shading::ShadingLight> lights, Color ambient) {
+  const VaryingLayout& l = d.layout;
+  const Vec3 p{var[l.position], var[l.position + 1], var[l.position + 2]};
+  return shading::phong(*d.material, spec, occlusion, base, p, n, view_direction(p, d.orthographic),
+                        lights, ambient);
 }
 
 // One normal per face (from the view-space corners), lit at the centroid. The normal faces the

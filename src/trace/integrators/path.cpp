@@ -74,7 +74,7 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, Ray ray, Ray
       }
     }
     if (depth >= settings.max_depth) break;
-    const Bsdf b = make_bsdf(m, sh.base, sp.ng, sh.ns, wo);
+    const Bsdf b = make_bsdf(m, sh.spec, sh.base, sp.ng, sh.ns, wo);
     if (b.black()) break;
     if (settings.nee && b.has_smooth()) L += beta * direct_light(g, sp, b, wo, rng, counts, true);
     const float ul = rng.next(), u1 = rng.next(), u2 = rng.next();

@@ -60,7 +60,7 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
   if (m.shading == scene::ShadingMode::Flat) ns = ng;
   const Vec3 v = -ray.d;
   const Color base = sh.base;
-  const float kt = m.transparency, kr = m.reflectivity;
+  const float kt = m.transparency, kr = sh.spec.reflectivity;
   // Blend: the surface takes alpha of the result, the ray continuing behind it the rest.
   const bool blend = m.alpha_mode == scene::AlphaMode::Blend && sh.alpha < 1 && layer < kMaxAlphaLayers;
   const float coverage = blend ? std::fmax(sh.alpha, 0.0f) : 1.0f;
@@ -74,11 +74,13 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
     std::vector<shading::ShadingLight>& lights = scratch.visible[static_cast<size_t>(depth)];
     visible_lights(s, sp, ng, ns, lights, counts);
     const Color ambient = s.scene->ambient_light;
-    if (kt < 1) result = shading::phong(m, base, sp.p, ns, v, lights, ambient) * (1 - kt);
-    if (kt > 0 && m.ks > 0) {  // glass keeps its highlights
+    if (kt < 1)
+      result =
+          shading::phong(m, sh.spec, sh.occlusion, base, sp.p, ns, v, lights, ambient) * (1 - kt);
+    if (kt > 0 && sh.spec.ks > 0) {  // glass keeps its highlights
       scene::Material spec = m;
       spec.ka = 0, spec.kd = 0;
-      result += shading::phong(spec, base, sp.p, ns, v, lights, ambient) * kt;
+      result += shading::phong(spec, sh.spec, 1, base, sp.p, ns, v, lights, ambient) * kt;
     }
   }
   result += sh.emission;
