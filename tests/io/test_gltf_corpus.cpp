@@ -1,6 +1,7 @@
 // glTF import against the real corpus in ../shared/data/gltf (skipped when absent): every file
-// loads or is refused with a message naming it; DamagedHelmet loads with its textures; the
-// textured box gives identical meshes and textures from .gltf, .glb and embedded base64.
+// loads or is refused with a message naming it; DamagedHelmet loads with its textures (colour,
+// normal, emissive, metal-roughness, occlusion); the textured box gives identical meshes and
+// textures from .gltf, .glb and embedded base64.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -55,6 +56,11 @@ TEST(GltfCorpus, DamagedHelmetLoadsWithItsTextures) {
   ASSERT_TRUE(m.color_texture.valid());
   ASSERT_TRUE(m.normal_texture.valid());
   ASSERT_TRUE(m.emissive_texture.valid());
+  ASSERT_TRUE(m.metallic_roughness_texture.valid());
+  ASSERT_TRUE(m.occlusion_texture.valid());
+  EXPECT_NE(m.metallic_roughness_texture.texture, m.color_texture.texture);
+  EXPECT_NE(m.occlusion_texture.texture, m.metallic_roughness_texture.texture);
+  EXPECT_EQ(m.occlusion_strength, 1.0f);
   const scene::Texture& t = scene->textures[m.color_texture.texture];
   ASSERT_FALSE(t.levels.empty());
   EXPECT_GE(t.levels[0].width, 512);
