@@ -26,9 +26,11 @@
 #include "trace/environment.h"
 #include "trace/render_gi.h"
 #include "trace/sampling/rng.h"
+#include "gi_test_scenes.h"
 
 using namespace candela;
 using namespace candela::trace;
+using namespace candela::test;
 
 namespace {
 
@@ -45,30 +47,6 @@ scene::EnvironmentMap patch_map() {
   return m;
 }
 
-scene::Scene parse(const std::string& json) {
-  auto s = io::parse_scene_json(json, "test.json", ".");
-  EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().to_string());
-  return s.ok() ? std::move(s).value() : scene::Scene{};
-}
-
-struct Mean {
-  double value = 0, stderr_ = 0, pixel_variance = 0;
-};
-Mean render_mean(const scene::Scene& s, const GiSettings& g, int w, int h, TraceImage* out = nullptr) {
-  TraceImage img;
-  GiAccumulator acc;
-  auto r = render_gi(s, g, w, h, img, &acc);
-  EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().to_string());
-  if (!r.ok()) return {};
-  EXPECT_EQ(r->rays.nonfinite, 0u);
-  Mean m;
-  for (const Color& c : img.pixels) m.value += 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z;
-  m.value /= double(img.pixels.size());
-  m.pixel_variance = acc.mean_variance() * acc.samples;  // of one sample
-  m.stderr_ = std::sqrt(acc.mean_variance() / double(img.pixels.size()));
-  if (out) *out = img;
-  return m;
-}
 
 std::string furnace(const std::string& environment) {
   return R"({
@@ -186,9 +164,9 @@ TEST(GiEnvironment, ExrMapLoadsItsFloats) {
 TEST(GiEnvironment, ConstantMapIsAWhiteFurnace) {
   const std::string file = temp_file("white.hdr");
   ASSERT_TRUE(io::write_hdr(file, 16, 8, std::vector<Color>(16 * 8, Color{1, 1, 1})).ok());
-  const scene::Scene mapped = parse(furnace(R"({"map": ")" + file + R"(", "rotation_deg": 30})"));
+  const scene::Scene mapped = parse_scene(furnace(R"({"map": ")" + file + R"(", "rotation_deg": 30})"));
   ASSERT_TRUE(mapped.environment_map.has_value());
-  const scene::Scene uniform = parse(furnace("[1, 1, 1]"));
+  const scene::Scene uniform = parse_scene(furnace("[1, 1, 1]"));
   GiSettings g;
   g.spp = 64;
   // The centre 4x4 pixels of 16x16 lie on the sphere.
@@ -199,8 +177,8 @@ TEST(GiEnvironment, ConstantMapIsAWhiteFurnace) {
     return s / 16;
   };
   TraceImage a, b;
-  const Mean ma = render_mean(mapped, g, 16, 16, &a);
-  const Mean mb = render_mean(uniform, g, 16, 16, &b);
+  const GiMean ma = render_mean(mapped, g, 16, 16, &a);
+  const GiMean mb = render_mean(uniform, g, 16, 16, &b);
   EXPECT_NEAR(centre(a), 0.5, 0.02);
   EXPECT_NEAR(centre(b), 0.5, 0.02);
   EXPECT_NEAR(ma.value, mb.value, 4 * std::hypot(ma.stderr_, mb.stderr_));
@@ -222,7 +200,7 @@ TEST(GiEnvironment, ImportanceSamplingBeatsBsdfSamplingOnASmallBrightPatch) {
   const std::string file = temp_file("patch.hdr");
   const scene::EnvironmentMap m = patch_map();
   ASSERT_TRUE(io::write_hdr(file, m.width, m.height, m.texels).ok());
-  const scene::Scene s = parse(R"({
+  const scene::Scene s = parse_scene(R"({
     "camera": {"eye": [0, 2, 0.001], "target": [0, 0, 0], "fov_y": 1},
     "environment": {"map": ")" + file + R"(", "intensity": 1},
     "materials": {"grey": {"color": [0.5, 0.5, 0.5], "bsdf": "diffuse"}},
@@ -231,10 +209,10 @@ TEST(GiEnvironment, ImportanceSamplingBeatsBsdfSamplingOnASmallBrightPatch) {
   GiSettings g;
   g.spp = 256;
   g.path.max_depth = 1;
-  const Mean nee = render_mean(s, g, 8, 8);
+  const GiMean nee = render_mean(s, g, 8, 8);
   g.path.nee = false;
   g.spp = 4096;
-  const Mean bsdf = render_mean(s, g, 8, 8);
+  const GiMean bsdf = render_mean(s, g, 8, 8);
   EXPECT_GT(nee.value, 0.1);
   EXPECT_NEAR(nee.value, bsdf.value, 4 * std::hypot(nee.stderr_, bsdf.stderr_))
       << "nee " << nee.value << " +- " << nee.stderr_ << ", bsdf " << bsdf.value << " +- " << bsdf.stderr_;

@@ -21,34 +21,13 @@
 #include "trace/bsdf.h"
 #include "trace/render_gi.h"
 #include "trace/sampling/rng.h"
+#include "gi_test_scenes.h"
 
 using namespace candela;
 using namespace candela::trace;
+using namespace candela::test;
 
 namespace {
-
-scene::Scene parse(const std::string& json) {
-  auto s = io::parse_scene_json(json, "test.json", ".");
-  EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().to_string());
-  return s.ok() ? std::move(s).value() : scene::Scene{};
-}
-
-struct Mean {
-  double value = 0, stderr_ = 0;  // luminance of the image mean and its standard error
-};
-Mean render_mean(const scene::Scene& s, const GiSettings& g, int w, int h) {
-  TraceImage img;
-  GiAccumulator acc;
-  auto r = render_gi(s, g, w, h, img, &acc);
-  EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().to_string());
-  if (!r.ok()) return {};
-  EXPECT_EQ(r->rays.nonfinite, 0u);
-  Mean m;
-  for (const Color& c : img.pixels) m.value += 0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z;
-  m.value /= double(img.pixels.size());
-  m.stderr_ = std::sqrt(acc.mean_variance() / double(img.pixels.size()));
-  return m;
-}
 
 // rho = 0.5, L = 2 (grey), r = 0.5, h = 1; the camera looks at the foot from the side, below the
 // disk, with a 0.2 degree field (the footprint is ~0.01 wide, where E is flat to 1e-4).
@@ -80,7 +59,7 @@ TEST(GiLights, ConcentricDiskIsUniform) {
 }
 
 TEST(GiLights, DiskIsHitExactly) {
-  const scene::Scene s = parse(kDiskOverPlane);
+  const scene::Scene s = parse_scene(kDiskOverPlane);
   ASSERT_EQ(s.meshes.size(), 2u);
   EXPECT_EQ(s.meshes[1].analytic.kind, scene::AnalyticKind::Disk);
   EXPECT_EQ(s.meshes[1].triangle_count(), 64u);  // the fan the rasterizer draws
@@ -101,18 +80,18 @@ TEST(GiLights, DiskIsHitExactly) {
 }
 
 TEST(GiLights, DiskLightIrradianceMatchesTheClosedForm) {
-  const scene::Scene s = parse(kDiskOverPlane);
+  const scene::Scene s = parse_scene(kDiskOverPlane);
   GiSettings g;
   g.spp = 256;
   g.path.max_depth = 1;
-  const Mean path = render_mean(s, g, 4, 4);
+  const GiMean path = render_mean(s, g, 4, 4);
   EXPECT_NEAR(path.value, kDiskExpected, 4 * path.stderr_ + 1e-5) << "stderr " << path.stderr_;
   std::printf("disk: expected %.5f, path %.5f +- %.5f\n", kDiskExpected, path.value, path.stderr_);
   EXPECT_LT(path.stderr_, 0.005 * kDiskExpected);  // the estimate is tight enough to mean something
 
   g.path.nee = false;  // BSDF sampling alone finds the disk too, with more noise
   g.spp = 1024;
-  const Mean bsdf = render_mean(s, g, 4, 4);
+  const GiMean bsdf = render_mean(s, g, 4, 4);
   EXPECT_NEAR(bsdf.value, kDiskExpected, 4 * bsdf.stderr_ + 1e-5) << "stderr " << bsdf.stderr_;
   std::printf("disk: bsdf only %.5f +- %.5f\n", bsdf.value, bsdf.stderr_);
 
@@ -122,7 +101,7 @@ TEST(GiLights, DiskLightIrradianceMatchesTheClosedForm) {
   g.photon.global_photons = 20000;
   g.photon.caustic_photons = 0;
   g.photon.gather_rays = 1;
-  const Mean photon = render_mean(s, g, 4, 4);
+  const GiMean photon = render_mean(s, g, 4, 4);
   EXPECT_NEAR(photon.value, kDiskExpected, 4 * photon.stderr_ + 1e-5) << "stderr " << photon.stderr_;
   std::printf("disk: photon (direct + gather) %.5f +- %.5f\n", photon.value, photon.stderr_);
 
@@ -130,13 +109,13 @@ TEST(GiLights, DiskLightIrradianceMatchesTheClosedForm) {
   g.photon.global_photons = 1000000;
   g.photon.k_nearest = 1000;
   g.spp = 1;
-  const Mean map = render_mean(s, g, 4, 4);
+  const GiMean map = render_mean(s, g, 4, 4);
   EXPECT_NEAR(map.value, kDiskExpected, 0.1 * kDiskExpected);
   std::printf("disk: photon map alone %.5f\n", map.value);
 }
 
 TEST(GiLights, PhotonsFromADiskCarryItsPower) {
-  const scene::Scene s = parse(kDiskOverPlane);
+  const scene::Scene s = parse_scene(kDiskOverPlane);
   parallel::Executor ex(1);
   auto ts = build_trace_scene(s, AccelKind::Bvh, false, ex);
   ASSERT_TRUE(ts.ok());
@@ -155,7 +134,7 @@ TEST(GiLights, PhotonsFromADiskCarryItsPower) {
 }
 
 TEST(GiLights, PickProbabilityIsProportionalToPower) {
-  const scene::Scene s = parse(R"({
+  const scene::Scene s = parse_scene(R"({
     "lights": [{"type": "point", "position": [0, 2, 0], "intensity": 3},
                {"type": "spot", "position": [1, 2, 0], "direction": [0, -1, 0], "intensity": 5,
                 "inner_angle": 20, "outer_angle": 30},
@@ -187,7 +166,7 @@ TEST(GiLights, PickProbabilityIsProportionalToPower) {
 
 TEST(GiLights, PowerAndUniformPickingRenderTheSameMean) {
   // A bright small disk and a dim large quad over a floor, seen from above.
-  const scene::Scene s = parse(R"({
+  const scene::Scene s = parse_scene(R"({
     "camera": {"eye": [0, 3, 0.01], "target": [0, 0, 0], "fov_y": 60},
     "materials": {"grey": {"color": [0.5, 0.5, 0.5], "bsdf": "diffuse"},
                   "bright": {"color": [0, 0, 0], "bsdf": "diffuse", "emissive": [50, 50, 50]},
@@ -201,9 +180,9 @@ TEST(GiLights, PowerAndUniformPickingRenderTheSameMean) {
   GiSettings g;
   g.spp = 64;
   g.path.max_depth = 3;
-  const Mean power = render_mean(s, g, 16, 16);
+  const GiMean power = render_mean(s, g, 16, 16);
   g.light_pick = LightPick::Uniform;
-  const Mean uniform = render_mean(s, g, 16, 16);
+  const GiMean uniform = render_mean(s, g, 16, 16);
   const double sigma = std::hypot(power.stderr_, uniform.stderr_);
   EXPECT_NEAR(power.value, uniform.value, 4 * sigma) << "power " << power.value << " uniform " << uniform.value;
   std::printf("picking: power %.5f +- %.5f, uniform %.5f +- %.5f\n", power.value, power.stderr_, uniform.value,
@@ -220,8 +199,8 @@ TEST(GiLights, DiskAndQuadCornellBoxesAgree) {
   ASSERT_TRUE(quad.ok() && disk.ok());
   GiSettings g;
   g.spp = 64;
-  const Mean a = render_mean(*quad, g, 32, 32);
-  const Mean b = render_mean(*disk, g, 32, 32);
+  const GiMean a = render_mean(*quad, g, 32, 32);
+  const GiMean b = render_mean(*disk, g, 32, 32);
   std::printf("cornell: quad %.5f +- %.5f, disk %.5f +- %.5f\n", a.value, a.stderr_, b.value, b.stderr_);
   EXPECT_NEAR(a.value, b.value, 4 * std::hypot(a.stderr_, b.stderr_));
 }

@@ -22,51 +22,13 @@
 #include "trace/radiosity_file.h"
 #include "trace/radiosity_patches.h"
 #include "trace/render_gi.h"
+#include "gi_test_scenes.h"
 
 using namespace candela;
 using namespace candela::trace;
+using namespace candela::test;
 
 namespace {
-
-// Adds the quad a b c d (counter-clockwise seen from its front) as its own node.
-void add_quad(scene::Scene& s, Vec3 a, Vec3 b, Vec3 c, Vec3 d, scene::MaterialId mat) {
-  scene::Mesh m;
-  m.positions = {a, b, c, d};
-  m.indices = {0, 1, 2, 0, 2, 3};
-  s.meshes.push_back(m);
-  scene::Node n;
-  n.mesh = scene::MeshId(s.meshes.size() - 1);
-  n.material = mat;
-  s.nodes.push_back(n);
-  s.roots.push_back(scene::NodeId(s.nodes.size() - 1));
-}
-
-// The quad with corners a, b, c, d facing `towards` (reordered when it faces away).
-void add_quad_facing(scene::Scene& s, Vec3 a, Vec3 b, Vec3 c, Vec3 d, Vec3 towards) {
-  const Vec3 n = cross(b - a, c - a), centre = (a + b + c + d) / 4.0f;
-  if (dot(n, towards - centre) > 0)
-    add_quad(s, a, b, c, d, 0);
-  else
-    add_quad(s, d, c, b, a, 0);
-}
-
-scene::Scene closed_box() {
-  scene::Scene s;
-  s.materials.push_back({});
-  const Vec3 mid{0.5f, 0.5f, 0.5f};
-  for (int axis = 0; axis < 3; ++axis)
-    for (float w : {0.0f, 1.0f}) {
-      Vec3 q[4];
-      const float uv[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-      for (int k = 0; k < 4; ++k) {
-        q[k][axis] = w;
-        q[k][(axis + 1) % 3] = uv[k][0];
-        q[k][(axis + 2) % 3] = uv[k][1];
-      }
-      add_quad_facing(s, q[0], q[1], q[2], q[3], mid);
-    }
-  return s;
-}
 
 double opposed_squares_ff(double x) {  // Howell C-11 for X = Y = a / c
   const double y = x, pi = std::numbers::pi;

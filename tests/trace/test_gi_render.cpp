@@ -15,17 +15,13 @@
 
 #include "io/scene_file.h"
 #include "trace/render_gi.h"
+#include "gi_test_scenes.h"
 
 using namespace candela;
 using namespace candela::trace;
+using namespace candela::test;
 
 namespace {
-
-scene::Scene parse(const std::string& json) {
-  auto s = io::parse_scene_json(json, "test.json", ".");
-  EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().to_string());
-  return s.ok() ? std::move(s).value() : scene::Scene{};
-}
 
 TraceImage render(const scene::Scene& s, GiSettings g, int w, int h) {
   TraceImage img;
@@ -56,7 +52,7 @@ const char* kFurnace = R"({
 }  // namespace
 
 TEST(GiRender, WhiteFurnace) {
-  const scene::Scene s = parse(kFurnace);
+  const scene::Scene s = parse_scene(kFurnace);
   for (GiMethod method : {GiMethod::Path, GiMethod::Photon}) {
     GiSettings g;
     g.method = method;
@@ -75,7 +71,7 @@ TEST(GiRender, WhiteFurnace) {
 }
 
 TEST(GiRender, PointLightOverLambertPlane) {
-  const scene::Scene s = parse(R"({
+  const scene::Scene s = parse_scene(R"({
     "camera": {"eye": [0, 3, 0], "target": [0, 0, 0], "up": [0, 0, -1], "fov_y": 2},
     "lights": [{"type": "point", "position": [0, 2, 0], "intensity": 3}],
     "materials": {"grey": {"color": [0.6, 0.6, 0.6], "bsdf": "diffuse"}},

@@ -17,43 +17,13 @@
 #include "trace/hemicube_reference.h"
 #include "trace/integrators/radiosity.h"
 #include "trace/radiosity_patches.h"
+#include "gi_test_scenes.h"
 
 using namespace candela;
 using namespace candela::trace;
+using namespace candela::test;
 
 namespace {
-
-void add_mesh(scene::Scene& s, scene::Mesh m) {
-  s.meshes.push_back(std::move(m));
-  scene::Node n;
-  n.mesh = scene::MeshId(s.meshes.size() - 1);
-  n.material = 0;
-  s.nodes.push_back(n);
-  s.roots.push_back(scene::NodeId(s.nodes.size() - 1));
-}
-
-// The unit box's six faces, facing inwards.
-scene::Scene closed_box() {
-  scene::Scene s;
-  s.materials.push_back({});
-  const Vec3 mid{0.5f, 0.5f, 0.5f};
-  for (int axis = 0; axis < 3; ++axis)
-    for (float w : {0.0f, 1.0f}) {
-      Vec3 q[4];
-      const float uv[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-      for (int k = 0; k < 4; ++k) {
-        q[k][axis] = w;
-        q[k][(axis + 1) % 3] = uv[k][0];
-        q[k][(axis + 2) % 3] = uv[k][1];
-      }
-      if (dot(cross(q[1] - q[0], q[2] - q[0]), mid - q[0]) < 0) std::swap(q[1], q[3]);
-      scene::Mesh m;
-      m.positions = {q[0], q[1], q[2], q[3]};
-      m.indices = {0, 1, 2, 0, 2, 3};
-      add_mesh(s, m);
-    }
-  return s;
-}
 
 void expect_matches_reference(const PatchMesh& pm, int res, uint32_t step) {
   auto cube = make_hemicube(res, 0, pm);
