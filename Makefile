@@ -2,6 +2,8 @@
 BUILD       ?= build
 BUILD_ASAN  ?= build-asan
 JOBS        ?= $(shell nproc)
+# CI and developers: make test WERROR=ON (warnings are errors); a user's build never is.
+WERROR      ?= OFF
 
 .PHONY: all deps build demo test sanitize bench clean
 
@@ -12,7 +14,7 @@ deps:
 
 # Release with assertions: -O2 without -DNDEBUG, so every assert in the pipeline stays armed.
 $(BUILD)/build.ninja: | deps
-	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithAsserts
+	cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=RelWithAsserts -DCANDELA_WERROR=$(WERROR)
 
 build: deps $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
@@ -26,7 +28,7 @@ test: build
 
 # Address and undefined-behaviour sanitizers over the whole test suite.
 $(BUILD_ASAN)/build.ninja: | deps
-	cmake -S . -B $(BUILD_ASAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCANDELA_SANITIZE=ON -DCANDELA_BENCH=OFF
+	cmake -S . -B $(BUILD_ASAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCANDELA_SANITIZE=ON -DCANDELA_BENCH=OFF -DCANDELA_WERROR=$(WERROR)
 
 sanitize: deps $(BUILD_ASAN)/build.ninja
 	cmake --build $(BUILD_ASAN) -j $(JOBS)

@@ -4,6 +4,7 @@ include(GoogleTest)
 # One test binary per library; tests/<lib>/*.cpp mirror src/<lib>/.
 set(CANDELA_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data")
 set(CANDELA_EXAMPLES "${CMAKE_SOURCE_DIR}/examples")
+set(CANDELA_LAYERS_TESTS "")
 function(candela_test lib)
   file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}/*.cpp)
   if(NOT srcs)
@@ -18,12 +19,31 @@ function(candela_test lib)
     CANDELA_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
     CANDELA_BINARY="$<TARGET_FILE:candela>")
   gtest_discover_tests(test_${lib} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(deps "")
+  foreach(d IN LISTS ARGN)
+    if(d MATCHES "^candela_(.*)$")
+      list(APPEND deps ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
+  string(REPLACE ";" " " deps "${deps}")
+  set(CANDELA_LAYERS_TESTS "${CANDELA_LAYERS_TESTS}tests/${lib} ${deps}\n" PARENT_SCOPE)
 endfunction()
 
 candela_test(core candela_core)
 candela_test(scene candela_scene)
 candela_test(shading candela_shading)
+candela_test(color candela_color)
+candela_test(draw2d candela_draw2d candela_raster)
 candela_test(raster candela_raster)
-candela_test(trace candela_trace candela_io)
-candela_test(io candela_io candela_raster)
+# trace: raster and light are oracles of the texture and metal-roughness agreement tests.
+candela_test(trace candela_trace candela_io candela_raster candela_light)
+candela_test(light candela_light candela_io)
+candela_test(io candela_io candela_raster candela_light)
 candela_test(cli candela_io candela_raster)
+set(CANDELA_LAYERS "${CANDELA_LAYERS}${CANDELA_LAYERS_TESTS}" PARENT_SCOPE)
+
+# The layering: no file includes a header of a library its target does not link.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME Layers.EveryIncludeIsOfALinkedLibrary
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.py
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/layers.txt)

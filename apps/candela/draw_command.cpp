@@ -7,7 +7,7 @@
 #include "core/timer.h"
 #include "io/image_file.h"
 #include "io/svg.h"
-#include "raster/draw2d/render_drawing.h"
+#include "draw2d/render_drawing.h"
 
 namespace candela::app {
 
@@ -40,7 +40,7 @@ int run_draw(const DrawOptions& o) {
   else if (o.width) w = *o.width, h = std::max(1, int(std::lround(*o.width * d.height / d.width)));
   else if (o.height) h = *o.height, w = std::max(1, int(std::lround(*o.height * d.width / d.height)));
   else w = int(std::ceil(std::min(d.width, 1e9))), h = int(std::ceil(std::min(d.height, 1e9)));
-  raster::draw2d::DrawingRenderOptions ro;
+  draw2d::DrawingRenderOptions ro;
   ro.antialias = !o.aliased;
   if (!o.background.empty()) {
     const std::string probe = "<svg xmlns='http://www.w3.org/2000/svg' width='1' height='1'><rect width='1' height='1' fill='" +
@@ -52,15 +52,15 @@ int run_draw(const DrawOptions& o) {
     }
     ro.background = *bg->items[0].fill;
   }
-  raster::draw2d::DrawingRenderStats rs;
+  draw2d::DrawingRenderStats rs;
   Stopwatch render_time;
-  auto canvas = raster::draw2d::render_drawing(d, w, h, ro, &rs);
+  auto canvas = draw2d::render_drawing(d, w, h, ro, &rs);
   if (!canvas) {
     std::fprintf(stderr, "candela: %s: %s\n", o.input.c_str(), canvas.error().message.c_str());
     return 1;
   }
   const double ms_render = render_time.milliseconds();
-  if (auto wr = io::write_png(o.output, raster::draw2d::to_image8(*canvas)); !wr) {
+  if (auto wr = io::write_png(o.output, draw2d::to_image8(*canvas)); !wr) {
     std::fprintf(stderr, "candela: %s\n", wr.error().to_string().c_str());
     return 1;
   }

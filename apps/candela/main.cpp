@@ -1,11 +1,11 @@
 // The candela command line: parse arguments, then hand over to one subcommand.
 //   candela render [SCENE] -o OUT.png [options]   (no scene: the built-in demo)
 //   candela draw DRAWING.svg -o OUT.png [--width W --height H]
-//   candela bench [--only mesh,fill,setup,trace,radiosity] [--threads 1,2]
+//   candela bench [--only mesh,fill,setup,trace,radiosity] [--threads 1,2]   (runs candela-bench)
 // Exit status: 0 success, 1 bad input, 2 usage.
 #include <CLI/CLI.hpp>
 
-#include "commands.h"
+#include "bench_command.h"
 #include "draw_command.h"
 #include "render_command.h"
 
@@ -20,18 +20,11 @@ int main(int argc, char** argv) {
   DrawOptions dopt;
   CLI::App* draw = add_draw_command(cli, dopt);
 
-  BenchOptions bo;
-  auto* bench = cli.add_subcommand("bench", "benchmarks: mesh (bunny), fill, setup (rasterizer); trace (ray tracer); radiosity (Cornell solve); gi (opt-in)");
-  bench->add_option("--only", bo.only, "benchmarks to run: mesh, fill, setup, trace, radiosity; opt-in: trace-verify, gi (or gi-path, gi-rms, gi-photon)")->delimiter(',');
-  bench->add_option("--threads", bo.threads, "thread counts")->delimiter(',')->check(CLI::PositiveNumber);
-  bench->add_option("--frames", bo.frames, "measured frames (median reported)")->check(CLI::PositiveNumber);
-  bench->add_option("--warmup", bo.warmup, "frames before measuring")->check(CLI::NonNegativeNumber);
-  bo.data_dir = CANDELA_DEFAULT_DATA;
-  bench->add_option("--data", bo.data_dir, "folder of the shared test data (meshes/)")->capture_default_str();
-  bo.examples_dir = CANDELA_DEFAULT_EXAMPLES;
-  bench->add_option("--examples", bo.examples_dir, "folder of the example scenes (gi)")->capture_default_str();
-  bench->add_option("--gi-reference-spp", bo.gi_reference_spp, "gi-rms: samples per pixel of the reference")
-      ->check(CLI::Range(16, 1 << 20));
+  // `candela bench ARGS` runs candela-bench (bench/) from this program's folder, so the
+  // benchmarks' code stays out of the CLI.
+  auto* bench = cli.add_subcommand("bench", "benchmarks (runs candela-bench; `candela bench --help` lists them)");
+  bench->prefix_command();
+  bench->set_help_flag();
 
   try {
     cli.parse(argc, argv);
@@ -41,5 +34,5 @@ int main(int argc, char** argv) {
   }
   if (render->parsed()) return run_render(ro);
   if (draw->parsed()) return run_draw(dopt);
-  return run_bench(bo);
+  return run_bench_program(argv[0], bench->remaining());
 }

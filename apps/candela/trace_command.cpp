@@ -12,15 +12,14 @@
 #include "io/image_file.h"
 #include "io/obj.h"
 #include "io/scene_file.h"
-#include "trace/ray_bench.h"
 #include "trace/render.h"
-#include "trace/integrators/photon_map.h"
-#include "trace/integrators/radiosity.h"
-#include "trace/radiosity_file.h"
-#include "trace/render_gi.h"
-#include "shading/color.h"
-#include "shading/dither.h"
-#include "shading/tone_map.h"
+#include "light/photon_map.h"
+#include "light/radiosity.h"
+#include "io/radiosity_file.h"
+#include "light/render_gi.h"
+#include "core/srgb.h"
+#include "color/dither.h"
+#include "color/tone_map.h"
 
 namespace candela::app {
 
@@ -116,24 +115,9 @@ void print_trace_stats(const trace::TraceStats& s, const std::string& accel) {
                                 static_cast<unsigned long long>(r.nonfinite));
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v[v.size() / 2];
-}
-
-template <class F>
-double median_ms(const TraceBenchOptions& o, F&& run) {
-  std::vector<double> ms;
-  for (int i = 0; i < o.warmup + o.frames; ++i) {
-    const double t = run();
-    if (i >= o.warmup) ms.push_back(t);
-  }
-  return median(ms);
-}
-
-trace::GiSettings gi_settings_from(const TraceOptions& o, int threads) {
-  trace::GiSettings g;
-  g.method = o.renderer == "photon" ? trace::GiMethod::Photon : trace::GiMethod::Path;
+light::GiSettings gi_settings_from(const TraceOptions& o, int threads) {
+  light::GiSettings g;
+  g.method = o.renderer == "photon" ? light::GiMethod::Photon : light::GiMethod::Path;
   g.threads = threads;
   g.spp = o.spp;
   g.seed = o.seed;
@@ -145,7 +129,7 @@ trace::GiSettings gi_settings_from(const TraceOptions& o, int threads) {
   g.photon.k_nearest = o.k_nearest;
   g.photon.gather_rays = o.gather;
   g.photon.max_radius = o.photon_radius;
-  g.light_pick = o.light_pick == "uniform" ? trace::LightPick::Uniform : trace::LightPick::Power;
+  g.light_pick = o.light_pick == "uniform" ? light::LightPick::Uniform : light::LightPick::Power;
   g.progress = true;
   return g;
 }
@@ -171,7 +155,7 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-Result<bool> write_gi_image(const trace::GiAccumulator& acc, const TraceOptions& o, const std::string& path) {
+Result<bool> write_gi_image(const light::GiAccumulator& acc, const TraceOptions& o, const std::string& path) {
   trace::TraceImage img;
   acc.to_image(img);
   if (ends_with(path, ".exr") || !o.hdr_path.empty()) {
@@ -181,24 +165,24 @@ Result<bool> write_gi_image(const trace::GiAccumulator& acc, const TraceOptions&
     if (auto w = io::write_exr(exr, img.width, img.height, ch); !w) return w.error();
     if (ends_with(path, ".exr")) return true;
   }
-  shading::ToneCurve curve = shading::ToneCurve::Clamp;
-  shading::Dither dither = shading::Dither::Round;
-  shading::parse_tone_curve(o.tonemap, curve);
-  shading::parse_dither(o.dither, dither);
+  color::ToneCurve curve = color::ToneCurve::Clamp;
+  color::Dither dither = color::Dither::Round;
+  color::parse_tone_curve(o.tonemap, curve);
+  color::parse_dither(o.dither, dither);
   std::vector<float> encoded(img.pixels.size() * 3);
   for (size_t i = 0; i < img.pixels.size(); ++i) {
-    const Color d = shading::tone_map(img.pixels[i], curve, o.exposure);
-    encoded[3 * i] = shading::srgb_from_linear(d.x);
-    encoded[3 * i + 1] = shading::srgb_from_linear(d.y);
-    encoded[3 * i + 2] = shading::srgb_from_linear(d.z);
+    const Color d = color::tone_map(img.pixels[i], curve, o.exposure);
+    encoded[3 * i] = srgb_from_linear(d.x);
+    encoded[3 * i + 1] = srgb_from_linear(d.y);
+    encoded[3 * i + 2] = srgb_from_linear(d.z);
   }
   Image8 out;
   out.width = img.width, out.height = img.height, out.channels = 3;
-  out.pixels = shading::quantize8(encoded, img.width, img.height, 3, dither);
+  out.pixels = color::quantize8(encoded, img.width, img.height, 3, dither);
   return io::write_png(path, out);
 }
 
-void print_gi_stats(const trace::GiStats& s) {
+void print_gi_stats(const light::GiStats& s) {
   std::fprintf(stderr,
                "scene:     %zu instances (%zu analytic), %zu triangles   build %.2f ms\n"
                "photons:   %zu global, %zu caustic stored   %.2f ms\n"
@@ -219,16 +203,16 @@ void print_gi_stats(const trace::GiStats& s) {
 
 int run_gi(const scene::Scene& scene, const TraceOptions& o, const std::string& output, bool stats, int threads,
            int width, int height) {
-  const trace::GiSettings g = gi_settings_from(o, threads);
+  const light::GiSettings g = gi_settings_from(o, threads);
   const auto fail = [](const Error& e) {
     std::fprintf(stderr, "candela: %s\n", e.to_string().c_str());
     return 1;
   };
-  trace::GiAccumulator acc;
-  trace::GiStats st;
+  light::GiAccumulator acc;
+  light::GiStats st;
   if (o.time_budget.empty()) {
     trace::TraceImage img;
-    auto r = trace::render_gi(scene, g, width, height, img, &acc);
+    auto r = light::render_gi(scene, g, width, height, img, &acc);
     if (!r) return fail(r.error());
     st = *r;
   } else {
@@ -239,20 +223,20 @@ int run_gi(const scene::Scene& scene, const TraceOptions& o, const std::string& 
       return 2;
     }
     parallel::Executor ex(threads);
-    auto prepared = trace::prepare_gi(scene, g, width, height, ex);
+    auto prepared = light::prepare_gi(scene, g, width, height, ex);
     if (!prepared) return fail(prepared.error());
-    const std::unique_ptr<trace::GiFrame>& frame = *prepared;
+    const std::unique_ptr<light::GiFrame>& frame = *prepared;
     st.threads = ex.threads();
     st.build = frame->trace.stats;
     st.ms_build = frame->ms_build;
     st.ms_photons = frame->ms_photons;
     if (frame->photons) st.photons_global = frame->photons->global.size(), st.photons_caustic = frame->photons->caustic.size();
-    trace::GiSettings pass = g;
+    light::GiSettings pass = g;
     pass.progress = false;
     const uint32_t batch = static_cast<uint32_t>(std::max(4, o.spp));
     Stopwatch sw, since_write;
     while (sw.milliseconds() < budget * 1e3) {
-      st.rays.add(trace::render_gi_pass(*frame, pass, batch, acc, ex));
+      st.rays.add(light::render_gi_pass(*frame, pass, batch, acc, ex));
       std::fprintf(stderr, "\rgi: %u spp, %.1f s", acc.samples, sw.milliseconds() / 1e3);
       if (since_write.milliseconds() >= o.write_every_s * 1e3) {
         if (auto w = write_gi_image(acc, o, output); !w) return fail(w.error());
@@ -275,31 +259,31 @@ int run_radiosity(const scene::Scene& scene, const TraceOptions& o, const std::s
     std::fprintf(stderr, "candela: %s\n", e.to_string().c_str());
     return 1;
   };
-  trace::RadiositySolution sol;
-  trace::RadiosityStats st;
+  light::RadiositySolution sol;
+  light::RadiosityStats st;
   const bool loaded = !o.load_radiosity.empty();
   if (loaded) {
-    auto l = trace::load_radiosity(o.load_radiosity);
+    auto l = io::load_radiosity(o.load_radiosity);
     if (!l) return fail(l.error());
-    sol = std::move(l).value();
+    sol.surfaces = std::move(l).value();
   } else {
-    trace::RadiositySettings rs;
+    light::RadiositySettings rs;
     rs.max_patch_area = o.patch_area;
     rs.hemicube_res = o.hemicube_res;
     rs.threshold = o.radiosity_threshold;
     rs.max_shots = o.max_shots;
     rs.ambient = o.radiosity_ambient;
     rs.threads = threads;
-    auto r = trace::solve_radiosity(scene, rs, &st);
+    auto r = light::solve_radiosity(scene, rs, &st);
     if (!r) return fail(r.error());
     sol = std::move(r).value();
   }
   if (!o.save_radiosity.empty())
-    if (auto w = trace::save_radiosity(o.save_radiosity, sol); !w) return fail(w.error());
+    if (auto w = io::save_radiosity(o.save_radiosity, sol.surfaces); !w) return fail(w.error());
   trace::TraceImage img;
   double ms_draw = 0;
-  if (auto d = trace::draw_radiosity(sol, scene, width, height, threads, img, &ms_draw); !d) return fail(d.error());
-  trace::GiAccumulator acc;
+  if (auto d = light::draw_radiosity(sol, scene, width, height, threads, img, &ms_draw); !d) return fail(d.error());
+  light::GiAccumulator acc;
   acc.width = width, acc.height = height, acc.samples = 1;
   acc.sum = img.pixels;
   acc.sum_sq.assign(img.pixels.size(), 0);
@@ -345,81 +329,6 @@ int run_trace(const scene::Scene& scene, const TraceOptions& o, const std::strin
   }
   if (stats) print_trace_stats(*result, o.accel);
   return 0;
-}
-
-int run_trace_bench(const TraceBenchOptions& o) {
-  const std::string bunny = o.data_dir + "/meshes/stanford-bunny.obj";
-  scene::Scene sc;
-  sc.materials.push_back({});
-  if (auto r = io::add_obj(sc, bunny, scene::kNone, nullptr); !r || sc.meshes.empty()) {
-    std::fprintf(stderr, "bench: cannot load %s\n", bunny.c_str());
-    return 1;
-  }
-  const scene::Mesh& mesh = sc.meshes[0];
-  std::string whitted = o.whitted_scene;
-  if (whitted.empty())
-    whitted = (std::filesystem::path(CANDELA_DEFAULT_EXAMPLES) / "whitted.json")
-                  .lexically_normal()
-                  .string();
-  auto wscene = io::load_scene_file(whitted);
-  if (!wscene) std::fprintf(stderr, "bench: %s (Whitted figures skipped)\n", wscene.error().to_string().c_str());
-  std::printf("trace bench: %d warm-up + %d measured runs, median reported; bunny %zu triangles\n",
-              o.warmup, o.frames, mesh.triangle_count());
-  std::printf("%-8s %12s %16s %19s %14s %14s\n", "threads", "BVH build ms", "primary Mrays/s",
-              "incoherent Mrays/s", "whitted 1spp s", "whitted 4spp s");
-  for (int t : o.threads) {
-    parallel::Executor ex(t);
-    const double build_ms = median_ms(o, [&] {
-      Stopwatch sw;
-      const trace::MeshAccel m = trace::build_mesh_accel(mesh, trace::AccelKind::Bvh, ex);
-      return sw.milliseconds();
-    });
-    const trace::MeshAccel m = trace::build_mesh_accel(mesh, trace::AccelKind::Bvh, ex);
-    trace::PrimaryHits hits;
-    trace::bench_primary(m, ex, &hits);
-    std::vector<double> primary, incoherent;
-    for (int i = 0; i < o.warmup + o.frames; ++i) {
-      const trace::RayBenchResult p = trace::bench_primary(m, ex, nullptr);
-      const trace::RayBenchResult q = trace::bench_incoherent(m, hits, ex);
-      if (i >= o.warmup) primary.push_back(p.mrays_per_s()), incoherent.push_back(q.mrays_per_s());
-    }
-    double w1 = 0, w4 = 0;
-    if (wscene) {
-      for (int spp : {1, 4}) {
-        trace::TraceSettings s;
-        s.threads = t;
-        s.spp = spp;
-        trace::TraceImage img;
-        const double ms = median_ms(o, [&] {
-          Stopwatch sw;
-          (void)trace::render_trace(*wscene, s, trace::kBenchWidth, trace::kBenchHeight, img);
-          return sw.milliseconds();
-        });
-        (spp == 1 ? w1 : w4) = ms / 1e3;
-      }
-    }
-    std::printf("%-8d %12.2f %16.2f %19.2f %14.3f %14.3f\n", t, build_ms, median(primary),
-                median(incoherent), w1, w4);
-  }
-  return 0;
-}
-
-int run_trace_verify(const std::string& data_dir, int threads) {
-  const std::string bunny = data_dir + "/meshes/stanford-bunny.obj";
-  scene::Scene sc;
-  sc.materials.push_back({});
-  if (auto r = io::add_obj(sc, bunny, scene::kNone, nullptr); !r || sc.meshes.empty()) {
-    std::fprintf(stderr, "bench: cannot load %s\n", bunny.c_str());
-    return 1;
-  }
-  parallel::Executor ex(threads);
-  const trace::AccelAgreement a = trace::verify_accels(sc.meshes[0], 100000, 1, ex);
-  std::printf("trace verify: %llu rays on the bunny, %llu hit; BVH %.0f ms, grid %.0f ms, brute force %.0f ms\n"
-              "  nearest (t, triangle) mismatches %llu, any-hit mismatches %llu: %s\n",
-              (unsigned long long)a.rays, (unsigned long long)a.hits, a.ms[0], a.ms[1], a.ms[2],
-              (unsigned long long)a.nearest_mismatches, (unsigned long long)a.any_mismatches,
-              a.nearest_mismatches + a.any_mismatches == 0 ? "all agree" : "MISMATCH");
-  return a.nearest_mismatches + a.any_mismatches == 0 ? 0 : 1;
 }
 
 }  // namespace candela::app

@@ -1,8 +1,7 @@
-// `candela render --renderer whitted`: the ray tracer's options, its run, and its benchmark.
+// `candela render --renderer whitted|path|photon|radiosity`: the ray tracers' options and runs.
 // Wiring (main.cpp): add_trace_options(*render, trace_options) after the render options; in
 // run_render, once the scene is loaded and the size known,
 //   if (trace_options.renderer == "whitted") return run_trace(scene, trace_options, output, ...);
-// and run_trace_bench from `candela bench` (e.g. for --only trace).
 #pragma once
 #include <CLI/CLI.hpp>
 #include <cstdint>
@@ -52,27 +51,5 @@ void add_trace_options(CLI::App& render_subcommand, TraceOptions& options);
 // all cores. Returns the exit status (0, or 1 with a message on stderr).
 int run_trace(const scene::Scene& scene, const TraceOptions& options, const std::string& output_png,
               bool stats, int threads, int width, int height);
-
-struct TraceBenchOptions {
-  std::vector<int> threads{1, 2};
-  int frames = 3;   // measured runs per figure (median reported)
-  int warmup = 1;
-  std::string data_dir;       // holds meshes/stanford-bunny.obj
-  std::string whitted_scene;  // empty: examples/whitted.json of this source tree
-};
-
-// BVH build of the bunny, primary and incoherent Mrays/s (ray_bench.h), and the Whitted example
-// at 1920x1080 with 1 and 4 samples per pixel, at each thread count. Prints a table; returns 0,
-// or 1 when the data is missing.
-int run_trace_bench(const TraceBenchOptions& options);
-
-// `candela bench --only radiosity` (radiosity_bench.cpp): the default radiosity solve of
-// examples/cornell_diffuse.json at each thread count. Returns 0, or 1 when the scene is missing.
-int run_radiosity_bench(const std::vector<int>& threads);
-
-// `candela bench --only trace-verify` (opt-in, about a minute): BVH, grid and brute force on
-// 100,000 seeded random rays on the bunny (ray_bench.h, verify_accels). Returns 0 when all agree.
-int run_trace_verify(const std::string& data_dir, int threads);
-
 
 }  // namespace candela::app

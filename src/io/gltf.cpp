@@ -401,7 +401,7 @@ Result<bool> place_camera(scene::Scene& scene, const tinygltf::Model& model,
   };
   // Far plane without zfar: beyond the far side of the scene's bounding sphere.
   scene::Scene framed = scene;
-  frame_scene_default(framed, 1);
+  scene::frame_scene_default(framed, 1);
   const float reach = length(framed.camera.target - cam.eye) + length(framed.camera.eye - framed.camera.target);
   if (gc.type == "orthographic") {
     const auto& o = gc.orthographic;
@@ -493,10 +493,10 @@ Result<scene::Scene> load_gltf(const std::string& path, const LoadOptions& optio
     if (!camera) return camera.error();
     const float aspect = float(scene.image.width) / float(scene.image.height);
     if (!*camera) {
-      frame_scene_default(scene, aspect);
+      scene::frame_scene_default(scene, aspect);
     } else if (scene.lights.empty()) {
       const scene::Camera keep = scene.camera;
-      frame_scene_default(scene, aspect);  // for its default light
+      scene::frame_scene_default(scene, aspect);  // for its default light
       scene.camera = keep;
     }
     return scene;

@@ -11,6 +11,7 @@
 
 #include "core/result.h"
 #include "io/scene_file.h"
+#include "scene/frame_scene.h"
 #include "scene/scene.h"
 
 namespace candela::io {
@@ -28,13 +29,5 @@ Result<scene::Scene> load_gltf(const std::string& path, const LoadOptions& optio
 Result<scene::NodeId> add_gltf(scene::Scene& scene, const std::string& path,
                                scene::MaterialId material_override, const LoadOptions& options = {},
                                LoadStats* stats = nullptr);
-
-// A camera framing the scene's world bounds (every drawn mesh, through the node transforms):
-// 45 degree vertical field of view, looking at the bounds' centre from the front (+z), a little
-// from above and the right, the bounding sphere fitting the narrower of the two fields of view
-// for an image of the given aspect (width / height); near and far around the sphere. When the
-// scene has no lights, adds a white directional light from the upper left behind the camera.
-// An empty scene frames the unit cube at the origin.
-void frame_scene_default(scene::Scene& scene, float aspect);
 
 }  // namespace candela::io

@@ -792,7 +792,7 @@ Result<scene::Scene> load_scene_file(const std::string& path, const LoadOptions&
     auto node = add_obj(scene, path, scene::kNone, &s);
     if (!node) return node.error();
     scene.roots = {*node};
-    frame_scene_default(scene, float(scene.image.width) / float(scene.image.height));
+    scene::frame_scene_default(scene, float(scene.image.width) / float(scene.image.height));
     return scene;
   }
   try {

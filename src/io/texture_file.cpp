@@ -1,6 +1,6 @@
 // Texture decoding: an image file or an encoded image in memory in, a scene::Texture out
 // (stb_image; its implementation lives in libstb). 8-bit images are decoded through a 256-entry
-// table of the IEC 61966-2-1 transfer function (shading/color.h) when srgb is set, 16-bit ones
+// table of the IEC 61966-2-1 transfer function (core/srgb.h) when srgb is set, 16-bit ones
 // through the formula; alpha is always linear. Rows are flipped from the file's top-to-bottom
 // order to the bottom-to-top order of scene/texture.h, then the mip chain is box-filtered.
 #include "io/texture_file.h"
@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "core/fixed.h"
-#include "shading/color.h"
+#include "core/srgb.h"
 #include "shading/texture.h"
 
 namespace candela::io {
@@ -49,14 +49,14 @@ Result<scene::Texture> decode(const uint8_t* data, size_t size, const std::strin
     stbi_us* px = stbi_load_16_from_memory(data, len, &w, &h, &n, 4);
     if (!px) return Error{name, 0, std::string("cannot decode image: ") + stbi_failure_reason()};
     constexpr float k = 1.0f / 65535.0f;
-    store(px, [&](stbi_us v) { return srgb ? shading::linear_from_srgb(v * k) : v * k; }, k);
+    store(px, [&](stbi_us v) { return srgb ? linear_from_srgb(v * k) : v * k; }, k);
     stbi_image_free(px);
   } else {
     stbi_uc* px = stbi_load_from_memory(data, len, &w, &h, &n, 4);
     if (!px) return Error{name, 0, std::string("cannot decode image: ") + stbi_failure_reason()};
     std::array<float, 256> table;
     for (int i = 0; i < 256; ++i)
-      table[size_t(i)] = srgb ? shading::linear_from_srgb(i / 255.0f) : i / 255.0f;
+      table[size_t(i)] = srgb ? linear_from_srgb(i / 255.0f) : i / 255.0f;
     store(px, [&](stbi_uc v) { return table[v]; }, 1.0f / 255.0f);
     stbi_image_free(px);
   }

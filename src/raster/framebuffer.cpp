@@ -8,7 +8,7 @@
 #include <type_traits>
 
 #include "core/fixed.h"
-#include "shading/color.h"
+#include "core/srgb.h"
 
 namespace candela::raster {
 
@@ -97,9 +97,9 @@ Image8 to_srgb8(const Framebuffer& fb) {
     uint8_t* row = &img.pixels[size_t(fb.height - 1 - y) * fb.width * 3];
     for (int x = 0; x < fb.width; ++x) {
       const size_t i = fb.index(x, y);
-      row[3 * x + 0] = shading::srgb8_from_linear(fb.r[i]);
-      row[3 * x + 1] = shading::srgb8_from_linear(fb.g[i]);
-      row[3 * x + 2] = shading::srgb8_from_linear(fb.b[i]);
+      row[3 * x + 0] = srgb8_from_linear(fb.r[i]);
+      row[3 * x + 1] = srgb8_from_linear(fb.g[i]);
+      row[3 * x + 2] = srgb8_from_linear(fb.b[i]);
     }
   }
   return img;

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <unordered_set>
 
-#include "raster/draw2d/line_3d.h"
+#include "raster/line_3d.h"
 
 namespace candela::raster {
 
@@ -29,7 +29,7 @@ WireframeStats draw_wireframe(const scene::Scene& scene, const scene::CameraMatr
       const uint64_t key = uint64_t{std::min(a, b)} << 32 | std::max(a, b);
       if (!seen.insert(key).second) return;
       ++stats.edges;
-      draw2d::draw_clip_space_line(clip[a], clip[b], fb.width, fb.height, [&](int x, int y, double z) {
+      raster::draw_clip_space_line(clip[a], clip[b], fb.width, fb.height, [&](int x, int y, double z) {
         const size_t i = fb.index(x, y);
         if (depth_test && !(static_cast<float>(z) <= fb.depth[i] + kEdgeDepthBias)) return;
         fb.r[i] = color.x, fb.g[i] = color.y, fb.b[i] = color.z;

@@ -1,4 +1,4 @@
-// The 2D scene model: what io/svg.cpp parses into and raster/draw2d/render_drawing.cpp draws.
+// The 2D scene model: what io/svg.cpp parses into and draw2d/render_drawing.cpp draws.
 // A Drawing is a list of items painted in order (painter's algorithm). Each item is a path of
 // contours made of line and cubic Bezier segments in user space with every SVG transform already
 // applied (affine maps take Beziers to Beziers exactly; quadratics are degree-elevated and arcs

@@ -8,7 +8,7 @@
 
 #include "core/fixed.h"
 #include "core/timer.h"
-#include "shading/color.h"
+#include "core/srgb.h"
 #include "trace/camera_rays.h"
 
 namespace candela::trace {
@@ -86,9 +86,9 @@ Image8 to_srgb8(const TraceImage& image) {
   out.channels = 3;
   out.pixels.resize(size_t(image.width) * image.height * 3);
   for (size_t i = 0; i < image.pixels.size(); ++i) {
-    out.pixels[3 * i] = shading::srgb8_from_linear(image.pixels[i].x);
-    out.pixels[3 * i + 1] = shading::srgb8_from_linear(image.pixels[i].y);
-    out.pixels[3 * i + 2] = shading::srgb8_from_linear(image.pixels[i].z);
+    out.pixels[3 * i] = srgb8_from_linear(image.pixels[i].x);
+    out.pixels[3 * i + 1] = srgb8_from_linear(image.pixels[i].y);
+    out.pixels[3 * i + 2] = srgb8_from_linear(image.pixels[i].z);
   }
   return out;
 }

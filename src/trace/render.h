@@ -11,8 +11,8 @@
 #include "core/image.h"
 #include "core/result.h"
 #include "scene/scene.h"
-#include "trace/integrators/whitted.h"
-#include "trace/sampling/pixel_samples.h"
+#include "trace/whitted.h"
+#include "trace/pixel_samples.h"
 #include "trace/trace_scene.h"
 
 namespace candela::trace {

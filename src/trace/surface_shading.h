@@ -18,7 +18,7 @@
 #include "shading/metal_roughness.h"
 #include "trace/ray_cone.h"
 #include "trace/ray_offset.h"
-#include "trace/sampling/rng.h"
+#include "core/rng.h"
 #include "trace/trace_scene.h"
 
 namespace candela::trace {

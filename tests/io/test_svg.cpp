@@ -1,4 +1,4 @@
-// Tests of the SVG subset (io/svg.h) and its rendering (raster/draw2d/render_drawing.h): golden
+// Tests of the SVG subset (io/svg.h) and its rendering (draw2d/render_drawing.h): golden
 // images of the drawings in tests/golden/svg, and bad input giving a clear error or a counted
 // skip: malformed XML, unknown elements, garbage path data, 1e30 and NaN, a million-vertex
 // polygon, zero-size viewBox, negative sizes, 10,000 nested groups.
@@ -12,7 +12,7 @@
 
 #include "io/image_file.h"
 #include "io/svg.h"
-#include "raster/draw2d/render_drawing.h"
+#include "draw2d/render_drawing.h"
 
 namespace candela::io {
 namespace {
@@ -48,9 +48,9 @@ TEST_P(SvgGolden, MatchesTheGoldenImage) {
   auto d = load_svg(base + ".svg", &stats);
   ASSERT_TRUE(d.ok()) << d.error().to_string();
   EXPECT_TRUE(stats.warnings.empty()) << stats.warnings.front();
-  auto canvas = raster::draw2d::render_drawing(*d, int(d->width), int(d->height));
+  auto canvas = draw2d::render_drawing(*d, int(d->width), int(d->height));
   ASSERT_TRUE(canvas.ok());
-  const Image8 got = raster::draw2d::to_image8(*canvas);
+  const Image8 got = draw2d::to_image8(*canvas);
   auto want = read_png(base + ".png");
   ASSERT_TRUE(want.ok()) << want.error().to_string();
   ASSERT_EQ(want->channels, 4);
@@ -107,10 +107,10 @@ TEST(Svg, HugeAndNanCoordinatesAreSafe) {
                  &s);
   ASSERT_TRUE(d.ok());
   EXPECT_GE(s.shapes_skipped, 1u);  // NaN is not a number in SVG
-  raster::draw2d::DrawingRenderStats rs;
-  auto c = raster::draw2d::render_drawing(*d, 40, 30, {}, &rs);
+  draw2d::DrawingRenderStats rs;
+  auto c = draw2d::render_drawing(*d, 40, 30, {}, &rs);
   ASSERT_TRUE(c.ok());
-  const Image8 img = raster::draw2d::to_image8(*c);
+  const Image8 img = draw2d::to_image8(*c);
   EXPECT_EQ(img.pixels[4 * (15 * 40 + 20)], 255);  // the huge red rectangle covers the canvas
 }
 
@@ -126,9 +126,9 @@ TEST(Svg, MillionVertexPolygon) {
   ASSERT_TRUE(d.ok());
   ASSERT_EQ(d->items.size(), 1u);
   EXPECT_EQ(d->items[0].contours[0].segments.size(), 999'999u);
-  auto c = raster::draw2d::render_drawing(*d, 40, 30);
+  auto c = draw2d::render_drawing(*d, 40, 30);
   ASSERT_TRUE(c.ok());
-  EXPECT_EQ(raster::draw2d::to_image8(*c).pixels[4 * (15 * 40 + 20) + 2], 255);
+  EXPECT_EQ(draw2d::to_image8(*c).pixels[4 * (15 * 40 + 20) + 2], 255);
 }
 
 TEST(Svg, BadSizesAreErrorsOrCountedSkips) {

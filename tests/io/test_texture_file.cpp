@@ -10,7 +10,7 @@
 #include "io/obj.h"
 #include "io/scene_file.h"
 #include "io/texture_file.h"
-#include "shading/color.h"
+#include "core/srgb.h"
 
 namespace candela::io {
 namespace {
@@ -40,7 +40,7 @@ TEST(TextureFile, DecodesSrgbFlipsRowsAndBuildsMips) {
   ASSERT_EQ(l.width, 2);
   // Row 0 is the bottom row of the image: blue, grey.
   EXPECT_EQ(l.texels[0].b, 1.0f);
-  EXPECT_NEAR(l.texels[1].r, shading::linear_from_srgb(128 / 255.0f), 1e-6f);
+  EXPECT_NEAR(l.texels[1].r, linear_from_srgb(128 / 255.0f), 1e-6f);
   EXPECT_NEAR(l.texels[1].a, 64 / 255.0f, 1e-6f);  // alpha stays linear
   EXPECT_EQ(l.texels[2].r, 1.0f);                    // top-left: red
   EXPECT_EQ(l.texels[3].g, 1.0f);

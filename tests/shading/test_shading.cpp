@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "shading/color.h"
+#include "core/srgb.h"
 #include "shading/phong.h"
 
 namespace candela::shading {

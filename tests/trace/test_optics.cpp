@@ -9,8 +9,8 @@
 #include "parallel/parallel_for.h"
 #include "trace/optics.h"
 #include "trace/ray_offset.h"
-#include "trace/sampling/pixel_samples.h"
-#include "trace/sampling/rng.h"
+#include "trace/pixel_samples.h"
+#include "core/rng.h"
 #include "trace/trace_scene.h"
 
 using namespace candela;

@@ -15,7 +15,7 @@
 #include "raster/pipeline.h"
 #include "shading/texture.h"
 #include "trace/render.h"
-#include "trace/render_gi.h"
+#include "light/render_gi.h"
 #include "trace/surface_shading.h"
 
 using namespace candela;
@@ -299,12 +299,12 @@ TEST(TraceTexture, PathTracerSkipsMaskHolesAndPassesBlendHalfTheTime) {
   sc.environment = Color{1, 1, 1};
   sc.materials[0].color = {0, 0, 0};
   sc.materials[0].bsdf = scene::BsdfKind::Diffuse;
-  GiSettings g;
+  light::GiSettings g;
   g.spp = 4;
   g.threads = 2;
   const int n = 32;  // 8 pixels per texel
   TraceImage img;
-  auto r = render_gi(sc, g, n, n, img);
+  auto r = light::render_gi(sc, g, n, n, img);
   ASSERT_TRUE(r.ok());
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) {

@@ -1,0 +1,51 @@
+// The reference ray workloads on one mesh, so the figures compare with other tracers:
+//   primary: 1920x1080, one ray per pixel, camera from the mesh's box (centre C, half-size E):
+//     fwd = (0,0,-1), up = (0,1,0), right = norm(fwd x up), up' = right x fwd, ty = tan 20 deg,
+//     tx = ty 16/9, ext(a) = sum |E_i a_i|,
+//     distance = ext(fwd) + 1.05 max(ext(up') / ty, ext(right) / tx), eye = C - fwd distance,
+//     pixel (x, y), y = 0 the top row: dir = norm(fwd + (2(x+1/2)/W - 1) tx right
+//                                                + (1 - 2(y+1/2)/H) ty up');
+//     ray generation is timed with the traversal.
+//   incoherent: for every primary hit, 8 cosine-weighted any-hit rays about the geometric
+//     normal (facing the camera) from the hit point, over t in [1e-4 D, 0.1 D], D the box
+//     diagonal. Directions come from SampleRng(pixel, ray index), so runs repeat exactly.
+//   verify (the full agreement check, too slow for a test): seeded random rays between
+//     random points of the mesh's box enlarged by 1.2 (odd rays: a random direction instead), so
+//     they start inside and outside, graze and miss; BVH, grid and brute force must return the
+//     same nearest (t, triangle) and the same any-hit answer (t_max 1.5 t of the hit, else 1).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "parallel/parallel_for.h"
+#include "trace/accel/mesh_accel.h"
+
+namespace candela::bench {
+
+constexpr int kBenchWidth = 1920, kBenchHeight = 1080;
+constexpr int kIncoherentPerHit = 8;
+
+struct PrimaryHits {
+  std::vector<Vec3> p, n;  // per pixel; n zero where the ray missed
+};
+
+struct RayBenchResult {
+  uint64_t rays = 0, hits = 0;
+  double ms = 0;
+  double mrays_per_s() const { return ms > 0 ? rays / (ms * 1e3) : 0; }
+};
+
+// Traces the primary rays; fills `hits` when given (untimed bookkeeping is cheap: two stores).
+RayBenchResult bench_primary(const trace::MeshAccel& m, parallel::Executor& ex, PrimaryHits* hits);
+RayBenchResult bench_incoherent(const trace::MeshAccel& m, const PrimaryHits& hits, parallel::Executor& ex);
+
+struct AccelAgreement {
+  uint64_t rays = 0, hits = 0;
+  uint64_t nearest_mismatches = 0;  // rays where some structure's (hit?, t, triangle) differs
+  uint64_t any_mismatches = 0;      // rays where some structure's any-hit answer differs
+  double ms[3] = {0, 0, 0};         // nearest + any-hit query time: BVH, grid, brute force
+};
+AccelAgreement verify_accels(const scene::Mesh& mesh, uint64_t rays, uint32_t seed,
+                             parallel::Executor& ex);
+
+}  // namespace candela::bench

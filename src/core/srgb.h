@@ -1,0 +1,13 @@
+// Colour encoding at the output: linear values to sRGB (IEC 61966-2-1) and back.
+#pragma once
+#include <cstdint>
+
+namespace candela {
+
+float srgb_from_linear(float v);  // exact transfer function, v clamped to [0, 1]
+float linear_from_srgb(float v);
+// Linear value to the nearest 8-bit sRGB code (rounded in the encoded domain, as the exact
+// formula would be), through a table: the same answer as round(255 * srgb_from_linear(v)).
+uint8_t srgb8_from_linear(float v);
+
+}  // namespace candela

@@ -1,0 +1,24 @@
+// The saved radiosity solution (--save-radiosity / --load-radiosity), so a solve renders from any
+// viewpoint without re-solving. In: the solution's surfaces (light/radiosity.h: world-space meshes
+// with radiance per vertex in colors). Out: a text file, or the surfaces read back. Format (whitespace-separated, floats with 9 significant digits so that
+// a float survives the round trip exactly):
+//   candela-radiosity 1
+//   surfaces S
+//   then S times:  surface V T
+//                  V lines "x y z nx ny nz r g b"  (world-space position, normal, radiance)
+//                  T lines "a b c"                 (vertex indices, counter-clockwise)
+#pragma once
+#include <string>
+
+#include "core/result.h"
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace candela::io {
+
+Result<bool> save_radiosity(const std::string& path, const std::vector<scene::Mesh>& surfaces);
+// Errors: unreadable file, wrong header or version, truncated data, out-of-range indices.
+Result<std::vector<scene::Mesh>> load_radiosity(const std::string& path);
+
+}  // namespace candela::io

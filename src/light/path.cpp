@@ -1,0 +1,101 @@
+// Path tracer with next-event estimation and MIS (see path.h).
+#include "light/path.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "light/bsdf.h"
+#include "trace/ray_offset.h"
+#include "trace/surface_shading.h"
+
+namespace candela::light {
+namespace {
+
+
+float power_heuristic(float a, float b) {
+  const float a2 = a * a, b2 = b * b;
+  return a2 + b2 > 0 ? a2 / (a2 + b2) : 0;
+}
+
+}  // namespace
+
+Color direct_light(const GiScene& g, const trace::SurfacePoint& sp, const Bsdf& b, Vec3 wo, SampleRng& rng,
+                   PathCounts& counts, bool mis) {
+  const float u0 = rng.next(), u1 = rng.next(), u2 = rng.next();
+  LightSample ls;
+  if (!sample_light(g.lights, sp.p, u0, u1, u2, ls)) return {};
+  const float cos_i = dot(ls.wi, b.n);
+  if (cos_i <= 0) return {};
+  const Color f = bsdf_eval(b, wo, ls.wi);
+  if (!(max_component(f) > 0)) return {};
+  trace::Ray shadow;
+  shadow.o = trace::offset_ray_origin(sp.p, sp.p_error, b.ng, ls.wi);
+  if (std::isfinite(ls.dist)) {
+    shadow.d = ls.point - shadow.o;
+    shadow.t_max = 1 - 1e-4f;  // stop just short of the light's surface
+  } else {
+    shadow.d = ls.wi;
+  }
+  ++counts.shadow;
+  if (occluded(*g.trace, shadow)) return {};
+  const float w = ls.delta || !mis ? 1.0f : power_heuristic(ls.pdf, bsdf_pdf(b, wo, ls.wi));
+  return f * ls.li * (cos_i * w / ls.pdf);
+}
+
+Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray ray, trace::RayCone cone, SampleRng& rng,
+                    PathCounts& counts) {
+  const trace::TraceScene& s = *g.trace;
+  Color L, beta{1, 1, 1};
+  // The last bounce was a delta lobe (or the camera), or no light is sampled: no MIS on emission.
+  bool specular = true;
+  float prev_pdf = 0;
+  Vec3 prev_p;
+  ++counts.camera;
+  for (int depth = 0;; ++depth) {
+    trace::SurfaceHit h;
+    if (!find_surface(s, ray, cone, &rng, h, counts.alpha)) {
+      if (g.lights.environment) {
+        const Vec3 w = normalize(ray.d);
+        const float mis = specular ? 1.0f : power_heuristic(prev_pdf, environment_light_pdf(g.lights, w));
+        L += beta * escaped_radiance(g.lights, w) * mis;
+      }
+      break;
+    }
+    const trace::SceneHit& hit = h.hit;
+    const trace::SurfacePoint sp = trace::surface_point(s, h.segment, hit);
+    const trace::SurfaceShading sh = trace::shade_surface(s, sp, ray.d, cone.at(h.distance));
+    const scene::Material& m = s.scene->materials[sp.material];
+    const Vec3 wo = -normalize(ray.d);
+    if (const uint32_t a = g.lights.area_of_instance[hit.instance]; a != trace::kNoHit) {
+      const Color le = area_emission(g.lights.area[a], sp.ng, wo);
+      if (max_component(le) > 0) {
+        const float w = specular ? 1.0f : power_heuristic(prev_pdf, light_pdf(g.lights, a, prev_p, sp.p, sp.ng));
+        L += beta * le * w;
+      }
+    }
+    if (depth >= settings.max_depth) break;
+    const Bsdf b = make_bsdf(m, sh.spec, sh.base, sp.ng, sh.ns, wo);
+    if (b.black()) break;
+    if (settings.nee && b.has_smooth()) L += beta * direct_light(g, sp, b, wo, rng, counts, true);
+    const float ul = rng.next(), u1 = rng.next(), u2 = rng.next();
+    const std::optional<BsdfSample> bs = bsdf_sample(b, wo, ul, u1, u2);
+    if (!bs) break;
+    beta = beta * bs->weight;
+    specular = bs->delta || !settings.nee;
+    prev_pdf = bs->pdf;
+    prev_p = sp.p;
+    ray.o = trace::offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi);
+    ray.d = bs->wi;
+    ray.t_max = trace::kInfinity;
+    cone = bs->delta ? trace::continue_cone(cone, h.distance) : trace::RayCone{};
+    ++counts.bounce;
+    if (depth + 1 >= settings.rr_depth && !survive_russian_roulette(beta, rng)) break;
+  }
+  if (!is_finite(L)) {
+    ++counts.nonfinite;
+    return {};
+  }
+  return L;
+}
+
+}  // namespace candela::light

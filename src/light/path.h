@@ -1,0 +1,73 @@
+// Unidirectional path tracing (Kajiya 1986, "The rendering equation"; pbrt-v3 section 14.5).
+// In: a camera ray, the prepared scene and its lights, a per-sample random stream. Out: one
+// estimate of the radiance along the ray. At every vertex with a non-delta lobe one light is
+// sampled (next-event estimation) and the BSDF is sampled for the next direction; emission found
+// by either strategy is weighted by the power heuristic (Veach and Guibas 1995, "Optimally
+// combining sampling techniques"), so each light path is counted once. Delta lights and delta
+// lobes take their full weight. An escaping ray reads the environment, weighted against the
+// environment's own light sample by the same heuristic. Paths end at max_depth bounces, on
+// escape, or by Russian roulette after rr_depth bounces (survival = max throughput, <= 0.95).
+// Surfaces come from find_surface (surface_shading.h): Mask cut-outs are skipped and a Blend
+// surface is passed with probability 1 - alpha, drawn from the sample's own stream. Textures are
+// filtered at the camera ray's cone while the path has only taken delta bounces, at level 0
+// after a diffuse or glossy bounce (its footprint is no longer a narrow cone). Emissive
+// textures are not applied to area lights: they emit the material's emissive colour.
+#pragma once
+#include <cstdint>
+
+#include "light/light_sampler.h"
+#include "trace/ray_cone.h"
+#include "trace/surface_shading.h"
+#include "core/rng.h"
+#include "trace/trace_scene.h"
+
+namespace candela::light {
+
+// Russian roulette (Arvo and Kirk 1990): a path survives with probability
+// q = min(0.95, max component of its throughput) and is reweighted by 1/q, so the estimate stays
+// unbiased; the cap keeps a bright path from living forever. False: terminate.
+inline bool survive_russian_roulette(Color& beta, SampleRng& rng) {
+  const float q = std::fmin(0.95f, max_component(beta));
+  if (!(rng.next() < q)) return false;
+  beta = beta / q;
+  return true;
+}
+
+}  // namespace candela::light
+
+namespace candela::light {
+
+struct PathSettings {
+  int max_depth = 16;
+  int rr_depth = 3;
+  bool nee = true;  // false: BSDF sampling alone finds the lights (to measure what NEE buys)
+};
+
+struct PathCounts {
+  uint64_t camera = 0, bounce = 0, shadow = 0;
+  uint64_t alpha = 0;      // surfaces passed through (Mask cut-outs, Blend layers)
+  uint64_t nonfinite = 0;  // estimates replaced by black (should stay 0)
+  uint64_t total() const { return camera + bounce + shadow; }
+  void add(const PathCounts& o) {
+    camera += o.camera, bounce += o.bounce, shadow += o.shadow, alpha += o.alpha, nonfinite += o.nonfinite;
+  }
+};
+
+// What every GI integrator reads: the scene prepared for rays and its lights (the environment,
+// the radiance of escaping rays, is one of them).
+struct GiScene {
+  const trace::TraceScene* trace = nullptr;
+  LightSet lights;
+};
+
+// ray.d unit; cone: the camera ray's (ray_cone.h).
+Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray ray, trace::RayCone cone, SampleRng& rng,
+                    PathCounts& counts);
+
+// Direct lighting at a surface by one light sample with MIS against the BSDF (shared with the
+// photon mapper): the NEE term of the path tracer.
+struct Bsdf;
+Color direct_light(const GiScene& g, const trace::SurfacePoint& sp, const Bsdf& b, Vec3 wo, SampleRng& rng,
+                   PathCounts& counts, bool mis);
+
+}  // namespace candela::light

@@ -1,0 +1,19 @@
+// Line clipping in homogeneous clip space against the view volume -w <= x, y, z <= w (the planes
+// and bits of clip.h), before the divide by w: the 3D counterparts of draw2d/line_clip.h.
+// Cohen-Sutherland (Cohen & Sutherland 1967) with 6-bit outcodes, the outside endpoint moved to
+// the first plane it violates in the order left, right, bottom, top, near, far; Liang-Barsky
+// (Liang & Barsky 1984) over the parameter t in [0, 1].
+// In: a segment; out: false when nothing is left, else the endpoints replaced by the visible part
+// (an endpoint already inside is returned bit-identical). NaN coordinates are rejected. The two
+// algorithms agree to rounding (tests/draw2d/test_draw2d_clip.cpp).
+#pragma once
+#include "core/vec.h"
+
+namespace candela::raster {
+
+// The result keeps w > 0 where the input had it; a segment with both ends behind the eye
+// (w < 0 and outside near) is rejected by the near plane.
+bool clip_line_homogeneous_cohen_sutherland(Vec4& a, Vec4& b);
+bool clip_line_homogeneous_liang_barsky(Vec4& a, Vec4& b);
+
+}  // namespace candela::raster

@@ -1,0 +1,132 @@
+// Whitted integrator (see whitted.h).
+#include "trace/whitted.h"
+
+#include <cmath>
+
+#include "trace/optics.h"
+#include "trace/ray_offset.h"
+#include "trace/surface_shading.h"
+
+namespace candela::trace {
+
+void RayCounts::add(const RayCounts& o) {
+  primary += o.primary, shadow += o.shadow, reflection += o.reflection, refraction += o.refraction;
+  for (size_t i = 0; i < depth.size(); ++i) depth[i] += o.depth[i];
+  alpha += o.alpha, nonfinite += o.nonfinite;
+}
+
+namespace {
+
+// The lights that reach p (one shadow ray each), appended to `out`. Lights below the shading
+// normal contribute nothing to Phong and get no ray.
+void visible_lights(const TraceScene& s, const SurfacePoint& sp, Vec3 ng, Vec3 ns,
+                    std::vector<shading::ShadingLight>& out, RayCounts& counts) {
+  out.clear();
+  for (const shading::ShadingLight& light : s.lights) {
+    Ray shadow;
+    Vec3 l;
+    if (light.kind == shading::ShadingLight::Kind::Directional) {
+      l = light.to_light;
+      shadow.d = l;
+      shadow.t_max = kInfinity;
+    } else {
+      l = light.position - sp.p;
+      if (!(dot(l, l) > 0)) continue;
+      shadow.t_max = 1;  // the light itself, with d unnormalised
+    }
+    if (dot(ns, l) <= 0) continue;
+    shadow.o = offset_ray_origin(sp.p, sp.p_error, ng, l);
+    if (light.kind != shading::ShadingLight::Kind::Directional) shadow.d = light.position - shadow.o;
+    ++counts.shadow;
+    if (!occluded(s, shadow)) out.push_back(light);
+  }
+}
+
+}  // namespace
+
+Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, const Ray& ray,
+                       const RayCone& cone, int depth, float weight, RayCounts& counts,
+                       WhittedScratch& scratch, int layer) {
+  ++counts.depth[static_cast<size_t>(depth)];
+  SurfaceHit h;
+  if (!find_surface(s, ray, cone, nullptr, h, counts.alpha)) return s.scene->image.background;
+  const SceneHit& hit = h.hit;
+  const SurfacePoint sp = surface_point(s, h.segment, hit);
+  const SurfaceShading sh = shade_surface(s, sp, ray.d, cone.at(h.distance));
+  const scene::Material& m = s.scene->materials[sp.material];
+  const bool front = dot(sp.ng, ray.d) < 0;
+  const Vec3 ng = front ? sp.ng : -sp.ng;  // both normals on the side the ray comes from
+  Vec3 ns = front ? sh.ns : -sh.ns;
+  if (m.shading == scene::ShadingMode::Flat) ns = ng;
+  const Vec3 v = -ray.d;
+  const Color base = sh.base;
+  const float kt = m.transparency, kr = sh.spec.reflectivity;
+  // Blend: the surface takes alpha of the result, the ray continuing behind it the rest.
+  const bool blend = m.alpha_mode == scene::AlphaMode::Blend && sh.alpha < 1 && layer < kMaxAlphaLayers;
+  const float coverage = blend ? std::fmax(sh.alpha, 0.0f) : 1.0f;
+  const RayCone out_cone = continue_cone(cone, h.distance);
+
+  Color result;
+  if (m.shading == scene::ShadingMode::Unlit) {
+    result = base;
+  } else {
+    if (scratch.visible.size() <= static_cast<size_t>(depth)) scratch.visible.resize(depth + 1);
+    std::vector<shading::ShadingLight>& lights = scratch.visible[static_cast<size_t>(depth)];
+    visible_lights(s, sp, ng, ns, lights, counts);
+    const Color ambient = s.scene->ambient_light;
+    if (kt < 1)
+      result =
+          shading::phong(m, sh.spec, sh.occlusion, base, sp.p, ns, v, lights, ambient) * (1 - kt);
+    if (kt > 0 && sh.spec.ks > 0) {  // glass keeps its highlights
+      scene::Material spec = m;
+      spec.ka = 0, spec.kd = 0;
+      result += shading::phong(spec, sh.spec, 1, base, sp.p, ns, v, lights, ambient) * kt;
+    }
+  }
+  result += sh.emission;
+
+  const auto trace = [&](Vec3 dir, float k, uint64_t& counter) -> Color {
+    const float w = weight * coverage * k;
+    if (!(k > 0) || depth >= settings.max_depth || w < settings.min_weight) return {};
+    Ray r;
+    r.o = offset_ray_origin(sp.p, sp.p_error, ng, dir);
+    r.d = dir;
+    ++counter;
+    return whitted_radiance(s, settings, r, out_cone, depth + 1, w, counts, scratch) * k;
+  };
+  const auto mirror = [&] {
+    Vec3 r = reflect(ray.d, ns);
+    if (dot(r, ng) <= 0) r = reflect(ray.d, ng);  // a shading normal may tip it below the surface
+    return r;
+  };
+  if (kr > 0) result += trace(mirror(), kr, counts.reflection);
+  if (kt > 0) {
+    const float n_i = front ? 1.0f : m.ior, n_t = front ? m.ior : 1.0f;
+    const std::optional<Vec3> refracted = refract(ray.d, ns, n_i / n_t);
+    const Fresnel f = refracted ? fresnel_dielectric(dot(v, ns), n_i, n_t) : Fresnel{1, 0};
+    result += trace(mirror(), kt * f.reflectance, counts.reflection);
+    if (refracted && dot(*refracted, ng) < 0)
+      result += trace(*refracted, kt * f.transmittance, counts.refraction);
+  }
+  if (!front && kt > 0) {  // the ray travelled inside this medium for distance t
+    const Color& a = m.absorption;
+    if (a.x > 0 || a.y > 0 || a.z > 0)
+      result = result * Color{std::exp(-a.x * hit.t), std::exp(-a.y * hit.t), std::exp(-a.z * hit.t)};
+  }
+  if (blend) {  // after this surface's lights and branches are done with scratch.visible[depth]
+    Ray behind = h.segment;
+    behind.o = offset_ray_origin(sp.p, sp.p_error, sp.ng, ray.d);
+    behind.t_max -= hit.t;
+    ++counts.alpha;
+    const Color continued =
+        whitted_radiance(s, settings, behind, out_cone, depth, weight * (1 - coverage), counts, scratch, layer + 1);
+    result = result * coverage + continued * (1 - coverage);
+  }
+  if (!is_finite(result)) {
+    ++counts.nonfinite;
+    result = {};
+  }
+  return result;
+}
+
+}  // namespace candela::trace
