@@ -12,7 +12,7 @@ struct BenchOptions {
   int frames = 9;
   int warmup = 2;
   std::string data_dir;
-  std::string examples_dir;       // the Cornell boxes of the gi benchmarks
+  std::string examples_dir;  // the Cornell boxes of the gi benchmarks
   int gi_reference_spp = 1024;
 };
 
@@ -20,7 +20,7 @@ int run_bench(const BenchOptions& options);
 
 struct TraceBenchOptions {
   std::vector<int> threads{1, 2};
-  int frames = 3;   // measured runs per figure (median reported)
+  int frames = 3;  // measured runs per figure (median reported)
   int warmup = 1;
   std::string data_dir;       // holds meshes/stanford-bunny.obj
   std::string whitted_scene;  // examples/whitted.json

@@ -7,7 +7,8 @@
 
 namespace candela::bench {
 
-std::string find_folder(const char* env_var, std::initializer_list<const char*> relative, const char* argv0) {
+std::string find_folder(const char* env_var, std::initializer_list<const char*> relative,
+                        const char* argv0) {
   namespace fs = std::filesystem;
   if (const char* v = std::getenv(env_var); v && *v) return v;
   std::error_code ec;

@@ -11,6 +11,8 @@
 //            spp; its own error (from its variance estimate) is printed when it is rendered;
 //   photon:  1M global + 1M caustic photons shot and stored (kd-tree build included) on
 //            cornell.json, then the gather at 512x512, 1 spp, 1 final-gather ray per sample.
+#include "gi_bench.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -18,7 +20,6 @@
 #include <fstream>
 #include <string>
 
-#include "gi_bench.h"
 #include "core/timer.h"
 #include "io/scene_file.h"
 #include "light/render_gi.h"
@@ -38,7 +39,9 @@ double median_of(std::vector<double> v) {
 bool read_reference(const fs::path& p, int spp, std::vector<Color>& out) {
   std::ifstream in(p, std::ios::binary);
   std::string header;
-  if (!in || !std::getline(in, header) || header != "candela-gi-reference 512 " + std::to_string(spp)) return false;
+  if (!in || !std::getline(in, header) ||
+      header != "candela-gi-reference 512 " + std::to_string(spp))
+    return false;
   out.resize(size_t(kSize) * kSize);
   in.read(reinterpret_cast<char*>(out.data()), std::streamsize(out.size() * sizeof(Color)));
   return bool(in);
@@ -63,7 +66,8 @@ double relative_rms(const light::GiAccumulator& acc, const std::vector<Color>& r
 }
 
 int bench_path(const GiBenchOptions& o, const scene::Scene& glass, const scene::Scene& diffuse) {
-  for (const auto& [name, sc] : {std::pair{"cornell", &glass}, std::pair{"cornell_diffuse", &diffuse}})
+  for (const auto& [name, sc] :
+       {std::pair{"cornell", &glass}, std::pair{"cornell_diffuse", &diffuse}})
     for (int threads : o.threads) {
       light::GiSettings g;
       g.threads = threads;
@@ -138,10 +142,14 @@ int bench_rms(const GiBenchOptions& o, const scene::Scene& diffuse) {
     if ((acc.samples & (acc.samples - 1)) == 0)
       std::printf("rms:    %4u spp  %7.2f s  relative RMS %.4f\n", acc.samples, seconds, rms);
   }
-  std::printf("rms:    cornell_diffuse 512x512, passes of 4 spp, %d thread%s: 20%% RMS in %.2f s, 10%% RMS in %.2f s "
-              "(%u spp)%s\n", threads, threads == 1 ? "" : "s", reached20, reached10, acc.samples,
-              reached10 == 0 ? " [not reached]" : "");
-  if (ref_error > 0) std::printf("rms:    the reference's own luminance standard error: %.4g\n", ref_error);
+  std::printf(
+      "rms:    cornell_diffuse 512x512, passes of 4 spp, %d thread%s: 20%% RMS in %.2f s, 10%% RMS "
+      "in %.2f s "
+      "(%u spp)%s\n",
+      threads, threads == 1 ? "" : "s", reached20, reached10, acc.samples,
+      reached10 == 0 ? " [not reached]" : "");
+  if (ref_error > 0)
+    std::printf("rms:    the reference's own luminance standard error: %.4g\n", ref_error);
   return 0;
 }
 
@@ -166,9 +174,12 @@ int bench_photon(const GiBenchOptions& o, const scene::Scene& glass) {
       if (f >= o.warmup) shoot.push_back(r->ms_photons), gather.push_back(r->ms_render);
       last = *r;
     }
-    std::printf("photon: cornell 1M+1M photons (%zu global, %zu caustic stored), %d thread%s: shoot %7.1f ms, "
-                "gather 512x512 1 spp %7.1f ms\n", last.photons_global, last.photons_caustic, threads,
-                threads == 1 ? " " : "s", median_of(shoot), median_of(gather));
+    std::printf(
+        "photon: cornell 1M+1M photons (%zu global, %zu caustic stored), %d thread%s: shoot %7.1f "
+        "ms, "
+        "gather 512x512 1 spp %7.1f ms\n",
+        last.photons_global, last.photons_caustic, threads, threads == 1 ? " " : "s",
+        median_of(shoot), median_of(gather));
   }
   return 0;
 }
@@ -179,8 +190,10 @@ int run_gi_bench(const GiBenchOptions& o) {
   auto glass = io::load_scene_file(o.examples_dir + "/cornell.json");
   auto diffuse = io::load_scene_file(o.examples_dir + "/cornell_diffuse.json");
   if (!glass || !diffuse) {
-    std::printf("gi:     skipped, %s/cornell.json or cornell_diffuse.json not readable (pass --examples DIR)\n",
-                o.examples_dir.c_str());
+    std::printf(
+        "gi:     skipped, %s/cornell.json or cornell_diffuse.json not readable (pass --examples "
+        "DIR)\n",
+        o.examples_dir.c_str());
     return 0;
   }
   int rc = 0;

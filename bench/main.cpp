@@ -10,15 +10,28 @@
 
 int main(int argc, char** argv) {
   using namespace candela::bench;
-  CLI::App cli{"candela bench: rasterizer (mesh, fill, setup), ray tracer (trace), radiosity; gi and trace-verify opt-in"};
+  CLI::App cli{
+      "candela bench: rasterizer (mesh, fill, setup), ray tracer (trace), radiosity; gi and "
+      "trace-verify opt-in"};
   BenchOptions bo;
-  cli.add_option("--only", bo.only, "benchmarks to run: mesh, fill, setup, trace, radiosity; opt-in: trace-verify, gi (or gi-path, gi-rms, gi-photon)")->delimiter(',');
-  cli.add_option("--threads", bo.threads, "thread counts")->delimiter(',')->check(CLI::PositiveNumber);
-  cli.add_option("--frames", bo.frames, "measured frames (median reported)")->check(CLI::PositiveNumber);
+  cli.add_option("--only", bo.only,
+                 "benchmarks to run: mesh, fill, setup, trace, radiosity; opt-in: trace-verify, gi "
+                 "(or gi-path, gi-rms, gi-photon)")
+      ->delimiter(',');
+  cli.add_option("--threads", bo.threads, "thread counts")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  cli.add_option("--frames", bo.frames, "measured frames (median reported)")
+      ->check(CLI::PositiveNumber);
   cli.add_option("--warmup", bo.warmup, "frames before measuring")->check(CLI::NonNegativeNumber);
-  cli.add_option("--data", bo.data_dir, "folder of the shared test data (meshes/); default: $CANDELA_DATA or ../shared/data found near this program");
-  cli.add_option("--examples", bo.examples_dir, "folder of the example scenes; default: $CANDELA_EXAMPLES or examples/ found near this program");
-  cli.add_option("--gi-reference-spp", bo.gi_reference_spp, "gi-rms: samples per pixel of the reference")
+  cli.add_option("--data", bo.data_dir,
+                 "folder of the shared test data (meshes/); default: $CANDELA_DATA or "
+                 "../shared/data found near this program");
+  cli.add_option("--examples", bo.examples_dir,
+                 "folder of the example scenes; default: $CANDELA_EXAMPLES or examples/ found near "
+                 "this program");
+  cli.add_option("--gi-reference-spp", bo.gi_reference_spp,
+                 "gi-rms: samples per pixel of the reference")
       ->check(CLI::Range(16, 1 << 20));
   try {
     cli.parse(argc, argv);
@@ -26,8 +39,10 @@ int main(int argc, char** argv) {
     const int code = cli.exit(e);
     return code == 0 ? 0 : 2;
   }
-  if (bo.data_dir.empty()) bo.data_dir = find_folder("CANDELA_DATA", {"../shared/data", "shared/data"}, argv[0]);
+  if (bo.data_dir.empty())
+    bo.data_dir = find_folder("CANDELA_DATA", {"../shared/data", "shared/data"}, argv[0]);
   if (bo.examples_dir.empty())
-    bo.examples_dir = find_folder("CANDELA_EXAMPLES", {"examples", "share/candela/examples"}, argv[0]);
+    bo.examples_dir =
+        find_folder("CANDELA_EXAMPLES", {"examples", "share/candela/examples"}, argv[0]);
   return run_bench(bo);
 }

@@ -13,9 +13,9 @@
 #include <filesystem>
 #include <random>
 
-#include "gi_bench.h"
 #include "bench.h"
 #include "core/timer.h"
+#include "gi_bench.h"
 #include "io/obj.h"
 #include "raster/frame_memory.h"
 #include "raster/pipeline.h"
@@ -116,11 +116,12 @@ int bench_mesh(const BenchOptions& o) {
     raster::RasterSettings rs;
     rs.threads = threads;
     const double ms = time_frames(sc, rs, *fb, o, [&](int frame) {
-      sc.nodes[model].local = rotate_axis_angle({0, 1, 0}, 2.0f * frame) *
-                              rotate_axis_angle({1, 0, 0}, 15) * normalise;
+      sc.nodes[model].local =
+          rotate_axis_angle({0, 1, 0}, 2.0f * frame) * rotate_axis_angle({1, 0, 0}, 15) * normalise;
     });
-    std::printf("mesh:  bunny %zu tris 1920x1080 Gouraud, %d thread%s: %7.2f ms/frame  %6.2f Mtris/s\n",
-                tris, threads, threads == 1 ? " " : "s", ms, tris / (ms * 1e3));
+    std::printf(
+        "mesh:  bunny %zu tris 1920x1080 Gouraud, %d thread%s: %7.2f ms/frame  %6.2f Mtris/s\n",
+        tris, threads, threads == 1 ? " " : "s", ms, tris / (ms * 1e3));
   }
   return 0;
 }
@@ -155,8 +156,8 @@ int bench_fill(const BenchOptions& o) {
       rs.threads = threads;
       const double ms = time_frames(sc, rs, *fb, o, [](int) {});
       std::printf("fill:  16 layers %s, %d thread%s: %7.2f ms/frame  %7.1f Mpixels/s\n",
-                  back_to_front ? "back to front" : "front to back", threads, threads == 1 ? " " : "s",
-                  ms, pixels / (ms * 1e3));
+                  back_to_front ? "back to front" : "front to back", threads,
+                  threads == 1 ? " " : "s", ms, pixels / (ms * 1e3));
     }
   }
   return 0;
@@ -192,8 +193,8 @@ int bench_setup(const BenchOptions& o) {
     raster::RasterSettings rs;
     rs.threads = threads;
     const double ms = time_frames(sc, rs, *fb, o, [](int) {});
-    std::printf("setup: 1M triangles of 1-4 px^2, %d thread%s: %7.2f ms/frame  %6.2f Mtris/s\n", threads,
-                threads == 1 ? " " : "s", ms, kTriangles / (ms * 1e3));
+    std::printf("setup: 1M triangles of 1-4 px^2, %d thread%s: %7.2f ms/frame  %6.2f Mtris/s\n",
+                threads, threads == 1 ? " " : "s", ms, kTriangles / (ms * 1e3));
   }
   return 0;
 }
@@ -204,15 +205,21 @@ int run_bench(const BenchOptions& o) {
   const auto wanted = [&](const char* name) {
     return o.only.empty() || std::find(o.only.begin(), o.only.end(), name) != o.only.end();
   };
-  std::printf("candela bench: %d warm-up + %d measured frames, median reported\n", o.warmup, o.frames);
+  std::printf("candela bench: %d warm-up + %d measured frames, median reported\n", o.warmup,
+              o.frames);
   int rc = 0;
   if (wanted("mesh")) rc |= bench_mesh(o);
   if (wanted("fill")) rc |= bench_fill(o);
   if (wanted("setup")) rc |= bench_setup(o);
-  if (wanted("trace")) rc |= run_trace_bench({o.threads, o.frames, o.warmup, o.data_dir, o.examples_dir + "/whitted.json"});
+  if (wanted("trace"))
+    rc |= run_trace_bench(
+        {o.threads, o.frames, o.warmup, o.data_dir, o.examples_dir + "/whitted.json"});
   if (wanted("radiosity")) rc |= run_radiosity_bench(o.examples_dir, o.threads);
-  const auto named = [&](const char* name) { return std::find(o.only.begin(), o.only.end(), name) != o.only.end(); };
-  if (named("gi") || named("gi-path") || named("gi-rms") || named("gi-photon")) {  // opt-in: minutes
+  const auto named = [&](const char* name) {
+    return std::find(o.only.begin(), o.only.end(), name) != o.only.end();
+  };
+  if (named("gi") || named("gi-path") || named("gi-rms") ||
+      named("gi-photon")) {  // opt-in: minutes
     GiBenchOptions g{o.threads, o.frames, o.warmup, o.examples_dir, o.gi_reference_spp};
     g.path = named("gi") || named("gi-path");
     g.rms = named("gi") || named("gi-rms");

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <utility>
 
-#include "core/timer.h"
 #include "core/rng.h"
+#include "core/timer.h"
 
 namespace candela::bench {
 namespace {
@@ -82,7 +82,8 @@ RayBenchResult bench_primary(const trace::MeshAccel& m, parallel::Executor& ex, 
   return r;
 }
 
-RayBenchResult bench_incoherent(const trace::MeshAccel& m, const PrimaryHits& hits, parallel::Executor& ex) {
+RayBenchResult bench_incoherent(const trace::MeshAccel& m, const PrimaryHits& hits,
+                                parallel::Executor& ex) {
   const float diag = length(m.bounds.diagonal());
   const float t_lo = 1e-4f * diag, t_hi = 0.1f * diag;
   std::vector<uint64_t> row_rays(kBenchHeight, 0), row_hits(kBenchHeight, 0);
@@ -103,7 +104,8 @@ RayBenchResult bench_incoherent(const trace::MeshAccel& m, const PrimaryHits& hi
           const float dx = r * std::cos(phi), dy = r * std::sin(phi);
           const Vec3 d = b1 * dx + b2 * dy + n * std::sqrt(std::max(0.0f, 1 - dx * dx - dy * dy));
           ++rays;
-          hit += trace::occluded_mesh(m, trace::make_mesh_ray(hits.p[i] + d * t_lo, d), t_hi - t_lo);
+          hit +=
+              trace::occluded_mesh(m, trace::make_mesh_ray(hits.p[i] + d * t_lo, d), t_hi - t_lo);
         }
       }
       row_rays[y] = rays;
@@ -119,11 +121,12 @@ RayBenchResult bench_incoherent(const trace::MeshAccel& m, const PrimaryHits& hi
 AccelAgreement verify_accels(const scene::Mesh& mesh, uint64_t rays, uint32_t seed,
                              parallel::Executor& ex) {
   const trace::MeshAccel accel[3] = {trace::build_mesh_accel(mesh, trace::AccelKind::Bvh, ex),
-                              trace::build_mesh_accel(mesh, trace::AccelKind::Grid, ex),
-                              trace::build_mesh_accel(mesh, trace::AccelKind::None, ex)};
+                                     trace::build_mesh_accel(mesh, trace::AccelKind::Grid, ex),
+                                     trace::build_mesh_accel(mesh, trace::AccelKind::None, ex)};
   const Vec3 c = accel[0].bounds.center(), e = accel[0].bounds.diagonal() * 0.6f;
   const auto make_ray = [&](uint64_t i) {
-    SampleRng rng = SampleRng::make(static_cast<uint32_t>(i), static_cast<uint32_t>(i >> 32), 0, seed);
+    SampleRng rng =
+        SampleRng::make(static_cast<uint32_t>(i), static_cast<uint32_t>(i >> 32), 0, seed);
     const auto point = [&] {
       const float x = 2 * rng.next() - 1, y = 2 * rng.next() - 1, z = 2 * rng.next() - 1;
       return c + Vec3{x * e.x, y * e.y, z * e.z};

@@ -37,7 +37,8 @@ struct RayBenchResult {
 
 // Traces the primary rays; fills `hits` when given (untimed bookkeeping is cheap: two stores).
 RayBenchResult bench_primary(const trace::MeshAccel& m, parallel::Executor& ex, PrimaryHits* hits);
-RayBenchResult bench_incoherent(const trace::MeshAccel& m, const PrimaryHits& hits, parallel::Executor& ex);
+RayBenchResult bench_incoherent(const trace::MeshAccel& m, const PrimaryHits& hits,
+                                parallel::Executor& ex);
 
 struct AccelAgreement {
   uint64_t rays = 0, hits = 0;

@@ -42,7 +42,9 @@ int run_trace_bench(const TraceBenchOptions& o) {
   const scene::Mesh& mesh = sc.meshes[0];
   std::string whitted = o.whitted_scene;
   auto wscene = io::load_scene_file(whitted);
-  if (!wscene) std::fprintf(stderr, "bench: %s (Whitted figures skipped)\n", wscene.error().to_string().c_str());
+  if (!wscene)
+    std::fprintf(stderr, "bench: %s (Whitted figures skipped)\n",
+                 wscene.error().to_string().c_str());
   std::printf("trace bench: %d warm-up + %d measured runs, median reported; bunny %zu triangles\n",
               o.warmup, o.frames, mesh.triangle_count());
   std::printf("%-8s %12s %16s %19s %14s %14s\n", "threads", "BVH build ms", "primary Mrays/s",
@@ -94,11 +96,13 @@ int run_trace_verify(const std::string& data_dir, int threads) {
   }
   parallel::Executor ex(threads);
   const AccelAgreement a = verify_accels(sc.meshes[0], 100000, 1, ex);
-  std::printf("trace verify: %llu rays on the bunny, %llu hit; BVH %.0f ms, grid %.0f ms, brute force %.0f ms\n"
-              "  nearest (t, triangle) mismatches %llu, any-hit mismatches %llu: %s\n",
-              (unsigned long long)a.rays, (unsigned long long)a.hits, a.ms[0], a.ms[1], a.ms[2],
-              (unsigned long long)a.nearest_mismatches, (unsigned long long)a.any_mismatches,
-              a.nearest_mismatches + a.any_mismatches == 0 ? "all agree" : "MISMATCH");
+  std::printf(
+      "trace verify: %llu rays on the bunny, %llu hit; BVH %.0f ms, grid %.0f ms, brute force %.0f "
+      "ms\n"
+      "  nearest (t, triangle) mismatches %llu, any-hit mismatches %llu: %s\n",
+      (unsigned long long)a.rays, (unsigned long long)a.hits, a.ms[0], a.ms[1], a.ms[2],
+      (unsigned long long)a.nearest_mismatches, (unsigned long long)a.any_mismatches,
+      a.nearest_mismatches + a.any_mismatches == 0 ? "all agree" : "MISMATCH");
   return a.nearest_mismatches + a.any_mismatches == 0 ? 0 : 1;
 }
 

@@ -12,10 +12,14 @@ struct AovName {
   const char* name;
   uint32_t bit;
 };
-constexpr AovName kAovNames[] = {{"depth", raster::kAovDepth},        {"distance", raster::kAovDistance},
-                                 {"normal", raster::kAovNormalWorld}, {"normal_view", raster::kAovNormalView},
-                                 {"id", raster::kAovObjectId},        {"material_id", raster::kAovMaterialId},
-                                 {"mask", raster::kAovMask},          {"albedo", raster::kAovAlbedo},
+constexpr AovName kAovNames[] = {{"depth", raster::kAovDepth},
+                                 {"distance", raster::kAovDistance},
+                                 {"normal", raster::kAovNormalWorld},
+                                 {"normal_view", raster::kAovNormalView},
+                                 {"id", raster::kAovObjectId},
+                                 {"material_id", raster::kAovMaterialId},
+                                 {"mask", raster::kAovMask},
+                                 {"albedo", raster::kAovAlbedo},
                                  {"uv", raster::kAovUv}};
 
 bool ends_with(const std::string& s, const std::string& tail) {
@@ -23,7 +27,8 @@ bool ends_with(const std::string& s, const std::string& tail) {
 }
 
 // A float plane, or several interleaved (H, W, C), rows top first.
-std::vector<float> interleave(const raster::Framebuffer& fb, std::initializer_list<const std::vector<float>*> planes) {
+std::vector<float> interleave(const raster::Framebuffer& fb,
+                              std::initializer_list<const std::vector<float>*> planes) {
   std::vector<std::vector<float>> rows;
   for (const auto* p : planes) rows.push_back(raster::rows_top_first(fb, *p));
   std::vector<float> out(rows[0].size() * rows.size());
@@ -34,7 +39,8 @@ std::vector<float> interleave(const raster::Framebuffer& fb, std::initializer_li
 
 std::vector<uint16_t> to_u16(const std::vector<uint32_t>& v) {
   std::vector<uint16_t> out(v.size());
-  std::transform(v.begin(), v.end(), out.begin(), [](uint32_t x) { return static_cast<uint16_t>(std::min<uint32_t>(x, 65535)); });
+  std::transform(v.begin(), v.end(), out.begin(),
+                 [](uint32_t x) { return static_cast<uint16_t>(std::min<uint32_t>(x, 65535)); });
   return out;
 }
 
@@ -47,9 +53,13 @@ Result<uint32_t> parse_aov_list(const std::vector<std::string>& names) {
       for (const AovName& a : kAovNames) bits |= a.bit;
       continue;
     }
-    const auto* it = std::find_if(std::begin(kAovNames), std::end(kAovNames), [&](const AovName& a) { return n == a.name; });
+    const auto* it = std::find_if(std::begin(kAovNames), std::end(kAovNames),
+                                  [&](const AovName& a) { return n == a.name; });
     if (it == std::end(kAovNames))
-      return Error{"", 0, "unknown AOV '" + n + "' (depth, distance, normal, normal_view, id, material_id, mask, albedo, uv, all)"};
+      return Error{
+          "", 0,
+          "unknown AOV '" + n +
+              "' (depth, distance, normal, normal_view, id, material_id, mask, albedo, uv, all)"};
     bits |= it->bit;
   }
   return bits;
@@ -57,7 +67,9 @@ Result<uint32_t> parse_aov_list(const std::vector<std::string>& names) {
 
 Result<bool> write_aovs(const raster::Framebuffer& fb, const std::string& path) {
   const raster::AovBuffers& a = fb.aov;
-  const auto u32_rows = [&](const std::vector<uint32_t>& v) { return raster::rows_top_first(fb, v); };
+  const auto u32_rows = [&](const std::vector<uint32_t>& v) {
+    return raster::rows_top_first(fb, v);
+  };
   if (ends_with(path, ".exr")) {
     std::vector<io::ExrChannel> ch;
     const auto add = [&](const std::string& name, const std::vector<float>& plane) {
@@ -83,7 +95,8 @@ Result<bool> write_aovs(const raster::Framebuffer& fb, const std::string& path) 
     return io::write_exr(path, fb.width, fb.height, ch);
   }
   const size_t h = size_t(fb.height), w = size_t(fb.width);
-  const auto npy = [&](const std::string& name, const std::vector<float>& values, size_t channels) -> Result<bool> {
+  const auto npy = [&](const std::string& name, const std::vector<float>& values,
+                       size_t channels) -> Result<bool> {
     std::vector<size_t> shape{h, w};
     if (channels > 1) shape.push_back(channels);
     return io::write_npy(path + "_" + name + ".npy", values, shape);
@@ -93,11 +106,19 @@ Result<bool> write_aovs(const raster::Framebuffer& fb, const std::string& path) 
   if (!a.distance.empty())
     if (auto r = npy("distance", interleave(fb, {&a.distance}), 1); !r) return r;
   if (!a.normal_world[0].empty())
-    if (auto r = npy("normal", interleave(fb, {&a.normal_world[0], &a.normal_world[1], &a.normal_world[2]}), 3); !r) return r;
+    if (auto r =
+            npy("normal",
+                interleave(fb, {&a.normal_world[0], &a.normal_world[1], &a.normal_world[2]}), 3);
+        !r)
+      return r;
   if (!a.normal_view[0].empty())
-    if (auto r = npy("normal_view", interleave(fb, {&a.normal_view[0], &a.normal_view[1], &a.normal_view[2]}), 3); !r) return r;
+    if (auto r = npy("normal_view",
+                     interleave(fb, {&a.normal_view[0], &a.normal_view[1], &a.normal_view[2]}), 3);
+        !r)
+      return r;
   if (!a.albedo[0].empty())
-    if (auto r = npy("albedo", interleave(fb, {&a.albedo[0], &a.albedo[1], &a.albedo[2]}), 3); !r) return r;
+    if (auto r = npy("albedo", interleave(fb, {&a.albedo[0], &a.albedo[1], &a.albedo[2]}), 3); !r)
+      return r;
   if (!a.uv[0].empty())
     if (auto r = npy("uv", interleave(fb, {&a.uv[0], &a.uv[1]}), 2); !r) return r;
   const auto ids = [&](const std::string& name, const std::vector<uint32_t>& v) -> Result<bool> {
@@ -111,8 +132,9 @@ Result<bool> write_aovs(const raster::Framebuffer& fb, const std::string& path) 
   if (!a.mask.empty()) {
     const std::vector<float> rows = raster::rows_top_first(fb, a.mask);
     std::vector<uint16_t> m(rows.size());
-    std::transform(rows.begin(), rows.end(), m.begin(),
-                   [](float v) { return static_cast<uint16_t>(std::clamp(v, 0.0f, 1.0f) * 65535.0f + 0.5f); });
+    std::transform(rows.begin(), rows.end(), m.begin(), [](float v) {
+      return static_cast<uint16_t>(std::clamp(v, 0.0f, 1.0f) * 65535.0f + 0.5f);
+    });
     if (auto r = io::write_png16(path + "_mask.png", fb.width, fb.height, m); !r) return r;
     if (auto r = npy("mask", rows, 1); !r) return r;
   }

@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
 
   // `candela bench ARGS` runs candela-bench (bench/) from this program's folder, so the
   // benchmarks' code stays out of the CLI.
-  auto* bench = cli.add_subcommand("bench", "benchmarks (runs candela-bench; `candela bench --help` lists them)");
+  auto* bench = cli.add_subcommand(
+      "bench", "benchmarks (runs candela-bench; `candela bench --help` lists them)");
   bench->prefix_command();
   bench->set_help_flag();
 

@@ -17,16 +17,16 @@ struct RenderOptions {
   std::string output = "out.png";
   std::optional<int> width, height;
   std::string depth_path;
-  std::string aa = "none";            // none, msaa2/4/8, ssaa2/3/4
-  std::vector<std::string> aovs;      // parse_aov_list names
-  std::string aov_output;             // .exr, or a prefix for .npy/.png files
+  std::string aa = "none";        // none, msaa2/4/8, ssaa2/3/4
+  std::vector<std::string> aovs;  // parse_aov_list names
+  std::string aov_output;         // .exr, or a prefix for .npy/.png files
   std::string views_path;
-  std::string camera;                 // glTF camera by name or index
+  std::string camera;  // glTF camera by name or index
   bool allow_outside_paths = false;
   bool stats = false;
   std::optional<scene::ShadingMode> shading;
   raster::RasterSettings raster;
-  TraceOptions trace;                 // --renderer whitted and its options
+  TraceOptions trace;  // --renderer whitted and its options
 };
 
 CLI::App* add_render_command(CLI::App& app, RenderOptions& o);

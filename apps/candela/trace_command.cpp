@@ -7,26 +7,27 @@
 #include <filesystem>
 #include <map>
 
+#include "color/dither.h"
+#include "color/tone_map.h"
+#include "core/srgb.h"
 #include "core/timer.h"
 #include "io/exr_file.h"
 #include "io/image_file.h"
 #include "io/obj.h"
+#include "io/radiosity_file.h"
 #include "io/scene_file.h"
-#include "trace/render.h"
 #include "light/photon_map.h"
 #include "light/radiosity.h"
-#include "io/radiosity_file.h"
 #include "light/render_gi.h"
-#include "core/srgb.h"
-#include "color/dither.h"
-#include "color/tone_map.h"
+#include "trace/render.h"
 
 namespace candela::app {
 
 void add_trace_options(CLI::App& r, TraceOptions& o) {
   r.add_option("--renderer", o.renderer,
-                "raster (default), whitted (recursive ray tracing), path (path tracing), photon (photon mapping) "
-                "or radiosity (progressive refinement, hemicube form factors)")
+               "raster (default), whitted (recursive ray tracing), path (path tracing), photon "
+               "(photon mapping) "
+               "or radiosity (progressive refinement, hemicube form factors)")
       ->check(CLI::IsMember({"raster", "whitted", "path", "photon", "radiosity"}))
       ->capture_default_str();
   r.add_option("--spp", o.spp, "ray tracer: samples per pixel (stratified, jittered)")
@@ -40,36 +41,53 @@ void add_trace_options(CLI::App& r, TraceOptions& o) {
       ->check(CLI::Range(0.0f, 1.0f));
   r.add_option("--accel", o.accel, "ray tracer: bvh (default), grid or none (brute force)")
       ->check(CLI::IsMember({"bvh", "grid", "none"}));
-  r.add_flag("--tessellate", o.tessellate,
-             "ray tracer: intersect the triangles of spheres, planes and cubes, not the exact shapes");
-  r.add_option("--time", o.time_budget, "path/photon: render progressively for this long (30s, 2m, 500ms)");
-  r.add_option("--write-every", o.write_every_s, "path/photon with --time: seconds between image writes");
+  r.add_flag(
+      "--tessellate", o.tessellate,
+      "ray tracer: intersect the triangles of spheres, planes and cubes, not the exact shapes");
+  r.add_option("--time", o.time_budget,
+               "path/photon: render progressively for this long (30s, 2m, 500ms)");
+  r.add_option("--write-every", o.write_every_s,
+               "path/photon with --time: seconds between image writes");
   r.add_option("--hdr", o.hdr_path, "path/photon: also write the raw linear radiance as EXR");
-  r.add_option("--exposure", o.exposure, "path/photon: exposure in EV (times 2^EV) before tone mapping");
+  r.add_option("--exposure", o.exposure,
+               "path/photon: exposure in EV (times 2^EV) before tone mapping");
   r.add_option("--tonemap", o.tonemap, "path/photon: clamp (default), reinhard or filmic")
       ->check(CLI::IsMember({"clamp", "none", "reinhard", "filmic"}));
-  r.add_option("--dither", o.dither, "path/photon: 8-bit quantisation: none, ordered (Bayer) or floyd-steinberg")
+  r.add_option("--dither", o.dither,
+               "path/photon: 8-bit quantisation: none, ordered (Bayer) or floyd-steinberg")
       ->check(CLI::IsMember({"none", "round", "ordered", "bayer", "floyd-steinberg", "fs"}));
-  r.add_option("--photons", o.photons, "photon: photons emitted for the global map")->check(CLI::Range(0, 100000000));
-  r.add_option("--caustic-photons", o.caustic_photons, "photon: photons emitted for the caustic map")
+  r.add_option("--photons", o.photons, "photon: photons emitted for the global map")
       ->check(CLI::Range(0, 100000000));
-  r.add_option("--k-nearest", o.k_nearest, "photon: photons per radiance estimate")->check(CLI::Range(1, 10000));
-  r.add_option("--gather", o.gather, "photon: final-gather rays per sample (0: show the global map)")
+  r.add_option("--caustic-photons", o.caustic_photons,
+               "photon: photons emitted for the caustic map")
+      ->check(CLI::Range(0, 100000000));
+  r.add_option("--k-nearest", o.k_nearest, "photon: photons per radiance estimate")
+      ->check(CLI::Range(1, 10000));
+  r.add_option("--gather", o.gather,
+               "photon: final-gather rays per sample (0: show the global map)")
       ->check(CLI::Range(0, 4096));
-  r.add_option("--photon-radius", o.photon_radius, "photon: maximum search radius (0: 5% of the scene radius)");
-  r.add_option("--light-pick", o.light_pick, "path/photon: pick lights by power (default) or uniform")
+  r.add_option("--photon-radius", o.photon_radius,
+               "photon: maximum search radius (0: 5% of the scene radius)");
+  r.add_option("--light-pick", o.light_pick,
+               "path/photon: pick lights by power (default) or uniform")
       ->check(CLI::IsMember({"power", "uniform"}));
-  r.add_option("--patch-area", o.patch_area, "radiosity: maximum patch area in world units^2 (default 0.0005: 4360 patches on the Cornell box)")
+  r.add_option("--patch-area", o.patch_area,
+               "radiosity: maximum patch area in world units^2 (default 0.0005: 4360 patches on "
+               "the Cornell box)")
       ->check(CLI::PositiveNumber);
   r.add_option("--hemicube", o.hemicube_res, "radiosity: hemicube face resolution in pixels (even)")
       ->check(CLI::Range(2, 4096));
   r.add_option("--unshot", o.radiosity_threshold,
                "radiosity: stop when the unshot power is below this fraction of the emitted power")
       ->check(CLI::Range(0.0f, 1.0f));
-  r.add_option("--max-shots", o.max_shots, "radiosity: at most this many shots (0: 50 x the patch count)");
-  r.add_flag("--radiosity-ambient", o.radiosity_ambient, "radiosity: add the ambient term (unshot energy) for display");
-  r.add_option("--save-radiosity", o.save_radiosity, "radiosity: write the solution (patch geometry + radiance per vertex)");
-  r.add_option("--load-radiosity", o.load_radiosity, "radiosity: draw a saved solution instead of solving");
+  r.add_option("--max-shots", o.max_shots,
+               "radiosity: at most this many shots (0: 50 x the patch count)");
+  r.add_flag("--radiosity-ambient", o.radiosity_ambient,
+             "radiosity: add the ambient term (unshot energy) for display");
+  r.add_option("--save-radiosity", o.save_radiosity,
+               "radiosity: write the solution (patch geometry + radiance per vertex)");
+  r.add_option("--load-radiosity", o.load_radiosity,
+               "radiosity: draw a saved solution instead of solving");
 }
 
 namespace {
@@ -82,7 +100,7 @@ trace::TraceSettings settings_from(const TraceOptions& o, int threads) {
   s.seed = o.seed;
   s.max_depth = o.max_depth;
   s.min_weight = o.min_weight;
-  s.accel = o.accel == "grid" ? trace::AccelKind::Grid
+  s.accel = o.accel == "grid"   ? trace::AccelKind::Grid
             : o.accel == "none" ? trace::AccelKind::None
                                 : trace::AccelKind::Bvh;
   s.tessellate = o.tessellate;
@@ -92,27 +110,31 @@ trace::TraceSettings settings_from(const TraceOptions& o, int threads) {
 void print_trace_stats(const trace::TraceStats& s, const std::string& accel) {
   const trace::RayCounts& r = s.rays;
   const trace::SceneBuildStats& b = s.build;
-  std::fprintf(stderr,
-               "scene:     %zu instances (%zu analytic, %zu dropped), %zu meshes built, %zu graph edges cut\n"
-               "triangles: %zu kept, %zu invalid (NaN/inf or bad index), %zu degenerate\n"
-               "accel:     %s, %zu nodes, %zu leaves, SAH cost %.2f   build %8.2f ms (+%.2f ms top level)\n"
-               "rays:      %llu primary, %llu shadow, %llu reflection, %llu refraction = %llu; %llu alpha pass-throughs\n"
-               "render:    %.2f ms on %d threads, %.2f Mrays/s\n"
-               "depth:    ",
-               b.instances, b.instances_analytic, b.instances_dropped, b.meshes_built, b.edges_cut,
-               b.triangles, b.triangles_invalid, b.triangles_degenerate, accel.c_str(), b.nodes, b.leaves,
-               b.sah_cost, b.ms_meshes, b.ms_top, static_cast<unsigned long long>(r.primary),
-               static_cast<unsigned long long>(r.shadow), static_cast<unsigned long long>(r.reflection),
-               static_cast<unsigned long long>(r.refraction), static_cast<unsigned long long>(r.total()),
-               static_cast<unsigned long long>(r.alpha), s.ms_render, s.threads, s.mrays_per_s());
+  std::fprintf(
+      stderr,
+      "scene:     %zu instances (%zu analytic, %zu dropped), %zu meshes built, %zu graph edges "
+      "cut\n"
+      "triangles: %zu kept, %zu invalid (NaN/inf or bad index), %zu degenerate\n"
+      "accel:     %s, %zu nodes, %zu leaves, SAH cost %.2f   build %8.2f ms (+%.2f ms top level)\n"
+      "rays:      %llu primary, %llu shadow, %llu reflection, %llu refraction = %llu; %llu alpha "
+      "pass-throughs\n"
+      "render:    %.2f ms on %d threads, %.2f Mrays/s\n"
+      "depth:    ",
+      b.instances, b.instances_analytic, b.instances_dropped, b.meshes_built, b.edges_cut,
+      b.triangles, b.triangles_invalid, b.triangles_degenerate, accel.c_str(), b.nodes, b.leaves,
+      b.sah_cost, b.ms_meshes, b.ms_top, static_cast<unsigned long long>(r.primary),
+      static_cast<unsigned long long>(r.shadow), static_cast<unsigned long long>(r.reflection),
+      static_cast<unsigned long long>(r.refraction), static_cast<unsigned long long>(r.total()),
+      static_cast<unsigned long long>(r.alpha), s.ms_render, s.threads, s.mrays_per_s());
   size_t last = 0;
   for (size_t d = 0; d < r.depth.size(); ++d)
     if (r.depth[d]) last = d;
   for (size_t d = 0; d <= last; ++d)
     std::fprintf(stderr, " %zu:%llu", d, static_cast<unsigned long long>(r.depth[d]));
   std::fprintf(stderr, "\n");
-  if (r.nonfinite) std::fprintf(stderr, "warning:   %llu non-finite radiance values replaced by black\n",
-                                static_cast<unsigned long long>(r.nonfinite));
+  if (r.nonfinite)
+    std::fprintf(stderr, "warning:   %llu non-finite radiance values replaced by black\n",
+                 static_cast<unsigned long long>(r.nonfinite));
 }
 
 light::GiSettings gi_settings_from(const TraceOptions& o, int threads) {
@@ -123,7 +145,9 @@ light::GiSettings gi_settings_from(const TraceOptions& o, int threads) {
   g.seed = o.seed;
   g.filter = o.filter == "tent" ? trace::PixelFilter::Tent : trace::PixelFilter::Box;
   g.path.max_depth = o.max_depth == 8 ? 16 : o.max_depth;  // GI default depth 16
-  g.accel = o.accel == "grid" ? trace::AccelKind::Grid : o.accel == "none" ? trace::AccelKind::None : trace::AccelKind::Bvh;
+  g.accel = o.accel == "grid"   ? trace::AccelKind::Grid
+            : o.accel == "none" ? trace::AccelKind::None
+                                : trace::AccelKind::Bvh;
   g.photon.global_photons = o.photons;
   g.photon.caustic_photons = o.caustic_photons;
   g.photon.k_nearest = o.k_nearest;
@@ -152,15 +176,18 @@ double parse_seconds(const std::string& t) {
 }
 
 bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-Result<bool> write_gi_image(const light::GiAccumulator& acc, const TraceOptions& o, const std::string& path) {
+Result<bool> write_gi_image(const light::GiAccumulator& acc, const TraceOptions& o,
+                            const std::string& path) {
   trace::TraceImage img;
   acc.to_image(img);
   if (ends_with(path, ".exr") || !o.hdr_path.empty()) {
     std::vector<io::ExrChannel> ch{{"R", {}}, {"G", {}}, {"B", {}}};
-    for (const Color& c : img.pixels) ch[0].values.push_back(c.x), ch[1].values.push_back(c.y), ch[2].values.push_back(c.z);
+    for (const Color& c : img.pixels)
+      ch[0].values.push_back(c.x), ch[1].values.push_back(c.y), ch[2].values.push_back(c.z);
     const std::string exr = ends_with(path, ".exr") ? path : o.hdr_path;
     if (auto w = io::write_exr(exr, img.width, img.height, ch); !w) return w.error();
     if (ends_with(path, ".exr")) return true;
@@ -183,26 +210,30 @@ Result<bool> write_gi_image(const light::GiAccumulator& acc, const TraceOptions&
 }
 
 void print_gi_stats(const light::GiStats& s) {
-  std::fprintf(stderr,
-               "scene:     %zu instances (%zu analytic), %zu triangles   build %.2f ms\n"
-               "photons:   %zu global, %zu caustic stored   %.2f ms\n"
-               "rays:      %llu camera, %llu bounce/gather, %llu shadow = %llu; %llu alpha pass-throughs\n"
-               "render:    %llu samples in %.2f ms on %d threads: %.3f Msamples/s, %.2f Mrays/s\n"
-               "variance:  mean per-pixel variance of the luminance estimate %.3g (std error %.3g)\n",
-               s.build.instances, s.build.instances_analytic, s.build.triangles, s.ms_build, s.photons_global,
-               s.photons_caustic, s.ms_photons, static_cast<unsigned long long>(s.rays.camera),
-               static_cast<unsigned long long>(s.rays.bounce), static_cast<unsigned long long>(s.rays.shadow),
-               static_cast<unsigned long long>(s.rays.total()), static_cast<unsigned long long>(s.rays.alpha),
-               static_cast<unsigned long long>(s.samples), s.ms_render,
-               s.threads, s.samples_per_s() / 1e6, s.ms_render > 0 ? s.rays.total() / (s.ms_render * 1e3) : 0,
-               s.mean_variance, std::sqrt(s.mean_variance));
+  std::fprintf(
+      stderr,
+      "scene:     %zu instances (%zu analytic), %zu triangles   build %.2f ms\n"
+      "photons:   %zu global, %zu caustic stored   %.2f ms\n"
+      "rays:      %llu camera, %llu bounce/gather, %llu shadow = %llu; %llu alpha pass-throughs\n"
+      "render:    %llu samples in %.2f ms on %d threads: %.3f Msamples/s, %.2f Mrays/s\n"
+      "variance:  mean per-pixel variance of the luminance estimate %.3g (std error %.3g)\n",
+      s.build.instances, s.build.instances_analytic, s.build.triangles, s.ms_build,
+      s.photons_global, s.photons_caustic, s.ms_photons,
+      static_cast<unsigned long long>(s.rays.camera),
+      static_cast<unsigned long long>(s.rays.bounce),
+      static_cast<unsigned long long>(s.rays.shadow),
+      static_cast<unsigned long long>(s.rays.total()),
+      static_cast<unsigned long long>(s.rays.alpha), static_cast<unsigned long long>(s.samples),
+      s.ms_render, s.threads, s.samples_per_s() / 1e6,
+      s.ms_render > 0 ? s.rays.total() / (s.ms_render * 1e3) : 0, s.mean_variance,
+      std::sqrt(s.mean_variance));
   if (s.rays.nonfinite)
     std::fprintf(stderr, "warning:   %llu non-finite samples replaced by black\n",
                  static_cast<unsigned long long>(s.rays.nonfinite));
 }
 
-int run_gi(const scene::Scene& scene, const TraceOptions& o, const std::string& output, bool stats, int threads,
-           int width, int height) {
+int run_gi(const scene::Scene& scene, const TraceOptions& o, const std::string& output, bool stats,
+           int threads, int width, int height) {
   const light::GiSettings g = gi_settings_from(o, threads);
   const auto fail = [](const Error& e) {
     std::fprintf(stderr, "candela: %s\n", e.to_string().c_str());
@@ -218,7 +249,8 @@ int run_gi(const scene::Scene& scene, const TraceOptions& o, const std::string& 
   } else {
     const double budget = parse_seconds(o.time_budget);
     if (!(budget > 0)) {
-      std::fprintf(stderr, "candela: --time: expected a duration such as 30s, 2m or 500ms, got \"%s\"\n",
+      std::fprintf(stderr,
+                   "candela: --time: expected a duration such as 30s, 2m or 500ms, got \"%s\"\n",
                    o.time_budget.c_str());
       return 2;
     }
@@ -230,7 +262,9 @@ int run_gi(const scene::Scene& scene, const TraceOptions& o, const std::string& 
     st.build = frame->trace.stats;
     st.ms_build = frame->ms_build;
     st.ms_photons = frame->ms_photons;
-    if (frame->photons) st.photons_global = frame->photons->global.size(), st.photons_caustic = frame->photons->caustic.size();
+    if (frame->photons)
+      st.photons_global = frame->photons->global.size(),
+      st.photons_caustic = frame->photons->caustic.size();
     light::GiSettings pass = g;
     pass.progress = false;
     const uint32_t batch = static_cast<uint32_t>(std::max(4, o.spp));
@@ -253,8 +287,8 @@ int run_gi(const scene::Scene& scene, const TraceOptions& o, const std::string& 
   return 0;
 }
 
-int run_radiosity(const scene::Scene& scene, const TraceOptions& o, const std::string& output, bool stats,
-                  int threads, int width, int height) {
+int run_radiosity(const scene::Scene& scene, const TraceOptions& o, const std::string& output,
+                  bool stats, int threads, int width, int height) {
   const auto fail = [](const Error& e) {
     std::fprintf(stderr, "candela: %s\n", e.to_string().c_str());
     return 1;
@@ -282,7 +316,8 @@ int run_radiosity(const scene::Scene& scene, const TraceOptions& o, const std::s
     if (auto w = io::save_radiosity(o.save_radiosity, sol.surfaces); !w) return fail(w.error());
   trace::TraceImage img;
   double ms_draw = 0;
-  if (auto d = light::draw_radiosity(sol, scene, width, height, threads, img, &ms_draw); !d) return fail(d.error());
+  if (auto d = light::draw_radiosity(sol, scene, width, height, threads, img, &ms_draw); !d)
+    return fail(d.error());
   light::GiAccumulator acc;
   acc.width = width, acc.height = height, acc.samples = 1;
   acc.sum = img.pixels;
@@ -290,20 +325,23 @@ int run_radiosity(const scene::Scene& scene, const TraceOptions& o, const std::s
   if (auto w = write_gi_image(acc, o, output); !w) return fail(w.error());
   if (stats) {
     size_t vertices = 0, triangles = 0;
-    for (const scene::Mesh& m : sol.surfaces) vertices += m.vertex_count(), triangles += m.triangle_count();
+    for (const scene::Mesh& m : sol.surfaces)
+      vertices += m.vertex_count(), triangles += m.triangle_count();
     if (loaded)
-      std::fprintf(stderr, "radiosity: loaded %s: %zu surfaces, %zu patches, %zu vertices\n", o.load_radiosity.c_str(),
-                   sol.surfaces.size(), triangles, vertices);
+      std::fprintf(stderr, "radiosity: loaded %s: %zu surfaces, %zu patches, %zu vertices\n",
+                   o.load_radiosity.c_str(), sol.surfaces.size(), triangles, vertices);
     else
-      std::fprintf(stderr,
-                   "radiosity: %zu patches (max area %g), %zu surfaces, %zu vertices   subdivide %.2f ms\n"
-                   "solve:     %zu shots in %.2f ms: form factors %.2f ms, shooting %.2f ms\n"
-                   "hemicube:  %d px, %zu faces rendered (top %dx%d, sides %dx%d), %.3g fragments\n"
-                   "unshot:    %.4g of the emitted power (threshold %g)   ambient %.4g %.4g %.4g\n",
-                   st.patches, o.patch_area, st.surfaces, st.vertices, st.ms_subdivide, st.shots, st.ms_solve,
-                   st.ms_form_factors, st.ms_shoot, st.hemicube_res, st.hemicube_renders, st.hemicube_res,
-                   st.hemicube_res, st.hemicube_res, st.hemicube_res / 2, double(st.hemicube_fragments),
-                   st.unshot_fraction(), o.radiosity_threshold, st.ambient.x, st.ambient.y, st.ambient.z);
+      std::fprintf(
+          stderr,
+          "radiosity: %zu patches (max area %g), %zu surfaces, %zu vertices   subdivide %.2f ms\n"
+          "solve:     %zu shots in %.2f ms: form factors %.2f ms, shooting %.2f ms\n"
+          "hemicube:  %d px, %zu faces rendered (top %dx%d, sides %dx%d), %.3g fragments\n"
+          "unshot:    %.4g of the emitted power (threshold %g)   ambient %.4g %.4g %.4g\n",
+          st.patches, o.patch_area, st.surfaces, st.vertices, st.ms_subdivide, st.shots,
+          st.ms_solve, st.ms_form_factors, st.ms_shoot, st.hemicube_res, st.hemicube_renders,
+          st.hemicube_res, st.hemicube_res, st.hemicube_res, st.hemicube_res / 2,
+          double(st.hemicube_fragments), st.unshot_fraction(), o.radiosity_threshold, st.ambient.x,
+          st.ambient.y, st.ambient.z);
     std::fprintf(stderr, "display:   %dx%d Gouraud in %.2f ms\n", width, height, ms_draw);
   }
   return 0;
@@ -313,8 +351,10 @@ int run_radiosity(const scene::Scene& scene, const TraceOptions& o, const std::s
 
 int run_trace(const scene::Scene& scene, const TraceOptions& o, const std::string& output_png,
               bool stats, int threads, int width, int height) {
-  if (o.renderer == "radiosity") return run_radiosity(scene, o, output_png, stats, threads, width, height);
-  if (o.renderer == "path" || o.renderer == "photon") return run_gi(scene, o, output_png, stats, threads, width, height);
+  if (o.renderer == "radiosity")
+    return run_radiosity(scene, o, output_png, stats, threads, width, height);
+  if (o.renderer == "path" || o.renderer == "photon")
+    return run_gi(scene, o, output_png, stats, threads, width, height);
   trace::TraceSettings s = settings_from(o, threads);
   s.progress = true;
   trace::TraceImage image;

@@ -15,28 +15,28 @@ namespace candela::app {
 struct TraceOptions {
   std::string renderer = "raster";  // "raster", "whitted", "path", "photon" or "radiosity"
   int spp = 1;
-  std::string filter = "box";       // box or tent
+  std::string filter = "box";  // box or tent
   uint64_t seed = 0;
   int max_depth = 8;
   float min_weight = 1.0f / 256;
-  std::string accel = "bvh";        // bvh, grid or none
+  std::string accel = "bvh";  // bvh, grid or none
   bool tessellate = false;
   // Global illumination (path, photon; docs/global-illumination.md).
-  std::string time_budget;          // --time: progressive rendering until it runs out ("30s")
-  double write_every_s = 10;        // progressive: image writes this often
-  std::string hdr_path;             // --hdr: raw linear radiance as EXR
-  float exposure = 0;               // EV
-  std::string tonemap = "clamp";    // clamp, reinhard, filmic
-  std::string dither = "none";      // none, ordered, floyd-steinberg
+  std::string time_budget;        // --time: progressive rendering until it runs out ("30s")
+  double write_every_s = 10;      // progressive: image writes this often
+  std::string hdr_path;           // --hdr: raw linear radiance as EXR
+  float exposure = 0;             // EV
+  std::string tonemap = "clamp";  // clamp, reinhard, filmic
+  std::string dither = "none";    // none, ordered, floyd-steinberg
   int photons = 200000, caustic_photons = 200000, k_nearest = 100, gather = 1;
   float photon_radius = 0;
   std::string light_pick = "power";  // path/photon: power or uniform
   // Radiosity (--renderer radiosity; docs/global-illumination.md).
-  float patch_area = 0.0005f;       // --patch-area: maximum patch area, world units^2
-  int hemicube_res = 128;           // --hemicube: pixels along a full hemicube face
+  float patch_area = 0.0005f;         // --patch-area: maximum patch area, world units^2
+  int hemicube_res = 128;             // --hemicube: pixels along a full hemicube face
   float radiosity_threshold = 0.05f;  // --unshot: stop below this fraction of the emitted power
-  size_t max_shots = 0;             // --max-shots (0: 50 x patches)
-  bool radiosity_ambient = false;   // --radiosity-ambient: add the ambient term for display
+  size_t max_shots = 0;               // --max-shots (0: 50 x patches)
+  bool radiosity_ambient = false;     // --radiosity-ambient: add the ambient term for display
   std::string save_radiosity, load_radiosity;  // --save-radiosity / --load-radiosity FILE
 };
 

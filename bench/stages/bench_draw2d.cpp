@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "io/svg.h"
 #include "draw2d/canvas.h"
 #include "draw2d/coverage_fill.h"
 #include "draw2d/line_area.h"
@@ -16,6 +15,7 @@
 #include "draw2d/line_wu.h"
 #include "draw2d/polygon_fill.h"
 #include "draw2d/render_drawing.h"
+#include "io/svg.h"
 
 namespace candela::draw2d {
 namespace {
@@ -50,7 +50,8 @@ void BM_LinesBresenham(benchmark::State& state) {
   const LinearRgba paint{1, 1, 1, 1};
   for (auto _ : state) {
     for (size_t i = 0; i + 1 < p.size(); i += 2)
-      draw2d::bresenham_line(int(p[i].x), int(p[i].y), int(p[i + 1].x), int(p[i + 1].y), [&](int x, int y) { c.at(x, y) = paint; });
+      draw2d::bresenham_line(int(p[i].x), int(p[i].y), int(p[i + 1].x), int(p[i + 1].y),
+                             [&](int x, int y) { c.at(x, y) = paint; });
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
@@ -63,7 +64,8 @@ void BM_LinesWu(benchmark::State& state) {
   const LinearRgba paint{1, 1, 1, 1};
   for (auto _ : state) {
     for (size_t i = 0; i + 1 < p.size(); i += 2)
-      draw2d::wu_line(p[i], p[i + 1], c.scissor, [&](int x, int y, float k) { draw2d::blend_pixel(c, x, y, k, paint); });
+      draw2d::wu_line(p[i], p[i + 1], c.scissor,
+                      [&](int x, int y, float k) { draw2d::blend_pixel(c, x, y, k, paint); });
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
@@ -75,7 +77,8 @@ void BM_LinesArea(benchmark::State& state) {
   draw2d::Canvas c = *make_canvas(kW, kH);
   draw2d::CoverageScratch scratch;
   for (auto _ : state) {
-    for (size_t i = 0; i + 1 < p.size(); i += 2) draw2d::draw_line_area(c, p[i], p[i + 1], 1.0, {1, 1, 1, 1}, scratch);
+    for (size_t i = 0; i + 1 < p.size(); i += 2)
+      draw2d::draw_line_area(c, p[i], p[i + 1], 1.0, {1, 1, 1, 1}, scratch);
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
@@ -114,10 +117,11 @@ void BM_FillCoverage(benchmark::State& state) {
   size_t pixels = 0;
   for (auto _ : state) {
     for (const Ring& r : poly)
-      coverage_fill({r}, FillRule::NonZero, c.scissor, s, [&](int y, int x0, int x1, const float* k) {
-        draw2d::blend_row(c, y, x0, x1, k, {0.25f, 0.25f, 0.25f, 0.5f});
-        pixels += size_t(x1 - x0);
-      });
+      coverage_fill({r}, FillRule::NonZero, c.scissor, s,
+                    [&](int y, int x0, int x1, const float* k) {
+                      draw2d::blend_row(c, y, x0, x1, k, {0.25f, 0.25f, 0.25f, 0.5f});
+                      pixels += size_t(x1 - x0);
+                    });
   }
   state.SetItemsProcessed(int64_t(pixels));
 }
@@ -128,18 +132,21 @@ BENCHMARK(BM_FillCoverage)->Unit(benchmark::kMillisecond);
 std::string svg_100k_segments() {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(40, 960), step(-20, 20);
-  std::string s = "<svg xmlns='http://www.w3.org/2000/svg' width='1920' height='1080' viewBox='0 0 1000 1000'>";
+  std::string s =
+      "<svg xmlns='http://www.w3.org/2000/svg' width='1920' height='1080' viewBox='0 0 1000 1000'>";
   for (int k = 0; k < 1000; ++k) {
     double x = u(rng), y = u(rng);
-    s += "<path fill='rgb(" + std::to_string(k % 255) + ",100,200)' fill-opacity='0.3' stroke='black' d='M" +
-         std::to_string(x) + "," + std::to_string(y);
+    s += "<path fill='rgb(" + std::to_string(k % 255) +
+         ",100,200)' fill-opacity='0.3' stroke='black' d='M" + std::to_string(x) + "," +
+         std::to_string(y);
     for (int i = 0; i < 100; ++i) {
       const char* cmds[4] = {" l", " q", " c", " a"};
       const int kind = i % 4;
       s += cmds[kind];
       if (kind == 3) s += "10,7 0 0 1";
       const int pairs = kind == 0 || kind == 3 ? 1 : kind == 1 ? 2 : 3;
-      for (int q = 0; q < pairs; ++q) s += " " + std::to_string(step(rng)) + "," + std::to_string(step(rng));
+      for (int q = 0; q < pairs; ++q)
+        s += " " + std::to_string(step(rng)) + "," + std::to_string(step(rng));
     }
     s += " z'/>";
   }

@@ -34,7 +34,8 @@ std::vector<WindowVertex> make_triangles(int count, double size, Viewport vp, ui
   while (static_cast<int>(out.size()) < 3 * count) {
     const double cx = u(rng) * vp.width, cy = u(rng) * vp.height;
     WindowVertex v[3];
-    for (auto& vert : v) vert = make_vertex(cx + (u(rng) - 0.5) * size, cy + (u(rng) - 0.5) * size, rng);
+    for (auto& vert : v)
+      vert = make_vertex(cx + (u(rng) - 0.5) * size, cy + (u(rng) - 0.5) * size, rng);
     const int64_t a = (int64_t{v[1].x} - v[0].x) * (int64_t{v[2].y} - v[0].y) -
                       (int64_t{v[2].x} - v[0].x) * (int64_t{v[1].y} - v[0].y);
     if (a == 0) continue;

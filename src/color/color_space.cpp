@@ -10,9 +10,12 @@ namespace {
 float hue_of(Color c, float mx, float delta) {
   if (delta <= 0) return 0;
   float h;
-  if (mx == c.x) h = std::fmod((c.y - c.z) / delta, 6.0f);
-  else if (mx == c.y) h = (c.z - c.x) / delta + 2;
-  else h = (c.x - c.y) / delta + 4;
+  if (mx == c.x)
+    h = std::fmod((c.y - c.z) / delta, 6.0f);
+  else if (mx == c.y)
+    h = (c.z - c.x) / delta + 2;
+  else
+    h = (c.x - c.y) / delta + 4;
   h *= 60;
   return h < 0 ? h + 360 : h;
 }
@@ -22,12 +25,18 @@ Color from_hue(float h, float c, float m) {
   const float hp = std::fmod(std::fmod(h, 360.0f) + 360.0f, 360.0f) / 60;
   const float x = c * (1 - std::fabs(std::fmod(hp, 2.0f) - 1));
   Color r;
-  if (hp < 1) r = {c, x, 0};
-  else if (hp < 2) r = {x, c, 0};
-  else if (hp < 3) r = {0, c, x};
-  else if (hp < 4) r = {0, x, c};
-  else if (hp < 5) r = {x, 0, c};
-  else r = {c, 0, x};
+  if (hp < 1)
+    r = {c, x, 0};
+  else if (hp < 2)
+    r = {x, c, 0};
+  else if (hp < 3)
+    r = {0, c, x};
+  else if (hp < 4)
+    r = {0, x, c};
+  else if (hp < 5)
+    r = {x, 0, c};
+  else
+    r = {c, 0, x};
   return r + Color{m, m, m};
 }
 

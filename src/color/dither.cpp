@@ -17,7 +17,9 @@ int bayer8(int x, int y) {
   return v;
 }
 
-uint8_t to_code(float v) { return static_cast<uint8_t>(std::clamp(v, 0.0f, 255.0f)); }
+uint8_t to_code(float v) {
+  return static_cast<uint8_t>(std::clamp(v, 0.0f, 255.0f));
+}
 
 }  // namespace
 
@@ -26,7 +28,8 @@ std::vector<uint8_t> quantize8(const std::vector<float>& in, int width, int heig
   std::vector<uint8_t> out(in.size());
   const size_t n = in.size();
   if (dither == Dither::Round) {
-    for (size_t i = 0; i < n; ++i) out[i] = to_code(std::floor(std::clamp(in[i], 0.0f, 1.0f) * 255 + 0.5f));
+    for (size_t i = 0; i < n; ++i)
+      out[i] = to_code(std::floor(std::clamp(in[i], 0.0f, 1.0f) * 255 + 0.5f));
     return out;
   }
   if (dither == Dither::Ordered) {
@@ -62,10 +65,14 @@ std::vector<uint8_t> quantize8(const std::vector<float>& in, int width, int heig
 }
 
 bool parse_dither(const std::string& name, Dither& out) {
-  if (name == "none" || name == "round") out = Dither::Round;
-  else if (name == "ordered" || name == "bayer") out = Dither::Ordered;
-  else if (name == "floyd-steinberg" || name == "fs") out = Dither::FloydSteinberg;
-  else return false;
+  if (name == "none" || name == "round")
+    out = Dither::Round;
+  else if (name == "ordered" || name == "bayer")
+    out = Dither::Ordered;
+  else if (name == "floyd-steinberg" || name == "fs")
+    out = Dither::FloydSteinberg;
+  else
+    return false;
   return true;
 }
 

@@ -12,8 +12,8 @@ namespace candela::color {
 
 enum class Dither : uint8_t { Round, Ordered, FloydSteinberg };
 
-std::vector<uint8_t> quantize8(const std::vector<float>& values, int width, int height, int channels,
-                               Dither dither);
+std::vector<uint8_t> quantize8(const std::vector<float>& values, int width, int height,
+                               int channels, Dither dither);
 
 // "none"/"round", "ordered"/"bayer", "floyd-steinberg"/"fs"; false for anything else.
 bool parse_dither(const std::string& name, Dither& out);

@@ -20,6 +20,8 @@ inline int32_t snap_to_fixed(double v) {
   return static_cast<int32_t>(std::lround(v * kSubpixelOne));
 }
 // Centre of pixel i (pixel centres at half-integers) in fixed point.
-constexpr int64_t pixel_center_fixed(int i) { return int64_t{i} * kSubpixelOne + kSubpixelHalf; }
+constexpr int64_t pixel_center_fixed(int i) {
+  return int64_t{i} * kSubpixelOne + kSubpixelHalf;
+}
 
 }  // namespace candela

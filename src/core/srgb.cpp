@@ -43,7 +43,7 @@ struct Srgb8Table {
 
 uint8_t srgb8_from_linear(float v) {
   static const Srgb8Table table;  // immutable after first use; thread-safe initialisation
-  if (!(v > 0)) return 0;  // also NaN
+  if (!(v > 0)) return 0;         // also NaN
   if (v >= 1) return 255;
   int code = table.guess[static_cast<int>(v * kTableSize)];
   while (v >= table.threshold[code + 1]) ++code;

@@ -11,8 +11,9 @@
 namespace candela::draw2d {
 Result<Canvas> make_canvas(int width, int height, LinearRgba background) {
   if (width < 1 || height < 1 || width > kMaxImageSize || height > kMaxImageSize)
-    return Error{"", 0, "cannot make a " + std::to_string(width) + "x" + std::to_string(height) +
-                            " canvas (sides must be 1.." + std::to_string(kMaxImageSize) + ")"};
+    return Error{"", 0,
+                 "cannot make a " + std::to_string(width) + "x" + std::to_string(height) +
+                     " canvas (sides must be 1.." + std::to_string(kMaxImageSize) + ")"};
   Canvas c;
   c.width = width;
   c.height = height;
@@ -33,7 +34,8 @@ LinearRgba linear_paint(const scene::Rgba& s) {
           linear_from_srgb(std::clamp(s.b, 0.0f, 1.0f)) * a, a};
 }
 
-void blend_row(Canvas& c, int y, int x_begin, int x_end, const float* coverage, const LinearRgba& paint) {
+void blend_row(Canvas& c, int y, int x_begin, int x_end, const float* coverage,
+               const LinearRgba& paint) {
   if (y < c.scissor.y0 || y >= c.scissor.y1) return;
   const int x0 = std::max(x_begin, c.scissor.x0), x1 = std::min(x_end, c.scissor.x1);
   LinearRgba* row = &c.pixels[size_t(y) * c.width];

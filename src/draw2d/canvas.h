@@ -36,7 +36,8 @@ LinearRgba linear_paint(const scene::Rgba& srgb);
 
 // Source-over of paint * coverage[x - x_begin] onto row y, x in [x_begin, x_end) (clipped to
 // the scissor here).
-void blend_row(Canvas& c, int y, int x_begin, int x_end, const float* coverage, const LinearRgba& paint);
+void blend_row(Canvas& c, int y, int x_begin, int x_end, const float* coverage,
+               const LinearRgba& paint);
 // The same with coverage 1 (aliased spans).
 void blend_span(Canvas& c, int y, int x_begin, int x_end, const LinearRgba& paint);
 

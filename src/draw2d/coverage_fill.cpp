@@ -24,8 +24,8 @@ size_t coverage_fill(const Polygon& polygon, FillRule rule, const PixelRect& cli
   size_t dropped = 0;
   if (clip.empty()) return 0;
   const ClipRect guard{clip.x0 - 2.0, clip.y0 - 2.0, clip.x1 + 2.0, clip.y1 + 2.0};
-  const ClipRect keep{clip.x0 - kFillKeepMargin, clip.y0 - kFillKeepMargin, clip.x1 + kFillKeepMargin,
-                      clip.y1 + kFillKeepMargin};
+  const ClipRect keep{clip.x0 - kFillKeepMargin, clip.y0 - kFillKeepMargin,
+                      clip.x1 + kFillKeepMargin, clip.y1 + kFillKeepMargin};
   // Ordinary input (everything within `keep`) is used in place: clip_rings_rect would copy it
   // unchanged.
   Polygon clipped;
@@ -119,7 +119,8 @@ size_t coverage_fill(const Polygon& polygon, FillRule rule, const PixelRect& cli
           start = c.x;
           continue;
         }
-        const double xa = std::clamp(start, x_lo, x_hi) - x_lo, xb = std::clamp(c.x, x_lo, x_hi) - x_lo;
+        const double xa = std::clamp(start, x_lo, x_hi) - x_lo,
+                     xb = std::clamp(c.x, x_lo, x_hi) - x_lo;
         if (!(xb > xa)) continue;
         const int ia = static_cast<int>(xa), ib = std::min(static_cast<int>(xb), width - 1);
         touched_lo = std::min(touched_lo, ia);

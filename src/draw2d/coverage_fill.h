@@ -37,8 +37,8 @@ struct CoverageScratch {
     uint32_t edge;
   };
   std::vector<Edge> edges;
-  std::vector<uint32_t> order, row_start;  // edges bucketed by their first pixel row
-  std::vector<Crossing> crossings;          // the active edge list, kept sorted by x
+  std::vector<uint32_t> order, row_start;    // edges bucketed by their first pixel row
+  std::vector<Crossing> crossings;           // the active edge list, kept sorted by x
   std::vector<float> area, delta, coverage;  // area and delta stay all zero between calls
 };
 

@@ -34,7 +34,8 @@ Polyline flatten_contour(const scene::Contour& contour, const scene::Affine2& m,
     push(to);
     p0 = to;
   }
-  if (out.closed && out.points.size() > 1 && out.points.back() == out.points.front()) out.points.pop_back();
+  if (out.closed && out.points.size() > 1 && out.points.back() == out.points.front())
+    out.points.pop_back();
   return out;
 }
 

@@ -13,7 +13,8 @@
 
 namespace candela::draw2d {
 
-constexpr double kFlattenTolerance = 0.1;  // pixels: well below the 1/16-pixel-row AA sampling's visible error
+constexpr double kFlattenTolerance =
+    0.1;  // pixels: well below the 1/16-pixel-row AA sampling's visible error
 constexpr int kMaxCurvePieces = 4096;
 
 struct Polyline {

@@ -20,7 +20,8 @@ size_t flood_fill(Grid32& g, int sx, int sy, uint32_t new_value, Connectivity co
     const int x = int(c % uint32_t(g.width)), y = int(c / uint32_t(g.width));
     for (int k = 0; k < neighbours; ++k) {
       const int nx = x + kDx[k], ny = y + kDy[k];
-      if (nx < 0 || ny < 0 || nx >= g.width || ny >= g.height || g.at(nx, ny) != old_value) continue;
+      if (nx < 0 || ny < 0 || nx >= g.width || ny >= g.height || g.at(nx, ny) != old_value)
+        continue;
       g.at(nx, ny) = new_value;
       stack.push_back(uint32_t(ny) * uint32_t(g.width) + uint32_t(nx));
       ++filled;

@@ -20,6 +20,7 @@ struct Grid32 {
 };
 
 // Returns the number of cells recoloured.
-size_t flood_fill(Grid32& grid, int seed_x, int seed_y, uint32_t new_value, Connectivity connectivity);
+size_t flood_fill(Grid32& grid, int seed_x, int seed_y, uint32_t new_value,
+                  Connectivity connectivity);
 
 }  // namespace candela::draw2d

@@ -30,8 +30,9 @@ void draw_line_area(Canvas& c, Vec2d a, Vec2d b, double width, const LinearRgba&
   if (!(len > 0)) return;
   const Vec2d n = Vec2d{-d.y, d.x} * (0.5 * width / len);
   const Vec2d corners[4] = {a + n, b + n, b - n, a - n};
-  accumulate_fill(corners, 4, c.scissor, scratch,
-                  [&](int y, int x0, int x1, const float* cov) { blend_row(c, y, x0, x1, cov, paint); });
+  accumulate_fill(corners, 4, c.scissor, scratch, [&](int y, int x0, int x1, const float* cov) {
+    blend_row(c, y, x0, x1, cov, paint);
+  });
 }
 
 void draw_line_thick(Canvas& c, Vec2d a, Vec2d b, double width, const LinearRgba& paint,

@@ -38,7 +38,10 @@ void bresenham_line(int x0, int y0, int x1, int y1, Plot&& plot) {
   int64_t d = 2 * ady - dx;
   int y = y0;
   for (int x = x0;; ++x) {
-    if (steep) plot(y, x); else plot(x, y);
+    if (steep)
+      plot(y, x);
+    else
+      plot(x, y);
     if (x == x1) break;
     if (d > 0 || (d == 0 && step < 0)) {
       y += step;

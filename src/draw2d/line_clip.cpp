@@ -1,10 +1,10 @@
 // Cohen-Sutherland and Liang-Barsky line clipping against a rectangle (see line_clip.h).
 // Distances to the boundaries are always formed as (inside-positive) signed distances d so both
-// algorithms share one notion of "inside" (d >= 0) with the polygon clipper and raster/geometry/clip.
+// algorithms share one notion of "inside" (d >= 0) with the polygon clipper and
+// raster/geometry/clip.
 #include "draw2d/line_clip.h"
 
 #include <cmath>
-
 
 namespace candela::draw2d {
 namespace {
@@ -12,10 +12,14 @@ namespace {
 // Signed distance of p to boundary i of r (0 left, 1 right, 2 bottom, 3 top); inside when >= 0.
 double rect_distance(Vec2d p, const ClipRect& r, int i) {
   switch (i) {
-    case 0: return p.x - r.x0;
-    case 1: return r.x1 - p.x;
-    case 2: return p.y - r.y0;
-    default: return r.y1 - p.y;
+    case 0:
+      return p.x - r.x0;
+    case 1:
+      return r.x1 - p.x;
+    case 2:
+      return p.y - r.y0;
+    default:
+      return r.y1 - p.y;
   }
 }
 
@@ -30,7 +34,9 @@ uint8_t outcode_2d(Vec2d p, const ClipRect& r) {
 
 namespace {
 
-bool finite(Vec2d p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+bool finite(Vec2d p) {
+  return std::isfinite(p.x) && std::isfinite(p.y);
+}
 
 }  // namespace
 
@@ -53,7 +59,14 @@ bool clip_line_cohen_sutherland(Vec2d& a, Vec2d& b, const ClipRect& r) {
     const double t = d_in / (d_in - d_out);  // from the inside end toward the outside one
     Vec2d p = in + (out - in) * t;
     // Land exactly on the boundary so the bit is cleared.
-    if (i == 0) p.x = r.x0; else if (i == 1) p.x = r.x1; else if (i == 2) p.y = r.y0; else p.y = r.y1;
+    if (i == 0)
+      p.x = r.x0;
+    else if (i == 1)
+      p.x = r.x1;
+    else if (i == 2)
+      p.y = r.y0;
+    else
+      p.y = r.y1;
     out = p;
     (move_a ? ca : cb) = outcode_2d(out, r);
   }
@@ -70,13 +83,22 @@ bool clip_line_liang_barsky(Vec2d& a, Vec2d& b, const ClipRect& r) {
     if (da < 0 && db < 0) return false;
     if (da >= 0 && db >= 0) continue;  // no crossing: no division
     const double t = da / (da - db);
-    if (da < 0 && t > t0) t0 = t, i0 = i;        // entering
-    else if (da >= 0 && t < t1) t1 = t, i1 = i;  // leaving
+    if (da < 0 && t > t0)
+      t0 = t, i0 = i;  // entering
+    else if (da >= 0 && t < t1)
+      t1 = t, i1 = i;  // leaving
     if (t0 > t1) return false;
   }
   // A clipped end lands exactly on its boundary (no cancellation for far-away endpoints).
   auto on_boundary = [&](Vec2d p, int i) {
-    if (i == 0) p.x = r.x0; else if (i == 1) p.x = r.x1; else if (i == 2) p.y = r.y0; else p.y = r.y1;
+    if (i == 0)
+      p.x = r.x0;
+    else if (i == 1)
+      p.x = r.x1;
+    else if (i == 2)
+      p.y = r.y0;
+    else
+      p.y = r.y1;
     return p;
   };
   const Vec2d a0 = a, d = b - a;

@@ -35,7 +35,8 @@ constexpr int64_t ceil_div(int64_t n, int64_t d) {  // d > 0
 }
 
 template <class Plot>
-void subpixel_line_depth(Vec2d a, Vec2d b, double za, double zb, const PixelRect& clip, Plot&& plot) {
+void subpixel_line_depth(Vec2d a, Vec2d b, double za, double zb, const PixelRect& clip,
+                         Plot&& plot) {
   if (clip.empty()) return;
   const Vec2d a0 = a, b0 = b;
   const ClipRect guard{clip.x0 - kLineGuardPixels, clip.y0 - kLineGuardPixels,
@@ -82,8 +83,10 @@ void subpixel_line_depth(Vec2d a, Vec2d b, double za, double zb, const PixelRect
   for (int64_t i = i0; i < i1; ++i) {
     if (q >= minor_lo && q < minor_hi) {
       const double z = za + static_cast<double>(pixel_center_fixed(static_cast<int>(i)) - X0) * dz;
-      if (steep) plot(static_cast<int>(q), static_cast<int>(i), z);
-      else plot(static_cast<int>(i), static_cast<int>(q), z);
+      if (steep)
+        plot(static_cast<int>(q), static_cast<int>(i), z);
+      else
+        plot(static_cast<int>(i), static_cast<int>(q), z);
     }
     // num += inc: q*den - r + inc_q*den + inc_r = (q + inc_q)*den - (r - inc_r)
     q += inc_q;

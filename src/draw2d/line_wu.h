@@ -37,8 +37,10 @@ void wu_line(Vec2d a, Vec2d b, const PixelRect& clip, Plot&& plot) {
   const int minor_lo = steep ? clip.x0 : clip.y0, minor_hi = steep ? clip.x1 : clip.y1;
   auto put = [&](int major, int minor, double c) {
     if (c > 0 && minor >= minor_lo && minor < minor_hi) {
-      if (steep) plot(minor, major, static_cast<float>(c));
-      else plot(major, minor, static_cast<float>(c));
+      if (steep)
+        plot(minor, major, static_cast<float>(c));
+      else
+        plot(major, minor, static_cast<float>(c));
     }
   };
   // One column: weight = the overlap of [i, i+1) with [a.x, b.x], minor coordinate at the

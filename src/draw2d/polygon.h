@@ -8,9 +8,9 @@
 
 namespace candela::draw2d {
 
-using scene::Vec2d;
 using scene::FillRule;
-using Ring = std::vector<Vec2d>;     // implicitly closed: the last vertex joins the first
+using scene::Vec2d;
+using Ring = std::vector<Vec2d>;  // implicitly closed: the last vertex joins the first
 using Polygon = std::vector<Ring>;
 
 // Integer pixel rectangle [x0, x1) x [y0, y1): the canvas or a scissor box.

@@ -54,7 +54,8 @@ Ring clip_polygon_rect(const Ring& subject, const ClipRect& r) {
   return a;
 }
 
-Polygon clip_rings_rect(const Polygon& p, const ClipRect& r, const ClipRect& keep, size_t* dropped) {
+Polygon clip_rings_rect(const Polygon& p, const ClipRect& r, const ClipRect& keep,
+                        size_t* dropped) {
   Polygon out;
   out.reserve(p.size());
   for (const Ring& ring : p) {
@@ -71,8 +72,10 @@ Polygon clip_rings_rect(const Polygon& p, const ClipRect& r, const ClipRect& kee
       continue;
     }
     if (ring.size() < 3) continue;
-    if (inside) out.push_back(ring);
-    else if (Ring c = clip_polygon_rect(ring, r); c.size() >= 3) out.push_back(std::move(c));
+    if (inside)
+      out.push_back(ring);
+    else if (Ring c = clip_polygon_rect(ring, r); c.size() >= 3)
+      out.push_back(std::move(c));
   }
   return out;
 }

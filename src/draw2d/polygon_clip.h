@@ -25,7 +25,8 @@ Ring clip_polygon_rect(const Ring& subject, const ClipRect& r);
 // ordinary input is never perturbed by cut points; the others are clipped to r; rings left
 // with fewer than 3 vertices vanish.
 constexpr double kMaxFillCoordinate = 1e100;
-Polygon clip_rings_rect(const Polygon& p, const ClipRect& r, const ClipRect& keep, size_t* dropped = nullptr);
+Polygon clip_rings_rect(const Polygon& p, const ClipRect& r, const ClipRect& keep,
+                        size_t* dropped = nullptr);
 // The `keep` rectangle fills use: coordinates within kFillKeepMargin pixels of the clip
 // rectangle, where 1/256 fixed point and its edge products stay far inside int64.
 constexpr double kFillKeepMargin = 65536;

@@ -18,7 +18,8 @@ bool inside_by_rule(int winding, FillRule rule) {
   return rule == FillRule::EvenOdd ? (winding & 1) != 0 : winding != 0;
 }
 
-void build_edges(const Polygon& rings, const PixelRect& clip, std::vector<FillScratch::Edge>& edges) {
+void build_edges(const Polygon& rings, const PixelRect& clip,
+                 std::vector<FillScratch::Edge>& edges) {
   edges.clear();
   for (const Ring& ring : rings) {
     const size_t n = ring.size();
@@ -33,13 +34,16 @@ void build_edges(const Polygon& rings, const PixelRect& clip, std::vector<FillSc
         dir = -1;
       }
       FillScratch::Edge e{xa, ya, xb - xa, yb - ya, 0, 0, dir};
-      e.j_first = static_cast<int>(std::max<int64_t>(ceil_div(ya - kSubpixelHalf, kSubpixelOne), clip.y0));
-      e.j_end = static_cast<int>(std::min<int64_t>(ceil_div(yb - kSubpixelHalf, kSubpixelOne), clip.y1));
+      e.j_first =
+          static_cast<int>(std::max<int64_t>(ceil_div(ya - kSubpixelHalf, kSubpixelOne), clip.y0));
+      e.j_end =
+          static_cast<int>(std::min<int64_t>(ceil_div(yb - kSubpixelHalf, kSubpixelOne), clip.y1));
       if (e.j_first < e.j_end) edges.push_back(e);
     }
   }
-  std::sort(edges.begin(), edges.end(),
-            [](const FillScratch::Edge& a, const FillScratch::Edge& b) { return a.j_first < b.j_first; });
+  std::sort(edges.begin(), edges.end(), [](const FillScratch::Edge& a, const FillScratch::Edge& b) {
+    return a.j_first < b.j_first;
+  });
 }
 
 }  // namespace
@@ -49,8 +53,8 @@ FillStats scanline_fill(const Polygon& polygon, FillRule rule, const PixelRect& 
   FillStats stats;
   if (clip.empty()) return stats;
   const ClipRect guard{clip.x0 - 2.0, clip.y0 - 2.0, clip.x1 + 2.0, clip.y1 + 2.0};
-  const ClipRect keep{clip.x0 - kFillKeepMargin, clip.y0 - kFillKeepMargin, clip.x1 + kFillKeepMargin,
-                      clip.y1 + kFillKeepMargin};
+  const ClipRect keep{clip.x0 - kFillKeepMargin, clip.y0 - kFillKeepMargin,
+                      clip.x1 + kFillKeepMargin, clip.y1 + kFillKeepMargin};
   const Polygon rings = clip_rings_rect(polygon, guard, keep, &stats.rings_dropped);
   build_edges(rings, clip, s.edges);
   if (s.edges.empty()) return stats;
@@ -59,7 +63,8 @@ FillStats scanline_fill(const Polygon& polygon, FillRule rule, const PixelRect& 
   int j_stop = 0;
   for (const auto& e : s.edges) j_stop = std::max(j_stop, e.j_end);
   for (int j = s.edges.front().j_first; j < j_stop; ++j) {
-    while (next < s.edges.size() && s.edges[next].j_first <= j) s.active.push_back(uint32_t(next++));
+    while (next < s.edges.size() && s.edges[next].j_first <= j)
+      s.active.push_back(uint32_t(next++));
     std::erase_if(s.active, [&](uint32_t k) { return s.edges[k].j_end <= j; });
     if (s.active.empty()) {
       if (next < s.edges.size()) j = s.edges[next].j_first - 1;
@@ -73,8 +78,9 @@ FillStats scanline_fill(const Polygon& polygon, FillRule rule, const PixelRect& 
       const int64_t T = e.x0 + ceil_div((Y - e.y0) * e.dx, e.dy);
       s.crossings.push_back({ceil_div(T - kSubpixelHalf, kSubpixelOne), e.dir});
     }
-    std::sort(s.crossings.begin(), s.crossings.end(),
-              [](const FillScratch::Crossing& a, const FillScratch::Crossing& b) { return a.i < b.i; });
+    std::sort(
+        s.crossings.begin(), s.crossings.end(),
+        [](const FillScratch::Crossing& a, const FillScratch::Crossing& b) { return a.i < b.i; });
     int winding = 0;
     bool inside = false;
     int64_t start = 0;

@@ -14,7 +14,8 @@ namespace {
 
 bool usable(const Polyline& p) {
   for (const Vec2d& v : p.points)
-    if (!(std::fabs(v.x) <= kMaxFillCoordinate && std::fabs(v.y) <= kMaxFillCoordinate)) return false;
+    if (!(std::fabs(v.x) <= kMaxFillCoordinate && std::fabs(v.y) <= kMaxFillCoordinate))
+      return false;
   return true;
 }
 
@@ -37,10 +38,12 @@ Result<Canvas> render_drawing(const scene::Drawing& d, int width, int height,
   Polygon poly;
   auto paint_polygon = [&](const Polygon& p, FillRule rule, const LinearRgba& paint) {
     if (o.antialias)
-      coverage_fill(p, rule, c.scissor, cov,
-                    [&](int y, int x0, int x1, const float* k) { blend_row(c, y, x0, x1, k, paint); });
+      coverage_fill(p, rule, c.scissor, cov, [&](int y, int x0, int x1, const float* k) {
+        blend_row(c, y, x0, x1, k, paint);
+      });
     else
-      scanline_fill(p, rule, c.scissor, fill, [&](int y, int x0, int x1) { blend_span(c, y, x0, x1, paint); });
+      scanline_fill(p, rule, c.scissor, fill,
+                    [&](int y, int x0, int x1) { blend_span(c, y, x0, x1, paint); });
   };
   for (const scene::DrawItem& item : d.items) {
     ++stats.items;

@@ -21,8 +21,8 @@ struct DrawingRenderOptions {
 
 struct DrawingRenderStats {
   size_t items = 0, fills = 0, strokes = 0;
-  size_t polyline_points = 0;    // after flattening
-  size_t contours_skipped = 0;   // non-finite or beyond kMaxFillCoordinate
+  size_t polyline_points = 0;   // after flattening
+  size_t contours_skipped = 0;  // non-finite or beyond kMaxFillCoordinate
 };
 
 // Errors: bad output size, or a drawing without a positive finite viewBox.

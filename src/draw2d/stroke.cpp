@@ -16,7 +16,9 @@ Vec2d unit(Vec2d v) {
   const double len = std::sqrt(dot(v, v));
   return len > 0 ? v * (1 / len) : Vec2d{};
 }
-Vec2d perp(Vec2d v) { return {-v.y, v.x}; }
+Vec2d perp(Vec2d v) {
+  return {-v.y, v.x};
+}
 
 }  // namespace
 
@@ -45,8 +47,11 @@ void stroke_polyline(const Polyline& line, const StrokeParams& p, Polygon& out) 
     if (line.closed) return;
     if (p.cap == scene::LineCap::Round) push_positive(disc(v[0], hw), out);
     if (p.cap == scene::LineCap::Square)
-      push_positive({{v[0].x - hw, v[0].y - hw}, {v[0].x + hw, v[0].y - hw},
-                     {v[0].x + hw, v[0].y + hw}, {v[0].x - hw, v[0].y + hw}}, out);
+      push_positive({{v[0].x - hw, v[0].y - hw},
+                     {v[0].x + hw, v[0].y - hw},
+                     {v[0].x + hw, v[0].y + hw},
+                     {v[0].x - hw, v[0].y + hw}},
+                    out);
     return;
   }
   const size_t segments = line.closed ? n : n - 1;

@@ -15,25 +15,29 @@ namespace {
 
 Result<bool> check_size(const std::string& path, int w, int h) {
   if (w < 1 || h < 1 || w > kMaxEnvironmentWidth || h > kMaxEnvironmentHeight)
-    return Error{path, 0, "environment map is " + std::to_string(w) + "x" + std::to_string(h) +
-                              " (at most " + std::to_string(kMaxEnvironmentWidth) + "x" +
-                              std::to_string(kMaxEnvironmentHeight) + ")"};
+    return Error{path, 0,
+                 "environment map is " + std::to_string(w) + "x" + std::to_string(h) +
+                     " (at most " + std::to_string(kMaxEnvironmentWidth) + "x" +
+                     std::to_string(kMaxEnvironmentHeight) + ")"};
   return true;
 }
 
 Result<scene::EnvironmentMap> load_hdr(const std::string& path) {
   if (!stbi_is_hdr(path.c_str()))
-    return Error{path, 0, "cannot decode environment map: neither a Radiance .hdr nor an OpenEXR file"};
+    return Error{path, 0,
+                 "cannot decode environment map: neither a Radiance .hdr nor an OpenEXR file"};
   int w = 0, h = 0, n = 0;
   if (!stbi_info(path.c_str(), &w, &h, &n))
     return Error{path, 0, std::string("cannot decode environment map: ") + stbi_failure_reason()};
   if (auto ok = check_size(path, w, h); !ok) return ok.error();
   float* px = stbi_loadf(path.c_str(), &w, &h, &n, 3);
-  if (!px) return Error{path, 0, std::string("cannot decode environment map: ") + stbi_failure_reason()};
+  if (!px)
+    return Error{path, 0, std::string("cannot decode environment map: ") + stbi_failure_reason()};
   scene::EnvironmentMap m;
   m.width = w, m.height = h;
   m.texels.resize(size_t(w) * size_t(h));
-  for (size_t i = 0; i < m.texels.size(); ++i) m.texels[i] = {px[3 * i], px[3 * i + 1], px[3 * i + 2]};
+  for (size_t i = 0; i < m.texels.size(); ++i)
+    m.texels[i] = {px[3 * i], px[3 * i + 1], px[3 * i + 2]};
   stbi_image_free(px);
   return m;
 }
@@ -64,7 +68,8 @@ Result<scene::EnvironmentMap> load_exr(const std::string& path) {
   scene::EnvironmentMap m;
   m.width = rw, m.height = rh;
   m.texels.resize(size_t(rw) * size_t(rh));
-  for (size_t i = 0; i < m.texels.size(); ++i) m.texels[i] = {rgba[4 * i], rgba[4 * i + 1], rgba[4 * i + 2]};
+  for (size_t i = 0; i < m.texels.size(); ++i)
+    m.texels[i] = {rgba[4 * i], rgba[4 * i + 1], rgba[4 * i + 2]};
   free(rgba);  // tinyexr allocates with malloc
   return m;
 }
@@ -84,9 +89,12 @@ Result<scene::EnvironmentMap> load_environment_map(const std::string& path) {
   }
 }
 
-Result<bool> write_hdr(const std::string& path, int width, int height, const std::vector<Color>& texels) {
+Result<bool> write_hdr(const std::string& path, int width, int height,
+                       const std::vector<Color>& texels) {
   if (width < 1 || height < 1 || texels.size() != size_t(width) * size_t(height))
-    return Error{path, 0, "cannot write a " + std::to_string(width) + "x" + std::to_string(height) + " .hdr"};
+    return Error{
+        path, 0,
+        "cannot write a " + std::to_string(width) + "x" + std::to_string(height) + " .hdr"};
   std::vector<float> rgb(texels.size() * 3);
   for (size_t i = 0; i < texels.size(); ++i)
     rgb[3 * i] = texels[i].x, rgb[3 * i + 1] = texels[i].y, rgb[3 * i + 2] = texels[i].z;

@@ -2,6 +2,8 @@
 // a shared library; no TINYEXR_IMPLEMENTATION here). OpenEXR wants channels in alphabetical
 // order in the header, so they are sorted by name; "layer.channel" names are how OpenEXR
 // readers group layers.
+#include "io/exr_file.h"
+
 #include <tinyexr.h>
 
 #include <algorithm>
@@ -9,23 +11,26 @@
 #include <set>
 
 #include "core/fixed.h"
-#include "io/exr_file.h"
 
 namespace candela::io {
 
 Result<bool> write_exr(const std::string& path, int width, int height,
                        const std::vector<ExrChannel>& channels) {
   if (width <= 0 || height <= 0 || width > kMaxImageSize || height > kMaxImageSize)
-    return Error{path, 0, "cannot write a " + std::to_string(width) + "x" + std::to_string(height) + " EXR"};
+    return Error{path, 0,
+                 "cannot write a " + std::to_string(width) + "x" + std::to_string(height) + " EXR"};
   if (channels.empty()) return Error{path, 0, "an EXR needs at least one channel"};
   std::vector<const ExrChannel*> sorted;
   std::set<std::string> names;
   for (const ExrChannel& c : channels) {
-    if (c.name.empty() || c.name.size() > 255) return Error{path, 0, "bad EXR channel name \"" + c.name + "\""};
-    if (!names.insert(c.name).second) return Error{path, 0, "duplicate EXR channel \"" + c.name + "\""};
+    if (c.name.empty() || c.name.size() > 255)
+      return Error{path, 0, "bad EXR channel name \"" + c.name + "\""};
+    if (!names.insert(c.name).second)
+      return Error{path, 0, "duplicate EXR channel \"" + c.name + "\""};
     if (c.values.size() != size_t(width) * size_t(height))
-      return Error{path, 0, "EXR channel \"" + c.name + "\" has " + std::to_string(c.values.size()) +
-                                " values, width * height expected"};
+      return Error{path, 0,
+                   "EXR channel \"" + c.name + "\" has " + std::to_string(c.values.size()) +
+                       " values, width * height expected"};
     sorted.push_back(&c);
   }
   std::sort(sorted.begin(), sorted.end(), [](auto* a, auto* b) { return a->name < b->name; });

@@ -21,9 +21,7 @@
 //    as given (candela or lux taken as our unit intensity), point and spot lights fall off as
 //    1 / d^2, cone angles are half-angles as in our SpotLight.
 #include "io/gltf.h"
-#include "io/gltf_schema.h"
 
-#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -32,12 +30,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "core/fixed.h"
 #include "io/gltf_material.h"
 #include "io/gltf_mesh.h"
+#include "io/gltf_schema.h"
 
 namespace candela::io {
 namespace {
@@ -47,8 +47,8 @@ using namespace gltf_detail;
 
 constexpr uint64_t kMaxFileSize = uint64_t{2} << 30;
 const std::set<std::string> kSupported = {
-    "KHR_lights_punctual", "KHR_texture_transform", "KHR_materials_transmission",
-    "KHR_materials_ior", "KHR_materials_emissive_strength", "KHR_materials_unlit",
+    "KHR_lights_punctual",  "KHR_texture_transform",           "KHR_materials_transmission",
+    "KHR_materials_ior",    "KHR_materials_emissive_strength", "KHR_materials_unlit",
     "KHR_mesh_quantization"};
 
 // ---- file access ---------------------------------------------------------------------------
@@ -81,7 +81,9 @@ bool file_exists(const std::string& path, void* user) {
   return true;
 }
 
-std::string expand_path(const std::string& path, void*) { return path; }  // no shell expansion
+std::string expand_path(const std::string& path, void*) {
+  return path;
+}  // no shell expansion
 
 bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
                      void* user) {
@@ -100,7 +102,8 @@ bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const st
   return !in.bad();
 }
 
-bool write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+bool write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&,
+                      void*) {
   if (err) *err += "writing is not supported";
   return false;
 }
@@ -134,7 +137,8 @@ Mat4 node_matrix(const tinygltf::Node& n, bool& bad) {
   } else {
     Vec3 t{0, 0, 0}, s{1, 1, 1};
     double q[4] = {0, 0, 0, 1};
-    if (n.translation.size() == 3) t = {float(n.translation[0]), float(n.translation[1]), float(n.translation[2])};
+    if (n.translation.size() == 3)
+      t = {float(n.translation[0]), float(n.translation[1]), float(n.translation[2])};
     if (n.scale.size() == 3) s = {float(n.scale[0]), float(n.scale[1]), float(n.scale[2])};
     if (n.rotation.size() == 4) std::copy(n.rotation.begin(), n.rotation.end(), q);
     const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
@@ -169,11 +173,14 @@ struct Loaded {
 
 Result<Loaded> parse(const std::string& path, const LoadOptions& options, LoadStats& stats) {
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return Error{path, 0, "cannot open glTF file (missing or not a file)"};
+  if (!fs::is_regular_file(path, ec))
+    return Error{path, 0, "cannot open glTF file (missing or not a file)"};
   const auto size = fs::file_size(path, ec);
-  if (ec || size > kMaxFileSize) return Error{path, 0, "cannot read glTF file (unreadable or over 2 GiB)"};
+  if (ec || size > kMaxFileSize)
+    return Error{path, 0, "cannot read glTF file (unreadable or over 2 GiB)"};
   std::ifstream in(path, std::ios::binary);
-  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
+                                   std::istreambuf_iterator<char>());
   if (!in && !in.eof()) return Error{path, 0, "cannot read glTF file"};
   const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
 
@@ -184,12 +191,14 @@ Result<Loaded> parse(const std::string& path, const LoadOptions& options, LoadSt
     std::vector<std::string> unsupported;
     if (auto it = j.find("extensionsRequired"); it != j.end() && it->is_array())
       for (const auto& e : *it)
-        if (e.is_string() && !kSupported.count(e.get<std::string>())) unsupported.push_back(e.get<std::string>());
+        if (e.is_string() && !kSupported.count(e.get<std::string>()))
+          unsupported.push_back(e.get<std::string>());
     if (!unsupported.empty()) {
       std::string names;
       for (const auto& u : unsupported) names += (names.empty() ? "" : ", ") + u;
-      return Error{path, 0, "requires unsupported glTF extension" +
-                                std::string(unsupported.size() > 1 ? "s " : " ") + names};
+      return Error{path, 0,
+                   "requires unsupported glTF extension" +
+                       std::string(unsupported.size() > 1 ? "s " : " ") + names};
     }
     if (auto it = j.find("extensionsUsed"); it != j.end() && it->is_array())
       for (const auto& e : *it)
@@ -210,12 +219,14 @@ Result<Loaded> parse(const std::string& path, const LoadOptions& options, LoadSt
   std::string err, warn;
   const std::string base = folder.string();
   const bool ok = binary
-      ? loader.LoadBinaryFromMemory(&out.model, &err, &warn, bytes.data(),
-                                    static_cast<unsigned int>(bytes.size()), base)
-      : loader.LoadASCIIFromString(&out.model, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
-                                   static_cast<unsigned int>(bytes.size()), base);
+                      ? loader.LoadBinaryFromMemory(&out.model, &err, &warn, bytes.data(),
+                                                    static_cast<unsigned int>(bytes.size()), base)
+                      : loader.LoadASCIIFromString(&out.model, &err, &warn,
+                                                   reinterpret_cast<const char*>(bytes.data()),
+                                                   static_cast<unsigned int>(bytes.size()), base);
   for (const std::string& r : guard.refused)
-    stats.warnings.push_back(path + ": refused " + r + ": outside the file's folder (allow_outside_paths)");
+    stats.warnings.push_back(path + ": refused " + r +
+                             ": outside the file's folder (allow_outside_paths)");
   std::istringstream w(warn);
   for (std::string line; std::getline(w, line);)
     if (!line.empty()) stats.warnings.push_back(path + ": " + line);
@@ -224,7 +235,8 @@ Result<Loaded> parse(const std::string& path, const LoadOptions& options, LoadSt
     while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();
     std::replace(msg.begin(), msg.end(), '\n', ';');
     if (!guard.refused.empty())
-      msg = "URI " + guard.refused.front() + " points outside the file's folder (refused; " + msg + ")";
+      msg = "URI " + guard.refused.front() + " points outside the file's folder (refused; " + msg +
+            ")";
     return Error{path, 0, msg};
   }
   return out;
@@ -248,7 +260,8 @@ Result<Added> build(scene::Scene& scene, const tinygltf::Model& model, const std
   for (size_t mi = 0; mi < model.meshes.size(); ++mi) {
     const tinygltf::Mesh& gm = model.meshes[mi];
     for (size_t pi = 0; pi < gm.primitives.size(); ++pi) {
-      const std::string what = "meshes[" + std::to_string(mi) + "].primitives[" + std::to_string(pi) + "]";
+      const std::string what =
+          "meshes[" + std::to_string(mi) + "].primitives[" + std::to_string(pi) + "]";
       auto mesh = convert_primitive(model, gm.primitives[pi], what, stats, counts);
       if (!mesh) return Error{path, 0, mesh.error().message};
       if (!mesh->has_value()) continue;
@@ -260,8 +273,10 @@ Result<Added> build(scene::Scene& scene, const tinygltf::Model& model, const std
       scene.meshes.push_back(std::move(m));
       const int mat = gm.primitives[pi].material;
       scene::MaterialId sm = material_override;
-      if (mat >= 0 && static_cast<size_t>(mat) < material_of.size()) sm = material_of[size_t(mat)];
-      else if (mat >= 0) return Error{path, 0, what + ": material " + std::to_string(mat) + " does not exist"};
+      if (mat >= 0 && static_cast<size_t>(mat) < material_of.size())
+        sm = material_of[size_t(mat)];
+      else if (mat >= 0)
+        return Error{path, 0, what + ": material " + std::to_string(mat) + " does not exist"};
       prims[mi].push_back({static_cast<scene::MeshId>(scene.meshes.size() - 1), sm});
     }
   }
@@ -271,7 +286,8 @@ Result<Added> build(scene::Scene& scene, const tinygltf::Model& model, const std
   warn_count(counts.lines_points, "point or line primitives skipped (not drawn yet)");
   warn_count(counts.no_position, "primitives without POSITION skipped");
   warn_count(counts.morph_targets, "primitives with morph targets drawn without them");
-  warn_count(counts.non_finite, "primitives with non-finite positions (those triangles are dropped)");
+  warn_count(counts.non_finite,
+             "primitives with non-finite positions (those triangles are dropped)");
   if (!model.skins.empty()) stats.warnings.push_back(path + ": skins are ignored");
   if (!model.animations.empty()) stats.warnings.push_back(path + ": animations are ignored");
 
@@ -287,9 +303,12 @@ Result<Added> build(scene::Scene& scene, const tinygltf::Model& model, const std
     bool bad = false;
     const Mat4 local = node_matrix(model.nodes[i], bad);
     bad_matrices += bad;
-    scene.nodes.push_back(scene::Node{model.nodes[i].name.empty() ? stem + "/node" + std::to_string(i)
-                                                                  : model.nodes[i].name,
-                                      local, scene::kNone, scene::kNone, {}});
+    scene.nodes.push_back(scene::Node{
+        model.nodes[i].name.empty() ? stem + "/node" + std::to_string(i) : model.nodes[i].name,
+        local,
+        scene::kNone,
+        scene::kNone,
+        {}});
   }
   for (size_t i = 0; i < model.nodes.size(); ++i) {
     const tinygltf::Node& gn = model.nodes[i];
@@ -301,7 +320,9 @@ Result<Added> build(scene::Scene& scene, const tinygltf::Model& model, const std
       scene.nodes[first + i].children.push_back(added.node_of[size_t(c)]);
     }
     if (gn.mesh >= 0 && static_cast<size_t>(gn.mesh) >= model.meshes.size())
-      return Error{path, 0, "nodes[" + std::to_string(i) + "]: mesh " + std::to_string(gn.mesh) + " does not exist"};
+      return Error{
+          path, 0,
+          "nodes[" + std::to_string(i) + "]: mesh " + std::to_string(gn.mesh) + " does not exist"};
     if (gn.mesh < 0) continue;
     const auto& p = prims[size_t(gn.mesh)];
     if (p.size() == 1) {
@@ -310,7 +331,8 @@ Result<Added> build(scene::Scene& scene, const tinygltf::Model& model, const std
     } else {
       for (const auto& [mesh, mat] : p) {
         const auto child = static_cast<scene::NodeId>(scene.nodes.size());
-        scene.nodes.push_back(scene::Node{scene.meshes[mesh].name, Mat4::identity(), mesh, mat, {}});
+        scene.nodes.push_back(
+            scene::Node{scene.meshes[mesh].name, Mat4::identity(), mesh, mat, {}});
         scene.nodes[first + i].children.push_back(child);
       }
     }
@@ -339,7 +361,8 @@ Result<Added> build(scene::Scene& scene, const tinygltf::Model& model, const std
 std::vector<std::optional<Mat4>> world_matrices(const scene::Scene& scene, const Added& added) {
   std::vector<std::optional<Mat4>> world(added.node_of.size());
   std::vector<std::pair<int, Mat4>> stack;
-  for (auto it = added.roots.rbegin(); it != added.roots.rend(); ++it) stack.push_back({*it, Mat4::identity()});
+  for (auto it = added.roots.rbegin(); it != added.roots.rend(); ++it)
+    stack.push_back({*it, Mat4::identity()});
   const scene::NodeId first = added.node_of.empty() ? 0 : added.node_of[0];
   while (!stack.empty()) {
     auto [n, parent] = stack.back();
@@ -364,23 +387,29 @@ Result<bool> place_camera(scene::Scene& scene, const tinygltf::Model& model,
                          options.camera.size() < 9;
     for (size_t i = 0; i < model.cameras.size() && wanted < 0; ++i)
       if (model.cameras[i].name == options.camera) wanted = int(i);
-    if (wanted < 0 && numeric && std::stoi(options.camera) < int(model.cameras.size())) wanted = std::stoi(options.camera);
+    if (wanted < 0 && numeric && std::stoi(options.camera) < int(model.cameras.size()))
+      wanted = std::stoi(options.camera);
     if (wanted < 0) {
       std::string names;
       for (size_t i = 0; i < model.cameras.size(); ++i)
-        names += (i ? ", " : "") + std::to_string(i) + (model.cameras[i].name.empty() ? "" : " \"" + model.cameras[i].name + "\"");
-      return Error{path, 0, "no camera \"" + options.camera + "\" (the file has " +
-                                std::to_string(model.cameras.size()) + " cameras" +
-                                (names.empty() ? "" : ": " + names) + ")"};
+        names += (i ? ", " : "") + std::to_string(i) +
+                 (model.cameras[i].name.empty() ? "" : " \"" + model.cameras[i].name + "\"");
+      return Error{path, 0,
+                   "no camera \"" + options.camera + "\" (the file has " +
+                       std::to_string(model.cameras.size()) + " cameras" +
+                       (names.empty() ? "" : ": " + names) + ")"};
     }
   }
   int node = -1;
   for (size_t i = 0; i < model.nodes.size() && node < 0; ++i) {
     const int c = model.nodes[i].camera;
-    if (c >= 0 && static_cast<size_t>(c) < model.cameras.size() && world[i] && (wanted < 0 || c == wanted)) node = int(i);
+    if (c >= 0 && static_cast<size_t>(c) < model.cameras.size() && world[i] &&
+        (wanted < 0 || c == wanted))
+      node = int(i);
   }
   if (node < 0) {
-    if (wanted >= 0) return Error{path, 0, "camera " + options.camera + " is not used by any node of the scene"};
+    if (wanted >= 0)
+      return Error{path, 0, "camera " + options.camera + " is not used by any node of the scene"};
     return false;
   }
   const tinygltf::Camera& gc = model.cameras[size_t(model.nodes[size_t(node)].camera)];
@@ -390,19 +419,22 @@ Result<bool> place_camera(scene::Scene& scene, const tinygltf::Model& model,
   const Vec3 forward = normalize(transform_vector(w, {0, 0, -1}));
   const Vec3 up = transform_vector(w, {0, 1, 0});
   if (!is_finite(cam.eye) || length(forward) == 0 || length(cross(forward, up)) == 0) {
-    stats.warnings.push_back(path + ": camera node " + std::to_string(node) + " has a degenerate transform; using a default camera");
+    stats.warnings.push_back(path + ": camera node " + std::to_string(node) +
+                             " has a degenerate transform; using a default camera");
     return false;
   }
   cam.target = cam.eye + forward;
   cam.up = normalize(up);
   const auto set_aspect = [&](double aspect) {
     if (std::isfinite(aspect) && aspect > 0)
-      scene.image.height = std::clamp(int(std::lround(scene.image.width / aspect)), 1, kMaxImageSize);
+      scene.image.height =
+          std::clamp(int(std::lround(scene.image.width / aspect)), 1, kMaxImageSize);
   };
   // Far plane without zfar: beyond the far side of the scene's bounding sphere.
   scene::Scene framed = scene;
   scene::frame_scene_default(framed, 1);
-  const float reach = length(framed.camera.target - cam.eye) + length(framed.camera.eye - framed.camera.target);
+  const float reach =
+      length(framed.camera.target - cam.eye) + length(framed.camera.eye - framed.camera.target);
   if (gc.type == "orthographic") {
     const auto& o = gc.orthographic;
     cam.projection = scene::Projection::Orthographic;
@@ -413,9 +445,11 @@ Result<bool> place_camera(scene::Scene& scene, const tinygltf::Model& model,
   } else {
     const auto& p = gc.perspective;
     cam.projection = scene::Projection::Perspective;
-    if (std::isfinite(p.yfov) && p.yfov > 0 && p.yfov < kPi) cam.fov_y_deg = float(p.yfov * 180.0 / kPi);
+    if (std::isfinite(p.yfov) && p.yfov > 0 && p.yfov < kPi)
+      cam.fov_y_deg = float(p.yfov * 180.0 / kPi);
     cam.near = std::isfinite(p.znear) && p.znear > 0 ? float(p.znear) : 0.01f;
-    cam.far = std::isfinite(p.zfar) && p.zfar > cam.near ? float(p.zfar) : std::max(2 * reach, cam.near * 1000);
+    cam.far = std::isfinite(p.zfar) && p.zfar > cam.near ? float(p.zfar)
+                                                         : std::max(2 * reach, cam.near * 1000);
     set_aspect(p.aspectRatio);
   }
   if (!(cam.far > cam.near)) cam.far = cam.near * 1000;
@@ -476,7 +510,8 @@ Result<scene::NodeId> add_gltf(scene::Scene& scene, const std::string& path,
   }
 }
 
-Result<scene::Scene> load_gltf(const std::string& path, const LoadOptions& options, LoadStats* stats) {
+Result<scene::Scene> load_gltf(const std::string& path, const LoadOptions& options,
+                               LoadStats* stats) {
   LoadStats local;
   LoadStats& s = stats ? *stats : local;
   try {

@@ -28,45 +28,60 @@ int component_size(int type) {
 
 int type_components(int type) {
   switch (type) {
-    case TINYGLTF_TYPE_SCALAR: return 1;
-    case TINYGLTF_TYPE_VEC2: return 2;
-    case TINYGLTF_TYPE_VEC3: return 3;
-    case TINYGLTF_TYPE_VEC4: return 4;
-    case TINYGLTF_TYPE_MAT2: return 4;
-    case TINYGLTF_TYPE_MAT3: return 9;
-    case TINYGLTF_TYPE_MAT4: return 16;
-    default: return 0;
+    case TINYGLTF_TYPE_SCALAR:
+      return 1;
+    case TINYGLTF_TYPE_VEC2:
+      return 2;
+    case TINYGLTF_TYPE_VEC3:
+      return 3;
+    case TINYGLTF_TYPE_VEC4:
+      return 4;
+    case TINYGLTF_TYPE_MAT2:
+      return 4;
+    case TINYGLTF_TYPE_MAT3:
+      return 9;
+    case TINYGLTF_TYPE_MAT4:
+      return 16;
+    default:
+      return 0;
   }
 }
 
 float read_component(const uint8_t* p, int type, bool normalized) {
   switch (type) {
     case TINYGLTF_COMPONENT_TYPE_BYTE: {
-      int8_t v; std::memcpy(&v, p, 1);
+      int8_t v;
+      std::memcpy(&v, p, 1);
       return normalized ? std::max(v / 127.0f, -1.0f) : float(v);
     }
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: {
-      uint8_t v; std::memcpy(&v, p, 1);
+      uint8_t v;
+      std::memcpy(&v, p, 1);
       return normalized ? v / 255.0f : float(v);
     }
     case TINYGLTF_COMPONENT_TYPE_SHORT: {
-      int16_t v; std::memcpy(&v, p, 2);
+      int16_t v;
+      std::memcpy(&v, p, 2);
       return normalized ? std::max(v / 32767.0f, -1.0f) : float(v);
     }
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-      uint16_t v; std::memcpy(&v, p, 2);
+      uint16_t v;
+      std::memcpy(&v, p, 2);
       return normalized ? v / 65535.0f : float(v);
     }
     case TINYGLTF_COMPONENT_TYPE_INT: {
-      int32_t v; std::memcpy(&v, p, 4);
+      int32_t v;
+      std::memcpy(&v, p, 4);
       return float(v);
     }
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-      uint32_t v; std::memcpy(&v, p, 4);
+      uint32_t v;
+      std::memcpy(&v, p, 4);
       return float(v);
     }
     default: {
-      float v; std::memcpy(&v, p, 4);
+      float v;
+      std::memcpy(&v, p, 4);
       return v;
     }
   }
@@ -90,24 +105,27 @@ Result<Span> view_span(const tinygltf::Model& model, int view, uint64_t offset, 
   const tinygltf::Buffer& buf = model.buffers[static_cast<size_t>(bv.buffer)];
   const uint64_t size = buf.data.size();
   if (bv.byteOffset > size || bv.byteLength > size - bv.byteOffset)
-    return Error{"", 0, what + ": bufferView " + std::to_string(view) + " (offset " +
-                            std::to_string(bv.byteOffset) + ", length " +
-                            std::to_string(bv.byteLength) + ") lies outside its buffer of " +
-                            std::to_string(size) + " bytes (missing or short buffer?)"};
+    return Error{"", 0,
+                 what + ": bufferView " + std::to_string(view) + " (offset " +
+                     std::to_string(bv.byteOffset) + ", length " + std::to_string(bv.byteLength) +
+                     ") lies outside its buffer of " + std::to_string(size) +
+                     " bytes (missing or short buffer?)"};
   const uint64_t stride = allow_stride && bv.byteStride ? bv.byteStride : elem_size;
   if (stride < elem_size || stride > 252)
-    return Error{"", 0, what + ": byteStride " + std::to_string(stride) +
-                            " is smaller than the element (" + std::to_string(elem_size) +
-                            " bytes) or above 252"};
+    return Error{"", 0,
+                 what + ": byteStride " + std::to_string(stride) +
+                     " is smaller than the element (" + std::to_string(elem_size) +
+                     " bytes) or above 252"};
   if (count > 0) {
     // offset + stride * (count - 1) + elem_size <= byteLength, without overflow.
     const uint64_t len = bv.byteLength;
     if (offset > len || (count - 1) > (len - offset) / stride ||
         stride * (count - 1) + elem_size > len - offset)
-      return Error{"", 0, what + ": " + std::to_string(count) + " elements of " +
-                              std::to_string(elem_size) + " bytes (stride " + std::to_string(stride) +
-                              ") from offset " + std::to_string(offset) + " overrun bufferView " +
-                              std::to_string(view) + " of " + std::to_string(len) + " bytes"};
+      return Error{"", 0,
+                   what + ": " + std::to_string(count) + " elements of " +
+                       std::to_string(elem_size) + " bytes (stride " + std::to_string(stride) +
+                       ") from offset " + std::to_string(offset) + " overrun bufferView " +
+                       std::to_string(view) + " of " + std::to_string(len) + " bytes"};
   }
   return Span{buf.data.data() + bv.byteOffset + offset, stride};
 }
@@ -130,9 +148,10 @@ Result<std::vector<float>> read_floats(const tinygltf::Model& model, int index, 
   if (csize == 0)
     return Error{"", 0, what + ": unknown componentType " + std::to_string(a.componentType)};
   if (type_components(a.type) != components)
-    return Error{"", 0, what + ": accessor " + std::to_string(index) + " has " +
-                            std::to_string(type_components(a.type)) + " components per element, " +
-                            std::to_string(components) + " expected"};
+    return Error{"", 0,
+                 what + ": accessor " + std::to_string(index) + " has " +
+                     std::to_string(type_components(a.type)) + " components per element, " +
+                     std::to_string(components) + " expected"};
   const uint64_t elem = uint64_t(csize) * uint64_t(components);
   // Check the span before allocating, so that a huge declared count costs nothing.
   Span span;
@@ -148,7 +167,8 @@ Result<std::vector<float>> read_floats(const tinygltf::Model& model, int index, 
     for (size_t i = 0; i < a.count; ++i) {
       const uint8_t* p = span.data + i * span.stride;
       for (int c = 0; c < components; ++c)
-        out[i * size_t(components) + size_t(c)] = read_component(p + c * csize, a.componentType, a.normalized);
+        out[i * size_t(components) + size_t(c)] =
+            read_component(p + c * csize, a.componentType, a.normalized);
     }
   if (a.sparse.isSparse) {
     const auto& s = a.sparse;
@@ -165,14 +185,15 @@ Result<std::vector<float>> read_floats(const tinygltf::Model& model, int index, 
                            uint64_t(s.count), elem, false, what + " (sparse values)");
     if (!vspan) return vspan.error();
     for (int k = 0; k < s.count; ++k) {
-      const float fi = read_component(ispan->data + size_t(k) * size_t(isize),
-                                      s.indices.componentType, false);
+      const float fi =
+          read_component(ispan->data + size_t(k) * size_t(isize), s.indices.componentType, false);
       const uint64_t i = static_cast<uint64_t>(fi);
       if (!(fi >= 0) || i >= a.count)
         return Error{"", 0, what + ": sparse index " + std::to_string(fi) + " out of range"};
       const uint8_t* p = vspan->data + size_t(k) * elem;
       for (int c = 0; c < components; ++c)
-        out[i * size_t(components) + size_t(c)] = read_component(p + c * csize, a.componentType, a.normalized);
+        out[i * size_t(components) + size_t(c)] =
+            read_component(p + c * csize, a.componentType, a.normalized);
     }
   }
   return out;
@@ -188,9 +209,9 @@ Result<std::vector<uint32_t>> read_indices(const tinygltf::Model& model, int ind
   if (a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
       a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
       a.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
-    return Error{"", 0, what + ": index accessor " + std::to_string(index) +
-                            " has componentType " + std::to_string(a.componentType) +
-                            " (must be an unsigned integer type)"};
+    return Error{"", 0,
+                 what + ": index accessor " + std::to_string(index) + " has componentType " +
+                     std::to_string(a.componentType) + " (must be an unsigned integer type)"};
   if (a.sparse.isSparse) {
     // Rare for indices: read through the float path (exact below 2^24) is not good enough for
     // large meshes, so refuse rather than guess.
@@ -206,7 +227,9 @@ Result<std::vector<uint32_t>> read_indices(const tinygltf::Model& model, int ind
     if (csize == 1) {
       out[i] = *p;
     } else if (csize == 2) {
-      uint16_t v; std::memcpy(&v, p, 2); out[i] = v;
+      uint16_t v;
+      std::memcpy(&v, p, 2);
+      out[i] = v;
     } else {
       std::memcpy(&out[i], p, 4);
     }

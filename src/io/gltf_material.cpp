@@ -62,9 +62,10 @@ scene::TextureId decode_texture(MaterialContext& ctx, int texture, bool srgb) {
       tex = Error{name, 0, "has no image (source " + std::to_string(source) + ")"};
     } else {
       const tinygltf::Image& img = m.images[static_cast<size_t>(source)];
-      const std::string img_name = ctx.path + ": image " + std::to_string(source) +
-                                   (img.uri.empty() ? (img.name.empty() ? "" : " (" + img.name + ")")
-                                                    : " (" + img.uri + ")");
+      const std::string img_name =
+          ctx.path + ": image " + std::to_string(source) +
+          (img.uri.empty() ? (img.name.empty() ? "" : " (" + img.name + ")")
+                           : " (" + img.uri + ")");
       if (img.image.empty())
         tex = Error{img_name, 0, "image data is missing (file not found or refused)"};
       else
@@ -102,15 +103,17 @@ scene::TextureRef texture_ref(MaterialContext& ctx, int texture, int tex_coord,
     if (t->Has("scale") && t->Get("scale").IsArray() && t->Get("scale").ArrayLen() == 2)
       scale = {number(t->Get("scale").Get(0), 1), number(t->Get("scale").Get(1), 1)};
     if (t->Has("rotation")) rotation = number(t->Get("rotation"), 0);
-    if (t->Has("texCoord") && t->Get("texCoord").IsNumber()) tex_coord = int(number(t->Get("texCoord"), 0));
+    if (t->Has("texCoord") && t->Get("texCoord").IsNumber())
+      tex_coord = int(number(t->Get("texCoord"), 0));
     const float c = std::cos(rotation), sn = std::sin(rotation);
     ref.transform.rotation = -rotation;
     ref.transform.scale = scale;
     ref.transform.offset = {offset.x - sn * scale.y, 1 - offset.y - c * scale.y};
   }
   if (tex_coord != 0)
-    ctx.stats.warnings.push_back(ctx.path + ": texture " + std::to_string(texture) + " uses TEXCOORD_" +
-                                 std::to_string(tex_coord) + "; only TEXCOORD_0 is read");
+    ctx.stats.warnings.push_back(ctx.path + ": texture " + std::to_string(texture) +
+                                 " uses TEXCOORD_" + std::to_string(tex_coord) +
+                                 "; only TEXCOORD_0 is read");
   return ref;
 }
 
@@ -150,13 +153,16 @@ scene::Material convert_material(MaterialContext& ctx, const tinygltf::Material&
     m.emissive = {factor(g.emissiveFactor[0], 0, 0, 1), factor(g.emissiveFactor[1], 0, 0, 1),
                   factor(g.emissiveFactor[2], 0, 0, 1)};
   if (const tinygltf::Value* e = extension(g.extensions, "KHR_materials_emissive_strength"))
-    if (e->Has("emissiveStrength")) m.emissive *= std::max(0.0f, number(e->Get("emissiveStrength"), 1));
+    if (e->Has("emissiveStrength"))
+      m.emissive *= std::max(0.0f, number(e->Get("emissiveStrength"), 1));
   m.emissive_texture = texture_ref(ctx, g.emissiveTexture.index, g.emissiveTexture.texCoord,
                                    g.emissiveTexture.extensions, true);
   m.normal_texture = texture_ref(ctx, g.normalTexture.index, g.normalTexture.texCoord,
                                  g.normalTexture.extensions, false);
-  if (g.alphaMode == "MASK") m.alpha_mode = scene::AlphaMode::Mask;
-  else if (g.alphaMode == "BLEND") m.alpha_mode = scene::AlphaMode::Blend;
+  if (g.alphaMode == "MASK")
+    m.alpha_mode = scene::AlphaMode::Mask;
+  else if (g.alphaMode == "BLEND")
+    m.alpha_mode = scene::AlphaMode::Blend;
   else if (g.alphaMode != "OPAQUE" && !g.alphaMode.empty())
     ctx.stats.warnings.push_back(ctx.path + ": material \"" + m.name + "\": unknown alphaMode \"" +
                                  g.alphaMode + "\", treated as OPAQUE");

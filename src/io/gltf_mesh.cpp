@@ -58,10 +58,12 @@ Result<std::optional<scene::Mesh>> convert_primitive(const tinygltf::Model& mode
     finite &= is_finite(mesh.positions[i]);
   }
   if (!finite) ++counts.non_finite;
-  const auto same_count = [&](const std::vector<float>& v, size_t comps, const char* name) -> Result<bool> {
+  const auto same_count = [&](const std::vector<float>& v, size_t comps,
+                              const char* name) -> Result<bool> {
     if (v.size() / comps != n)
-      return Error{"", 0, what + ": " + name + " has " + std::to_string(v.size() / comps) +
-                              " elements but POSITION has " + std::to_string(n)};
+      return Error{"", 0,
+                   what + ": " + name + " has " + std::to_string(v.size() / comps) +
+                       " elements but POSITION has " + std::to_string(n)};
     return true;
   };
 
@@ -86,7 +88,8 @@ Result<std::optional<scene::Mesh>> convert_primitive(const tinygltf::Model& mode
     for (size_t i = 0; i < n; ++i) mesh.uvs[i] = {(*uv)[2 * i], 1.0f - (*uv)[2 * i + 1]};
   }
   if (const int acc = attribute(prim, "COLOR_0"); acc >= 0) {
-    const bool rgba = acc < int(model.accessors.size()) && model.accessors[size_t(acc)].type == TINYGLTF_TYPE_VEC4;
+    const bool rgba = acc < int(model.accessors.size()) &&
+                      model.accessors[size_t(acc)].type == TINYGLTF_TYPE_VEC4;
     const size_t comps = rgba ? 4 : 3;
     auto col = read_floats(model, acc, int(comps), what + " COLOR_0");
     if (!col) return col.error();
@@ -103,9 +106,10 @@ Result<std::optional<scene::Mesh>> convert_primitive(const tinygltf::Model& mode
     idx = std::move(*read);
     for (size_t i = 0; i < idx.size(); ++i)
       if (idx[i] >= n)
-        return Error{"", 0, what + ": index " + std::to_string(idx[i]) + " at position " +
-                                std::to_string(i) + " is out of range (" + std::to_string(n) +
-                                " vertices)"};
+        return Error{"", 0,
+                     what + ": index " + std::to_string(idx[i]) + " at position " +
+                         std::to_string(i) + " is out of range (" + std::to_string(n) +
+                         " vertices)"};
   } else {
     idx.resize(n);
     for (size_t i = 0; i < n; ++i) idx[i] = static_cast<uint32_t>(i);

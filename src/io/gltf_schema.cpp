@@ -73,22 +73,21 @@ constexpr Type kIor{Base::Object, kIorProps};
 constexpr Prop kMaterialExtProps[] = {{"KHR_materials_transmission", &kTransmission},
                                       {"KHR_materials_ior", &kIor}};
 constexpr Type kMaterialExt{Base::Object, kMaterialExtProps};
-constexpr Prop kMaterialProps[] = {{"pbrMetallicRoughness", &kPbr},
-                                   {"normalTexture", &kTextureInfo},
-                                   {"occlusionTexture", &kTextureInfo},
-                                   {"emissiveTexture", &kTextureInfo},
-                                   {"emissiveFactor", &kVec3},
-                                   {"alphaMode", &kString},
-                                   {"alphaCutoff", &kNumber},
-                                   {"doubleSided", &kBool},
-                                   {"extensions", &kMaterialExt}};
+constexpr Prop kMaterialProps[] = {
+    {"pbrMetallicRoughness", &kPbr},     {"normalTexture", &kTextureInfo},
+    {"occlusionTexture", &kTextureInfo}, {"emissiveTexture", &kTextureInfo},
+    {"emissiveFactor", &kVec3},          {"alphaMode", &kString},
+    {"alphaCutoff", &kNumber},           {"doubleSided", &kBool},
+    {"extensions", &kMaterialExt}};
 constexpr Type kMaterial{Base::Object, kMaterialProps};
 
 // Geometry: buffers, views, accessors, meshes.
 constexpr Prop kBufferProps[] = {{"uri", &kString}, {"byteLength", &kUint, true}};
 constexpr Type kBuffer{Base::Object, kBufferProps};
-constexpr Prop kViewProps[] = {{"buffer", &kUint, true}, {"byteOffset", &kUint},
-                               {"byteLength", &kUint, true}, {"byteStride", &kUint},
+constexpr Prop kViewProps[] = {{"buffer", &kUint, true},
+                               {"byteOffset", &kUint},
+                               {"byteLength", &kUint, true},
+                               {"byteStride", &kUint},
                                {"target", &kUint}};
 constexpr Type kView{Base::Object, kViewProps};
 constexpr Prop kSparsePartProps[] = {
@@ -97,15 +96,16 @@ constexpr Type kSparsePart{Base::Object, kSparsePartProps};
 constexpr Prop kSparseProps[] = {
     {"count", &kUint, true}, {"indices", &kSparsePart, true}, {"values", &kSparsePart, true}};
 constexpr Type kSparse{Base::Object, kSparseProps};
-constexpr Prop kAccessorProps[] = {{"bufferView", &kUint},       {"byteOffset", &kUint},
-                                   {"componentType", &kUint, true}, {"normalized", &kBool},
-                                   {"count", &kUint, true},      {"type", &kString, true},
-                                   {"max", &kNonEmptyNumbers},   {"min", &kNonEmptyNumbers},
-                                   {"sparse", &kSparse}};
+constexpr Prop kAccessorProps[] = {
+    {"bufferView", &kUint},     {"byteOffset", &kUint},     {"componentType", &kUint, true},
+    {"normalized", &kBool},     {"count", &kUint, true},    {"type", &kString, true},
+    {"max", &kNonEmptyNumbers}, {"min", &kNonEmptyNumbers}, {"sparse", &kSparse}};
 constexpr Type kAccessor{Base::Object, kAccessorProps};
 constexpr Type kTargets{Base::Array, {}, &kUintMap, 0};
-constexpr Prop kPrimitiveProps[] = {{"attributes", &kUintMap, true}, {"indices", &kUint},
-                                    {"material", &kUint},            {"mode", &kUint},
+constexpr Prop kPrimitiveProps[] = {{"attributes", &kUintMap, true},
+                                    {"indices", &kUint},
+                                    {"material", &kUint},
+                                    {"mode", &kUint},
                                     {"targets", &kTargets}};
 constexpr Type kPrimitive{Base::Object, kPrimitiveProps};
 constexpr Type kPrimitives{Base::Array, {}, &kPrimitive, 0};
@@ -117,26 +117,33 @@ constexpr Prop kNodeLightProps[] = {{"light", &kUint, true}};
 constexpr Type kNodeLight{Base::Object, kNodeLightProps};
 constexpr Prop kNodeExtProps[] = {{"KHR_lights_punctual", &kNodeLight}};
 constexpr Type kNodeExt{Base::Object, kNodeExtProps};
-constexpr Prop kNodeProps[] = {{"camera", &kUint},   {"children", &kUints},    {"skin", &kUint},
-                               {"matrix", &kMat4},   {"mesh", &kUint},         {"rotation", &kVec4},
-                               {"scale", &kVec3},    {"translation", &kVec3},  {"weights", &kNumbers},
-                               {"extensions", &kNodeExt}};
+constexpr Prop kNodeProps[] = {
+    {"camera", &kUint},     {"children", &kUints},    {"skin", &kUint},  {"matrix", &kMat4},
+    {"mesh", &kUint},       {"rotation", &kVec4},     {"scale", &kVec3}, {"translation", &kVec3},
+    {"weights", &kNumbers}, {"extensions", &kNodeExt}};
 constexpr Type kNode{Base::Object, kNodeProps};
 constexpr Prop kSceneProps[] = {{"nodes", &kUints}};
 constexpr Type kScene{Base::Object, kSceneProps};
-constexpr Prop kPerspectiveProps[] = {{"aspectRatio", &kNumber}, {"yfov", &kNumber, true},
-                                      {"zfar", &kNumber}, {"znear", &kNumber, true}};
+constexpr Prop kPerspectiveProps[] = {{"aspectRatio", &kNumber},
+                                      {"yfov", &kNumber, true},
+                                      {"zfar", &kNumber},
+                                      {"znear", &kNumber, true}};
 constexpr Type kPerspective{Base::Object, kPerspectiveProps};
-constexpr Prop kOrthographicProps[] = {{"xmag", &kNumber, true}, {"ymag", &kNumber, true},
-                                       {"zfar", &kNumber, true}, {"znear", &kNumber, true}};
+constexpr Prop kOrthographicProps[] = {{"xmag", &kNumber, true},
+                                       {"ymag", &kNumber, true},
+                                       {"zfar", &kNumber, true},
+                                       {"znear", &kNumber, true}};
 constexpr Type kOrthographic{Base::Object, kOrthographicProps};
-constexpr Prop kCameraProps[] = {{"type", &kString, true}, {"perspective", &kPerspective},
-                                 {"orthographic", &kOrthographic}};
+constexpr Prop kCameraProps[] = {
+    {"type", &kString, true}, {"perspective", &kPerspective}, {"orthographic", &kOrthographic}};
 constexpr Type kCamera{Base::Object, kCameraProps};
 constexpr Prop kSpotProps[] = {{"innerConeAngle", &kNumber}, {"outerConeAngle", &kNumber}};
 constexpr Type kSpot{Base::Object, kSpotProps};
-constexpr Prop kLightProps[] = {{"type", &kString, true}, {"color", &kVec3}, {"intensity", &kNumber},
-                                {"range", &kNumber}, {"spot", &kSpot}};
+constexpr Prop kLightProps[] = {{"type", &kString, true},
+                                {"color", &kVec3},
+                                {"intensity", &kNumber},
+                                {"range", &kNumber},
+                                {"spot", &kSpot}};
 constexpr Type kLight{Base::Object, kLightProps};
 constexpr Type kLights{Base::Array, {}, &kLight};
 constexpr Prop kPunctualProps[] = {{"lights", &kLights}};
@@ -157,69 +164,104 @@ constexpr Prop kSkinProps[] = {
 constexpr Type kSkin{Base::Object, kSkinProps};
 constexpr Prop kAnimationProps[] = {{"channels", &kObjects, true}, {"samplers", &kObjects, true}};
 constexpr Type kAnimation{Base::Object, kAnimationProps};
-constexpr Prop kAssetProps[] = {{"version", &kString, true}, {"minVersion", &kString},
-                                {"generator", &kString}, {"copyright", &kString}};
+constexpr Prop kAssetProps[] = {{"version", &kString, true},
+                                {"minVersion", &kString},
+                                {"generator", &kString},
+                                {"copyright", &kString}};
 constexpr Type kAsset{Base::Object, kAssetProps};
 
-constexpr Type array_of(const Type* t) { return Type{Base::Array, {}, t, 0}; }
+constexpr Type array_of(const Type* t) {
+  return Type{Base::Array, {}, t, 0};
+}
 constexpr Type kScenes = array_of(&kScene), kNodes = array_of(&kNode), kMeshes = array_of(&kMesh),
                kAccessors = array_of(&kAccessor), kViews = array_of(&kView),
                kBuffers = array_of(&kBuffer), kMaterials = array_of(&kMaterial),
                kTextures = array_of(&kTexture), kImages = array_of(&kImage),
                kSamplers = array_of(&kSampler), kCameras = array_of(&kCamera),
                kSkins = array_of(&kSkin), kAnimations = array_of(&kAnimation);
-constexpr Prop kRootProps[] = {
-    {"asset", &kAsset, true},   {"scene", &kUint},           {"scenes", &kScenes},
-    {"nodes", &kNodes},         {"meshes", &kMeshes},        {"accessors", &kAccessors},
-    {"bufferViews", &kViews},   {"buffers", &kBuffers},      {"materials", &kMaterials},
-    {"textures", &kTextures},   {"images", &kImages},        {"samplers", &kSamplers},
-    {"cameras", &kCameras},     {"skins", &kSkins},          {"animations", &kAnimations},
-    {"extensionsUsed", &kStrings}, {"extensionsRequired", &kStrings}, {"extensions", &kRootExt}};
+constexpr Prop kRootProps[] = {{"asset", &kAsset, true},
+                               {"scene", &kUint},
+                               {"scenes", &kScenes},
+                               {"nodes", &kNodes},
+                               {"meshes", &kMeshes},
+                               {"accessors", &kAccessors},
+                               {"bufferViews", &kViews},
+                               {"buffers", &kBuffers},
+                               {"materials", &kMaterials},
+                               {"textures", &kTextures},
+                               {"images", &kImages},
+                               {"samplers", &kSamplers},
+                               {"cameras", &kCameras},
+                               {"skins", &kSkins},
+                               {"animations", &kAnimations},
+                               {"extensionsUsed", &kStrings},
+                               {"extensionsRequired", &kStrings},
+                               {"extensions", &kRootExt}};
 constexpr Type kRoot{Base::Object, kRootProps};
 
 std::string kind_of(const json& v) {
   switch (v.type()) {
-    case json::value_t::object: return "an object";
-    case json::value_t::array: return "an array";
-    case json::value_t::string: return "the string " + v.dump();
-    case json::value_t::boolean: return v.get<bool>() ? "true" : "false";
-    case json::value_t::null: return "null";
-    default: return v.dump();  // numbers, shown as written
+    case json::value_t::object:
+      return "an object";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::string:
+      return "the string " + v.dump();
+    case json::value_t::boolean:
+      return v.get<bool>() ? "true" : "false";
+    case json::value_t::null:
+      return "null";
+    default:
+      return v.dump();  // numbers, shown as written
   }
 }
 
 const char* expected(Base b) {
   switch (b) {
-    case Base::Uint: return "an integer >= 0";
-    case Base::Number: return "a number";
-    case Base::Bool: return "true or false";
-    case Base::String: return "a string";
-    case Base::Object: return "an object";
-    case Base::Array: return "an array";
-    default: return "a value";
+    case Base::Uint:
+      return "an integer >= 0";
+    case Base::Number:
+      return "a number";
+    case Base::Bool:
+      return "true or false";
+    case Base::String:
+      return "a string";
+    case Base::Object:
+      return "an object";
+    case Base::Array:
+      return "an array";
+    default:
+      return "a value";
   }
 }
 
 bool has_base(const json& v, Base b) {
   switch (b) {
-    case Base::Any: return true;
-    case Base::Uint: return v.is_number_unsigned() || (v.is_number_float() && v.get<double>() >= 0 &&
-                                                      v.get<double>() == double(uint64_t(v.get<double>())));
-    case Base::Number: return v.is_number();
-    case Base::Bool: return v.is_boolean();
-    case Base::String: return v.is_string();
-    case Base::Object: return v.is_object();
-    case Base::Array: return v.is_array();
+    case Base::Any:
+      return true;
+    case Base::Uint:
+      return v.is_number_unsigned() || (v.is_number_float() && v.get<double>() >= 0 &&
+                                        v.get<double>() == double(uint64_t(v.get<double>())));
+    case Base::Number:
+      return v.is_number();
+    case Base::Bool:
+      return v.is_boolean();
+    case Base::String:
+      return v.is_string();
+    case Base::Object:
+      return v.is_object();
+    case Base::Array:
+      return v.is_array();
   }
   return false;
 }
 
 std::optional<std::string> check(const json& v, const Type& t, const std::string& path) {
-  if (!has_base(v, t.base))
-    return path + ": expected " + expected(t.base) + ", got " + kind_of(v);
+  if (!has_base(v, t.base)) return path + ": expected " + expected(t.base) + ", got " + kind_of(v);
   if (t.base == Base::Array) {
     if (t.size > 0 && v.size() != size_t(t.size))
-      return path + ": expected " + std::to_string(t.size) + " elements, got " + std::to_string(v.size());
+      return path + ": expected " + std::to_string(t.size) + " elements, got " +
+             std::to_string(v.size());
     if (t.size == 0 && v.empty()) return path + ": expected at least one element, got none";
     for (size_t i = 0; i < v.size() && t.elem; ++i)
       if (auto e = check(v[i], *t.elem, path + "[" + std::to_string(i) + "]")) return e;
@@ -227,7 +269,8 @@ std::optional<std::string> check(const json& v, const Type& t, const std::string
   }
   if (t.base != Base::Object) return std::nullopt;
   for (const Prop& p : t.props)
-    if (p.required && !v.contains(p.name)) return path + ": missing the required property \"" + std::string(p.name) + "\"";
+    if (p.required && !v.contains(p.name))
+      return path + ": missing the required property \"" + std::string(p.name) + "\"";
   for (const auto& [key, value] : v.items()) {
     const std::string sub = path.empty() ? key : path + "." + key;
     const Type* kt = t.elem;

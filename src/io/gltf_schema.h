@@ -8,7 +8,6 @@
 // indices are the loader's (tinygltf and gltf_accessor) business.
 #pragma once
 #include <nlohmann/json.hpp>
-
 #include <optional>
 #include <string>
 

@@ -36,7 +36,8 @@ Result<Image8> read_png(const std::string& path, int channels) {
   if (!stbi_info(path.c_str(), &w, &h, &n))
     return Error{path, 0, std::string("cannot read image: ") + stbi_failure_reason()};
   if (w <= 0 || h <= 0 || w > kMaxImageSize || h > kMaxImageSize)
-    return Error{path, 0, "image size " + std::to_string(w) + "x" + std::to_string(h) + " is out of range"};
+    return Error{path, 0,
+                 "image size " + std::to_string(w) + "x" + std::to_string(h) + " is out of range"};
   unsigned char* data = stbi_load(path.c_str(), &w, &h, &n, channels);
   if (!data) return Error{path, 0, std::string("cannot decode image: ") + stbi_failure_reason()};
   if (channels == 0) channels = n;

@@ -26,9 +26,11 @@ Result<bool> write(const std::string& path, const std::vector<T>& values,
   if (shape.size() > 1) dims.pop_back();  // (n,) for one dimension, (a,b) otherwise
   if (shape.empty()) count = 1;
   if (count != values.size())
-    return Error{path, 0, "array of " + std::to_string(values.size()) +
-                              " values does not match its shape (" + dims + ")"};
-  std::string header = std::string("{'descr': '") + descr + "', 'fortran_order': False, 'shape': (" + dims + "), }";
+    return Error{path, 0,
+                 "array of " + std::to_string(values.size()) +
+                     " values does not match its shape (" + dims + ")"};
+  std::string header =
+      std::string("{'descr': '") + descr + "', 'fortran_order': False, 'shape': (" + dims + "), }";
   const size_t unpadded = 10 + header.size() + 1;
   header.append((64 - unpadded % 64) % 64, ' ');
   header += '\n';
@@ -37,10 +39,12 @@ Result<bool> write(const std::string& path, const std::vector<T>& values,
   const uint16_t len = static_cast<uint16_t>(header.size());
   const unsigned char magic[8] = {0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0};
   bool ok = std::fwrite(magic, 1, 8, f.get()) == 8;
-  const unsigned char len_le[2] = {static_cast<unsigned char>(len & 0xff), static_cast<unsigned char>(len >> 8)};
+  const unsigned char len_le[2] = {static_cast<unsigned char>(len & 0xff),
+                                   static_cast<unsigned char>(len >> 8)};
   ok = ok && std::fwrite(len_le, 1, 2, f.get()) == 2;
   ok = ok && std::fwrite(header.data(), 1, header.size(), f.get()) == header.size();
-  ok = ok && (values.empty() || std::fwrite(values.data(), sizeof(T), values.size(), f.get()) == values.size());
+  ok = ok && (values.empty() ||
+              std::fwrite(values.data(), sizeof(T), values.size(), f.get()) == values.size());
   if (std::fclose(f.release()) != 0) ok = false;
   if (!ok) return Error{path, 0, "cannot write .npy (disk full?)"};
   return true;

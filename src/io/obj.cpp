@@ -364,7 +364,8 @@ Result<scene::NodeId> load(scene::Scene& scene, const std::string& path,
       scene::Material m = to_material(materials[static_cast<size_t>(mat)]);
       const std::string& texname = materials[static_cast<size_t>(mat)].diffuse_texname;
       if (!texname.empty())
-        m.color_texture = color_texture(scene, textures, (fs::path(folder) / texname).string(), stats);
+        m.color_texture =
+            color_texture(scene, textures, (fs::path(folder) / texname).string(), stats);
       scene.materials.push_back(std::move(m));
       material = static_cast<scene::MaterialId>(scene.materials.size() - 1);
     } else if (material == scene::kNone && !sidecar.empty() && !mesh.uvs.empty()) {

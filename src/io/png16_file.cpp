@@ -17,7 +17,8 @@ void put32(std::vector<unsigned char>& out, uint32_t v) {
   for (int s = 24; s >= 0; s -= 8) out.push_back(static_cast<unsigned char>(v >> s));
 }
 
-void chunk(std::vector<unsigned char>& out, const char* type, const std::vector<unsigned char>& data) {
+void chunk(std::vector<unsigned char>& out, const char* type,
+           const std::vector<unsigned char>& data) {
   put32(out, static_cast<uint32_t>(data.size()));
   const size_t start = out.size();
   out.insert(out.end(), type, type + 4);
@@ -31,7 +32,9 @@ void chunk(std::vector<unsigned char>& out, const char* type, const std::vector<
 Result<bool> write_png16(const std::string& path, int width, int height,
                          const std::vector<uint16_t>& values) {
   if (width <= 0 || height <= 0 || width > kMaxImageSize || height > kMaxImageSize)
-    return Error{path, 0, "cannot write a " + std::to_string(width) + "x" + std::to_string(height) + " image"};
+    return Error{
+        path, 0,
+        "cannot write a " + std::to_string(width) + "x" + std::to_string(height) + " image"};
   const size_t w = size_t(width), h = size_t(height);
   if (values.size() != w * h) return Error{path, 0, "value count does not match width * height"};
   std::vector<unsigned char> raw;
@@ -53,7 +56,8 @@ Result<bool> write_png16(const std::string& path, int width, int height,
   std::vector<unsigned char> ihdr;
   put32(ihdr, uint32_t(width));
   put32(ihdr, uint32_t(height));
-  ihdr.insert(ihdr.end(), {16, 0, 0, 0, 0});  // bit depth, colour type grey, deflate, filter, no interlace
+  ihdr.insert(ihdr.end(),
+              {16, 0, 0, 0, 0});  // bit depth, colour type grey, deflate, filter, no interlace
   chunk(png, "IHDR", ihdr);
   chunk(png, "IDAT", packed);
   chunk(png, "IEND", {});

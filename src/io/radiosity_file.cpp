@@ -17,8 +17,8 @@ Result<bool> save_radiosity(const std::string& path, const std::vector<scene::Me
       const Vec3 p = m.positions[v];
       const Vec3 n = v < m.normals.size() ? m.normals[v] : Vec3{};
       const Color c = v < m.colors.size() ? m.colors[v] : Color{};
-      f << p.x << " " << p.y << " " << p.z << " " << n.x << " " << n.y << " " << n.z << " " << c.x << " " << c.y
-        << " " << c.z << "\n";
+      f << p.x << " " << p.y << " " << p.z << " " << n.x << " " << n.y << " " << n.z << " " << c.x
+        << " " << c.y << " " << c.z << "\n";
     }
     for (size_t t = 0; t < m.triangle_count(); ++t)
       f << m.indices[3 * t] << " " << m.indices[3 * t + 1] << " " << m.indices[3 * t + 2] << "\n";
@@ -37,7 +37,8 @@ Result<std::vector<scene::Mesh>> load_radiosity(const std::string& path) {
   if (!(f >> magic >> version) || magic != "candela-radiosity")
     return Error{path, 1, "not a candela radiosity file (expected \"candela-radiosity 1\")"};
   if (version != 1) return Error{path, 1, "unsupported version " + std::to_string(version)};
-  if (!(f >> word >> surfaces) || word != "surfaces") return Error{path, 2, "expected \"surfaces S\""};
+  if (!(f >> word >> surfaces) || word != "surfaces")
+    return Error{path, 2, "expected \"surfaces S\""};
   constexpr size_t kMax = size_t{1} << 26;
   std::vector<scene::Mesh> sol;
   for (size_t s = 0; s < surfaces; ++s) {
@@ -52,12 +53,15 @@ Result<std::vector<scene::Mesh>> load_radiosity(const std::string& path) {
       Vec3& n = m.normals[v];
       Color& c = m.colors[v];
       if (!(f >> p.x >> p.y >> p.z >> n.x >> n.y >> n.z >> c.x >> c.y >> c.z))
-        return Error{path, 0, "surface " + std::to_string(s) + ": truncated vertex " + std::to_string(v)};
+        return Error{path, 0,
+                     "surface " + std::to_string(s) + ": truncated vertex " + std::to_string(v)};
     }
     m.indices.resize(3 * nt);
     for (uint32_t& i : m.indices) {
-      if (!(f >> i)) return Error{path, 0, "surface " + std::to_string(s) + ": truncated triangles"};
-      if (i >= nv) return Error{path, 0, "surface " + std::to_string(s) + ": vertex index out of range"};
+      if (!(f >> i))
+        return Error{path, 0, "surface " + std::to_string(s) + ": truncated triangles"};
+      if (i >= nv)
+        return Error{path, 0, "surface " + std::to_string(s) + ": vertex index out of range"};
     }
     sol.push_back(std::move(m));
   }

@@ -1,7 +1,8 @@
 // The saved radiosity solution (--save-radiosity / --load-radiosity), so a solve renders from any
 // viewpoint without re-solving. In: the solution's surfaces (light/radiosity.h: world-space meshes
-// with radiance per vertex in colors). Out: a text file, or the surfaces read back. Format (whitespace-separated, floats with 9 significant digits so that
-// a float survives the round trip exactly):
+// with radiance per vertex in colors). Out: a text file, or the surfaces read back. Format
+// (whitespace-separated, floats with 9 significant digits so that a float survives the round trip
+// exactly):
 //   candela-radiosity 1
 //   surfaces S
 //   then S times:  surface V T
@@ -9,10 +10,9 @@
 //                  T lines "a b c"                 (vertex indices, counter-clockwise)
 #pragma once
 #include <string>
-
-#include "core/result.h"
 #include <vector>
 
+#include "core/result.h"
 #include "scene/scene.h"
 
 namespace candela::io {

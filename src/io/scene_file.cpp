@@ -197,15 +197,18 @@ Result<bool> parse_image(Context& c, const Json& j) {
 
 // camera.opencv (docs/cameras.md): {"fx", "fy", "cx", "cy", "skew"?, "width", "height"} and
 // either "world_to_camera" (4x4, row-major: 4 rows of 4 numbers) or "R" (3 rows of 3) and "t".
-Result<std::vector<float>> numbers_at(const Json& v, const std::string& path, size_t rows, size_t cols) {
+Result<std::vector<float>> numbers_at(const Json& v, const std::string& path, size_t rows,
+                                      size_t cols) {
   std::vector<float> out;
-  if (!v.is_array() || v.size() != rows) return fail(path, "expected " + std::to_string(rows) + " rows");
+  if (!v.is_array() || v.size() != rows)
+    return fail(path, "expected " + std::to_string(rows) + " rows");
   for (size_t r = 0; r < rows; ++r) {
     const Json& row = rows == 1 ? v : v[r];
     if (rows == 1) {
       if (v.size() != cols) return fail(path, "expected " + std::to_string(cols) + " numbers");
     } else if (!row.is_array() || row.size() != cols) {
-      return fail(path + "[" + std::to_string(r) + "]", "expected " + std::to_string(cols) + " numbers");
+      return fail(path + "[" + std::to_string(r) + "]",
+                  "expected " + std::to_string(cols) + " numbers");
     }
     for (size_t k = 0; k < cols; ++k) {
       const Json& x = rows == 1 ? v[k] : row[k];
@@ -220,7 +223,8 @@ Result<std::vector<float>> numbers_at(const Json& v, const std::string& path, si
 Result<bool> parse_opencv(Context& c, const Json& j, scene::Camera& cam) {
   const std::string path = "camera.opencv";
   CANDELA_TRY(const Json* o, object_at(j, path));
-  c.check_keys(*o, path, {"fx", "fy", "cx", "cy", "skew", "width", "height", "world_to_camera", "R", "t"});
+  c.check_keys(*o, path,
+               {"fx", "fy", "cx", "cy", "skew", "width", "height", "world_to_camera", "R", "t"});
   scene::OpenCvCamera cv;
   for (const char* key : {"fx", "fy", "cx", "cy", "width", "height"})
     if (!member(*o, key)) return fail(join(path, key), "missing");
@@ -232,14 +236,17 @@ Result<bool> parse_opencv(Context& c, const Json& j, scene::Camera& cam) {
   float w = 0, h = 0;
   CANDELA_CHECK(read_key(*o, path, "width", w, number));
   CANDELA_CHECK(read_key(*o, path, "height", h, number));
-  if (!(w >= 1 && w <= kMaxImageSize && h >= 1 && h <= kMaxImageSize && w == std::floor(w) && h == std::floor(h)))
-    return fail(path, "width and height must be whole numbers from 1 to " + std::to_string(kMaxImageSize));
+  if (!(w >= 1 && w <= kMaxImageSize && h >= 1 && h <= kMaxImageSize && w == std::floor(w) &&
+        h == std::floor(h)))
+    return fail(
+        path, "width and height must be whole numbers from 1 to " + std::to_string(kMaxImageSize));
   cv.width = static_cast<int>(w);
   cv.height = static_cast<int>(h);
   const Json* m = member(*o, "world_to_camera");
   const Json* r = member(*o, "R");
   const Json* t = member(*o, "t");
-  if (m && (r || t)) return fail(path, "give either \"world_to_camera\" or \"R\" and \"t\", not both");
+  if (m && (r || t))
+    return fail(path, "give either \"world_to_camera\" or \"R\" and \"t\", not both");
   if (m) {
     CANDELA_TRY(const std::vector<float> e, numbers_at(*m, join(path, "world_to_camera"), 4, 4));
     for (int i = 0; i < 16; ++i) cv.camera_from_world.m[i / 4][i % 4] = e[size_t(i)];
@@ -356,8 +363,9 @@ Result<scene::BsdfKind> bsdf_kind(const Json& v, const std::string& path) {
   if (s == "glossy") return scene::BsdfKind::Glossy;
   if (s == "mirror") return scene::BsdfKind::Mirror;
   if (s == "dielectric") return scene::BsdfKind::Dielectric;
-  return fail(path, "expected \"auto\", \"diffuse\", \"glossy\", \"mirror\" or \"dielectric\", got \"" +
-                        s + "\"");
+  return fail(
+      path, "expected \"auto\", \"diffuse\", \"glossy\", \"mirror\" or \"dielectric\", got \"" + s +
+                "\"");
 }
 
 Result<scene::Material> parse_material(Context& c, const Json& j, const std::string& path,
@@ -537,8 +545,8 @@ Result<MeshId> parse_shape(Context& c, const Json& j, const std::string& path) {
     if (auto hit = c.shape_cache.find(key.str()); hit != c.shape_cache.end()) return hit->second;
     mesh = scene::make_torus(major, minor, major_segments, minor_segments);
   } else {
-    return fail(join(path, "type"),
-                "unknown shape \"" + type + "\" (cube, sphere, plane, disk, cylinder, cone, torus)");
+    return fail(join(path, "type"), "unknown shape \"" + type +
+                                        "\" (cube, sphere, plane, disk, cylinder, cone, torus)");
   }
   const MeshId id = static_cast<MeshId>(c.scene.meshes.size());
   c.scene.meshes.push_back(std::move(mesh));
@@ -554,7 +562,8 @@ std::string resolve(const std::string& base_dir, const std::string& file) {
 
 // environment: {"map": file, "intensity"?, "rotation_deg"?}; the file is resolved against the
 // scene file's folder and decoded here, so a missing or undecodable map fails the load.
-Result<scene::EnvironmentMap> parse_environment_map(Context& c, const Json& j, const std::string& path) {
+Result<scene::EnvironmentMap> parse_environment_map(Context& c, const Json& j,
+                                                    const std::string& path) {
   c.check_keys(j, path, {"map", "intensity", "rotation_deg"});
   const Json* file = member(j, "map");
   if (!file) return fail(path, "missing \"map\" (an .hdr or .exr file), or give a colour");
@@ -713,7 +722,8 @@ Result<scene::Scene> parse(const std::string& text, const std::string& source,
   c.base_dir = base_dir;
   c.stats = stats;
   c.scene.materials.push_back(scene::Material{});  // index 0: the default
-  c.check_keys(root, "", {"image", "camera", "ambient", "environment", "lights", "materials", "nodes"});
+  c.check_keys(root, "",
+               {"image", "camera", "ambient", "environment", "lights", "materials", "nodes"});
 
   const auto with_file = [&](Error e) {
     e.file = source;
@@ -781,7 +791,8 @@ Result<scene::Scene> load_scene_file(const std::string& path, LoadStats* stats) 
 Result<scene::Scene> load_scene_file(const std::string& path, const LoadOptions& options,
                                      LoadStats* stats) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char ch) { return std::tolower(ch); });
   if (ext == ".gltf" || ext == ".glb") return load_gltf(path, options, stats);
   if (ext == ".obj") {
     // One model in a default scene: default material, camera framing it and a light.

@@ -12,7 +12,7 @@ namespace candela::io {
 struct LoadStats {
   size_t meshes_loaded = 0;
   size_t triangles_loaded = 0;
-  size_t faces_dropped = 0;      // faces with out-of-range or zero indices
+  size_t faces_dropped = 0;  // faces with out-of-range or zero indices
   size_t polygons_triangulated = 0;
   std::vector<std::string> warnings;  // e.g. a missing MTL file, unknown keys
 };

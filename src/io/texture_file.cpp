@@ -30,12 +30,12 @@ Result<scene::Texture> decode(const uint8_t* data, size_t size, const std::strin
   if (!stbi_info_from_memory(data, len, &w, &h, &n))
     return Error{name, 0, std::string("cannot decode image: ") + stbi_failure_reason()};
   if (w <= 0 || h <= 0 || w > kMaxImageSize || h > kMaxImageSize)
-    return Error{name, 0, "image size " + std::to_string(w) + "x" + std::to_string(h) +
-                              " is out of range"};
+    return Error{name, 0,
+                 "image size " + std::to_string(w) + "x" + std::to_string(h) + " is out of range"};
   if ((expected_w > 0 && expected_w != w) || (expected_h > 0 && expected_h != h))
-    return Error{name, 0, "image is " + std::to_string(w) + "x" + std::to_string(h) +
-                              " but declares " + std::to_string(expected_w) + "x" +
-                              std::to_string(expected_h)};
+    return Error{name, 0,
+                 "image is " + std::to_string(w) + "x" + std::to_string(h) + " but declares " +
+                     std::to_string(expected_w) + "x" + std::to_string(expected_h)};
   scene::MipLevel level{w, h, std::vector<scene::Texel>(size_t(w) * size_t(h))};
   const auto store = [&](auto* pixels, auto to_linear, float scale) {
     for (int y = 0; y < h; ++y) {
@@ -49,7 +49,8 @@ Result<scene::Texture> decode(const uint8_t* data, size_t size, const std::strin
     stbi_us* px = stbi_load_16_from_memory(data, len, &w, &h, &n, 4);
     if (!px) return Error{name, 0, std::string("cannot decode image: ") + stbi_failure_reason()};
     constexpr float k = 1.0f / 65535.0f;
-    store(px, [&](stbi_us v) { return srgb ? linear_from_srgb(v * k) : v * k; }, k);
+    store(
+        px, [&](stbi_us v) { return srgb ? linear_from_srgb(v * k) : v * k; }, k);
     stbi_image_free(px);
   } else {
     stbi_uc* px = stbi_load_from_memory(data, len, &w, &h, &n, 4);
@@ -57,7 +58,8 @@ Result<scene::Texture> decode(const uint8_t* data, size_t size, const std::strin
     std::array<float, 256> table;
     for (int i = 0; i < 256; ++i)
       table[size_t(i)] = srgb ? linear_from_srgb(i / 255.0f) : i / 255.0f;
-    store(px, [&](stbi_uc v) { return table[v]; }, 1.0f / 255.0f);
+    store(
+        px, [&](stbi_uc v) { return table[v]; }, 1.0f / 255.0f);
     stbi_image_free(px);
   }
   scene::Texture tex;

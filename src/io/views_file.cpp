@@ -17,7 +17,8 @@ Result<std::vector<scene::Camera>> load_views_file(const std::string& path) {
   text << in.rdbuf();
   const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) return Error{path, 0, "not valid JSON"};
-  const nlohmann::json* list = j.is_array() ? &j : (j.is_object() && j.contains("views") ? &j["views"] : nullptr);
+  const nlohmann::json* list =
+      j.is_array() ? &j : (j.is_object() && j.contains("views") ? &j["views"] : nullptr);
   if (!list || !list->is_array() || list->empty())
     return Error{path, 0, "expected {\"views\": [camera, ...]} with at least one camera"};
   std::vector<scene::Camera> cameras;
@@ -26,7 +27,8 @@ Result<std::vector<scene::Camera>> load_views_file(const std::string& path) {
     wrapper["camera"] = (*list)[i];
     // OpenCV cameras carry their own image size; the scene's is irrelevant here.
     auto parsed = parse_scene_json(wrapper.dump(), path, ".");
-    if (!parsed) return Error{path, 0, "views[" + std::to_string(i) + "]: " + parsed.error().message};
+    if (!parsed)
+      return Error{path, 0, "views[" + std::to_string(i) + "]: " + parsed.error().message};
     cameras.push_back(parsed->camera);
   }
   return cameras;

@@ -17,7 +17,9 @@ Color clamp01(Color c) {
 }
 
 // The gloss lobe's axis: wo mirrored about n.
-Vec3 mirror_of(Vec3 wo, Vec3 n) { return n * (2 * dot(wo, n)) - wo; }
+Vec3 mirror_of(Vec3 wo, Vec3 n) {
+  return n * (2 * dot(wo, n)) - wo;
+}
 
 }  // namespace
 
@@ -96,9 +98,11 @@ Bsdf make_bsdf(const scene::Material& m, const shading::SpecularTerms& st, Color
       break;
     }
   }
-  const float wd = max_component(b.diffuse), wg = max_component(b.glossy), wm = max_component(b.mirror), wt = max_component(b.dielectric);
+  const float wd = max_component(b.diffuse), wg = max_component(b.glossy),
+              wm = max_component(b.mirror), wt = max_component(b.dielectric);
   const float sum = wd + wg + wm + wt;
-  if (sum > 0) b.p_diffuse = wd / sum, b.p_glossy = wg / sum, b.p_mirror = wm / sum, b.p_dielectric = wt / sum;
+  if (sum > 0)
+    b.p_diffuse = wd / sum, b.p_glossy = wg / sum, b.p_mirror = wm / sum, b.p_dielectric = wt / sum;
   return b;
 }
 
@@ -153,7 +157,8 @@ std::optional<BsdfSample> bsdf_sample(const Bsdf& b, Vec3 wo, float u, float u1,
   if (!(b.p_dielectric > 0)) return std::nullopt;
   const float cos_i = std::clamp(dot(wo, b.n), 0.0f, 1.0f);
   const std::optional<Vec3> refracted = trace::refract(-wo, b.n, b.eta);
-  const trace::Fresnel f = refracted ? trace::fresnel_dielectric(cos_i, b.n_i, b.n_t) : trace::Fresnel{1, 0};
+  const trace::Fresnel f =
+      refracted ? trace::fresnel_dielectric(cos_i, b.n_i, b.n_t) : trace::Fresnel{1, 0};
   // Reuse the lobe coordinate to choose reflection (probability F) or refraction.
   const float lo = b.p_diffuse + b.p_glossy + b.p_mirror;
   const float v = (u - lo) / b.p_dielectric;

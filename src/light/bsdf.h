@@ -18,14 +18,14 @@
 namespace candela::light {
 
 struct Bsdf {
-  Vec3 n;   // shading normal on the side of wo
-  Vec3 ng;  // geometric normal on the side of wo
+  Vec3 n;                                     // shading normal on the side of wo
+  Vec3 ng;                                    // geometric normal on the side of wo
   Color diffuse, glossy, mirror, dielectric;  // lobe albedos (dielectric: the transmission tint)
-  float exponent = 32;  // Phong exponent of the glossy lobe
-  float eta = 1;        // n_incident / n_transmitted on wo's side (dielectric)
+  float exponent = 32;                        // Phong exponent of the glossy lobe
+  float eta = 1;  // n_incident / n_transmitted on wo's side (dielectric)
   float n_i = 1, n_t = 1.5f;
   float p_diffuse = 0, p_glossy = 0, p_mirror = 0, p_dielectric = 0;  // lobe selection, sum 1 or 0
-  bool has_smooth() const { return p_diffuse + p_glossy > 0; }  // any non-delta lobe
+  bool has_smooth() const { return p_diffuse + p_glossy > 0; }        // any non-delta lobe
   bool black() const { return p_diffuse + p_glossy + p_mirror + p_dielectric <= 0; }
 };
 
@@ -44,8 +44,8 @@ float bsdf_pdf(const Bsdf& b, Vec3 wo, Vec3 wi);
 
 struct BsdfSample {
   Vec3 wi;
-  Color weight;     // f cos / pdf (delta lobes: albedo / selection probability)
-  float pdf = 0;    // solid-angle density (delta: the lobe's selection probability)
+  Color weight;   // f cos / pdf (delta lobes: albedo / selection probability)
+  float pdf = 0;  // solid-angle density (delta: the lobe's selection probability)
   bool delta = false;
   bool transmitted = false;  // crossed the surface (refraction)
 };

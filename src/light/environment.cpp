@@ -23,7 +23,8 @@ Environment make_environment(const scene::EnvironmentMap& map) {
   for (size_t i = 0; i < map.texels.size(); ++i) {
     const Color c = map.texels[i] * map.intensity;
     // A negative or non-finite texel is not radiance: black, so sampling and lookup agree.
-    e.texels[i] = {std::isfinite(c.x) ? std::max(c.x, 0.0f) : 0, std::isfinite(c.y) ? std::max(c.y, 0.0f) : 0,
+    e.texels[i] = {std::isfinite(c.x) ? std::max(c.x, 0.0f) : 0,
+                   std::isfinite(c.y) ? std::max(c.y, 0.0f) : 0,
                    std::isfinite(c.z) ? std::max(c.z, 0.0f) : 0};
   }
   const float rot = radians(map.rotation_deg);
@@ -73,7 +74,8 @@ Color environment_radiance(const Environment& e, Vec3 w) {
   if (!e.has_map) return e.uniform;
   const Vec2 uv = environment_uv(e, w);
   // Texel centres sit at (i + 0.5) / width: bilinear between the four around uv.
-  const float x = uv.x * static_cast<float>(e.width) - 0.5f, y = uv.y * static_cast<float>(e.height) - 0.5f;
+  const float x = uv.x * static_cast<float>(e.width) - 0.5f,
+              y = uv.y * static_cast<float>(e.height) - 0.5f;
   const float fx = std::floor(x), fy = std::floor(y);
   const float tx = x - fx, ty = y - fy;
   const int i0 = static_cast<int>(fx), j0 = static_cast<int>(fy);

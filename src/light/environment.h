@@ -8,19 +8,19 @@
 #pragma once
 #include <optional>
 
-#include "scene/scene.h"
 #include "light/distribution2d.h"
+#include "scene/scene.h"
 
 namespace candela::light {
 
 struct Environment {
-  Color uniform;          // used when there is no map
+  Color uniform;  // used when there is no map
   bool has_map = false;
   int width = 0, height = 0;
   std::vector<Color> texels;  // already scaled by intensity, top row first
   float cos_rot = 1, sin_rot = 0;
   Distribution2D distribution;
-  Color mean;             // radiance averaged over the sphere (solid-angle weighted)
+  Color mean;  // radiance averaged over the sphere (solid-angle weighted)
 };
 
 Environment make_environment(Color uniform);

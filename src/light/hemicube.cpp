@@ -44,8 +44,8 @@ uint32_t frustum_outcodes(const Vec3& q) {
   for (int f = 0; f < kHemicubeFaces; ++f) {
     const FaceAxes& ax = kFaces[f];
     const float x = ax.sx * q[ax.ix], y = q[ax.iy], d = ax.sd * q[ax.id];
-    const uint32_t bits = uint32_t(d <= 0) | uint32_t(x > d) << 1 | uint32_t(-x > d) << 2 | uint32_t(y > d) << 3 |
-                          uint32_t(ax.top ? -y > d : y < 0) << 4;
+    const uint32_t bits = uint32_t(d <= 0) | uint32_t(x > d) << 1 | uint32_t(-x > d) << 2 |
+                          uint32_t(y > d) << 3 | uint32_t(ax.top ? -y > d : y < 0) << 4;
     code |= bits << (5 * f);
   }
   return code;
@@ -63,7 +63,9 @@ HemicubeDepth hemicube_depth(const PatchMesh& pm) {
 
 Result<Hemicube> make_hemicube(int res, int threads, const PatchMesh& pm) {
   if (res < 2 || res % 2 || res > 4096)
-    return Error{"", 0, "radiosity: the hemicube resolution must be even, in [2, 4096], got " + std::to_string(res)};
+    return Error{"", 0,
+                 "radiosity: the hemicube resolution must be even, in [2, 4096], got " +
+                     std::to_string(res)};
   Hemicube h;
   h.res = res;
   h.depth = hemicube_depth(pm);
@@ -73,7 +75,8 @@ Result<Hemicube> make_hemicube(int res, int threads, const PatchMesh& pm) {
   std::vector<uint32_t> first(pm.surfaces.size());
   for (size_t s = 0; s < pm.surfaces.size(); ++s) {
     first[s] = uint32_t(h.vertices.size());
-    h.vertices.insert(h.vertices.end(), pm.surfaces[s].positions.begin(), pm.surfaces[s].positions.end());
+    h.vertices.insert(h.vertices.end(), pm.surfaces[s].positions.begin(),
+                      pm.surfaces[s].positions.end());
   }
   h.corner_vertex.resize(3 * pm.patches.size());
   for (size_t k = 0; k < pm.patches.size(); ++k)
@@ -102,7 +105,8 @@ Result<Hemicube> make_hemicube(int res, int threads, const PatchMesh& pm) {
   return h;
 }
 
-double hemicube_form_factors(const PatchMesh& pm, uint32_t shooter, Hemicube& cube, std::vector<float>& F) {
+double hemicube_form_factors(const PatchMesh& pm, uint32_t shooter, Hemicube& cube,
+                             std::vector<float>& F) {
   const size_t n = pm.patches.size();
   F.assign(n, 0.0f);
   const Patch& sp = pm.patches[shooter];
@@ -146,7 +150,8 @@ double hemicube_form_factors(const PatchMesh& pm, uint32_t shooter, Hemicube& cu
       for (uint32_t k : cube.lists[f]) {
         const uint32_t* c = &cube.corner_vertex[3 * size_t(k)];
         const Vec3 &p0 = cube.frame[c[0]], &p1 = cube.frame[c[1]], &p2 = cube.frame[c[2]];
-        raster::draw_item_triangle(buf, to_clip(p0, ax, A, B), to_clip(p1, ax, A, B), to_clip(p2, ax, A, B), k + 1);
+        raster::draw_item_triangle(buf, to_clip(p0, ax, A, B), to_clip(p1, ax, A, B),
+                                   to_clip(p2, ax, A, B), k + 1);
       }
     }
   });

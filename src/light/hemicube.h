@@ -23,9 +23,9 @@
 #include <vector>
 
 #include "core/result.h"
+#include "light/radiosity_patches.h"
 #include "parallel/parallel_for.h"
 #include "raster/item_buffer.h"
-#include "light/radiosity_patches.h"
 
 namespace candela::light {
 
@@ -42,15 +42,16 @@ constexpr int kHemicubeFaces = 5;
 struct Hemicube {
   int res = 0;
   HemicubeDepth depth;
-  std::vector<float> top;   // delta form factors, res x res, row-major, row 0 at the bottom
-  std::vector<float> side;  // res x res/2: the upper half of a side face, row 0 at the shooter's plane
+  std::vector<float> top;  // delta form factors, res x res, row-major, row 0 at the bottom
+  std::vector<float>
+      side;  // res x res/2: the upper half of a side face, row 0 at the shooter's plane
   raster::ItemBuffer faces[kHemicubeFaces];
-  std::vector<Vec3> vertices;          // the welded vertices of all surfaces, world space
+  std::vector<Vec3> vertices;           // the welded vertices of all surfaces, world space
   std::vector<uint32_t> corner_vertex;  // 3 per patch: its corners in `vertices`
   std::vector<Vec3> frame;              // per shot: vertices in the shooter's frame (u, v, n)
   std::vector<uint32_t> outcodes;       // per shot: per vertex, the frustum planes it is outside
   std::vector<uint32_t> lists[kHemicubeFaces];  // per shot: the patches each face may see
-  std::vector<uint32_t> seen;    // per shot: the patches some pixel sees
+  std::vector<uint32_t> seen;                   // per shot: the patches some pixel sees
   std::unique_ptr<parallel::Executor> executor;
   size_t renders = 0;    // faces drawn so far
   size_t fragments = 0;  // pixel centres covered so far, all faces
@@ -60,6 +61,7 @@ Result<Hemicube> make_hemicube(int res, int threads, const PatchMesh& patches);
 
 // F (resized to the patch count and overwritten) from patch `shooter`. Pixels that see nothing,
 // or the back of a patch, contribute nothing. Returns the sum of F (<= 1).
-double hemicube_form_factors(const PatchMesh& patches, uint32_t shooter, Hemicube& cube, std::vector<float>& F);
+double hemicube_form_factors(const PatchMesh& patches, uint32_t shooter, Hemicube& cube,
+                             std::vector<float>& F);
 
 }  // namespace candela::light

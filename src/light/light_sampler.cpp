@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "color/color_space.h"
-#include "trace/accel/intersect_shapes.h"
 #include "light/bsdf.h"
+#include "trace/accel/intersect_shapes.h"
 
 namespace candela::light {
 namespace {
@@ -40,8 +40,9 @@ void sample_area_point(const AreaLight& a, float u1, float u2, Vec3& q, Vec3& n)
     return;
   }
   const float target = u1 * a.area;
-  const size_t i = std::min(size_t(std::lower_bound(a.cdf.begin(), a.cdf.end(), target) - a.cdf.begin()),
-                            a.cdf.size() - 1);
+  const size_t i =
+      std::min(size_t(std::lower_bound(a.cdf.begin(), a.cdf.end(), target) - a.cdf.begin()),
+               a.cdf.size() - 1);
   const float lo = i == 0 ? 0 : a.cdf[i - 1];
   const float span = a.cdf[i] - lo;
   float r = span > 0 ? std::clamp((target - lo) / span, 0.0f, 1.0f) : 0.5f;  // reused coordinate
@@ -56,11 +57,13 @@ void sample_area_point(const AreaLight& a, float u1, float u2, Vec3& q, Vec3& n)
 void bound_scene(const trace::TraceScene& s, LightSet& l) {
   Bounds3 box;
   for (const trace::TraceInstance& ti : s.instances) {
-    const Bounds3 ob = ti.accel != trace::kNoHit ? s.meshes[ti.accel].bounds : trace::shape_bounds(ti.shape);
+    const Bounds3 ob =
+        ti.accel != trace::kNoHit ? s.meshes[ti.accel].bounds : trace::shape_bounds(ti.shape);
     if (ob.empty()) continue;
     for (int c = 0; c < 8; ++c)
-      box.extend(transform_point(ti.world_from_object, Vec3{c & 1 ? ob.hi.x : ob.lo.x, c & 2 ? ob.hi.y : ob.lo.y,
-                                                            c & 4 ? ob.hi.z : ob.lo.z}));
+      box.extend(transform_point(
+          ti.world_from_object,
+          Vec3{c & 1 ? ob.hi.x : ob.lo.x, c & 2 ? ob.hi.y : ob.lo.y, c & 4 ? ob.hi.z : ob.lo.z}));
   }
   if (box.empty()) box.extend({-1, -1, -1}), box.extend({1, 1, 1});
   l.scene_center = (box.lo + box.hi) * 0.5f;
@@ -138,11 +141,13 @@ float light_power(const LightSet& l, size_t k) {
     const shading::ShadingLight& d = l.delta[k];
     const float lum = color::luminance(d.radiance);
     switch (d.kind) {
-      case shading::ShadingLight::Kind::Directional: return disk * lum;
+      case shading::ShadingLight::Kind::Directional:
+        return disk * lum;
       case shading::ShadingLight::Kind::Spot:
         // The smooth falloff from inner to outer integrates to half the band (in cos).
         return 2 * kPi * (1 - 0.5f * (d.cos_inner + d.cos_outer)) * lum;
-      default: return 4 * kPi * lum;
+      default:
+        return 4 * kPi * lum;
     }
   }
   k -= l.delta.size();
@@ -192,7 +197,8 @@ bool sample_light(const LightSet& l, Vec3 p, float u0, float u1, float u2, Light
   }
   if (k == l.environment_light()) {
     EnvironmentSample es;
-    if (!sample_environment(*l.environment, u1, u2, es) || !(max_component(es.radiance) > 0)) return false;
+    if (!sample_environment(*l.environment, u1, u2, es) || !(max_component(es.radiance) > 0))
+      return false;
     out.delta = false;
     out.wi = es.wi;
     out.dist = trace::kInfinity;
@@ -256,7 +262,8 @@ EmittedPhoton emit_photon(const LightSet& l, float u0, float u1, float u2, float
     }
     e.p = d.position;
     if (d.kind == shading::ShadingLight::Kind::Spot) {
-      const float cos_a = 1 - u1 * (1 - d.cos_outer), sin_a = std::sqrt(std::max(0.0f, 1 - cos_a * cos_a));
+      const float cos_a = 1 - u1 * (1 - d.cos_outer),
+                  sin_a = std::sqrt(std::max(0.0f, 1 - cos_a * cos_a));
       Vec3 t, b;
       orthonormal_basis(d.spot_axis, t, b);
       e.d = normalize(t * (sin_a * std::cos(2 * kPi * u2)) + b * (sin_a * std::sin(2 * kPi * u2)) +
@@ -289,8 +296,10 @@ EmittedPhoton emit_photon(const LightSet& l, float u0, float u1, float u2, float
   float sides = 1;
   if (a.two_sided) {
     sides = 2;
-    if (u3 < 0.5f) e.n = -e.n, u3 *= 2;
-    else u3 = (u3 - 0.5f) * 2;
+    if (u3 < 0.5f)
+      e.n = -e.n, u3 *= 2;
+    else
+      u3 = (u3 - 0.5f) * 2;
   }
   e.d = sample_cosine_hemisphere(e.n, u3, u4);
   e.power = a.radiance * (kPi * a.area * sides * inv_pick);

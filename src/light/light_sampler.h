@@ -17,19 +17,19 @@
 #include <optional>
 #include <vector>
 
-#include "light/environment.h"
 #include "light/distribution2d.h"
+#include "light/environment.h"
 #include "trace/trace_scene.h"
 
 namespace candela::light {
 
 struct AreaLight {
   uint32_t instance = 0;
-  Color radiance;              // emitted radiance (the material's emissive)
+  Color radiance;  // emitted radiance (the material's emissive)
   bool two_sided = false;
   bool sphere = false, disk = false;
-  Vec3 center;                 // sphere and disk
-  float radius = 0;            // sphere
+  Vec3 center;                   // sphere and disk
+  float radius = 0;              // sphere
   Vec3 axis_u, axis_v, normal;   // disk: center + a axis_u + b axis_v for a^2 + b^2 <= 1
   std::vector<Vec3> v0, e1, e2;  // world-space triangles: v0 + a e1 + b e2
   std::vector<float> cdf;        // cumulative triangle areas, normalised to end at 1
@@ -41,11 +41,11 @@ enum class LightPick : uint8_t { Power, Uniform };
 struct LightSet {
   std::vector<shading::ShadingLight> delta;  // point, spot, directional
   std::vector<AreaLight> area;
-  std::vector<uint32_t> area_of_instance;    // index into area, kNoHit when not emissive
-  std::optional<Environment> environment;    // the last light when present
-  Vec3 scene_center;                         // bounding sphere of the instances' world boxes
+  std::vector<uint32_t> area_of_instance;  // index into area, kNoHit when not emissive
+  std::optional<Environment> environment;  // the last light when present
+  Vec3 scene_center;                       // bounding sphere of the instances' world boxes
   float scene_radius = 1;
-  Distribution1D pick;                       // over delta, then area, then the environment
+  Distribution1D pick;  // over delta, then area, then the environment
   size_t count() const { return delta.size() + area.size() + (environment ? 1 : 0); }
   size_t environment_light() const { return delta.size() + area.size(); }
 };
@@ -55,14 +55,16 @@ LightSet build_light_set(const trace::TraceScene& s, LightPick pick = LightPick:
 // The emitted power by which build_light_set weighs light k (same numbering as pick).
 float light_power(const LightSet& l, size_t k);
 // The probability that sample_light picks light k.
-inline float pick_probability(const LightSet& l, size_t k) { return discrete_pmf(l.pick, k); }
+inline float pick_probability(const LightSet& l, size_t k) {
+  return discrete_pmf(l.pick, k);
+}
 
 // A point on a light as seen from p.
 struct LightSample {
-  Vec3 wi;            // unit, from p toward the light
+  Vec3 wi;  // unit, from p toward the light
   float dist = trace::kInfinity;
-  Color li;           // incident radiance (area) or radiance-equivalent irradiance (delta) / pdf-free
-  float pdf = 0;      // solid-angle density including the light pick (delta: the pick probability)
+  Color li;       // incident radiance (area) or radiance-equivalent irradiance (delta) / pdf-free
+  float pdf = 0;  // solid-angle density including the light pick (delta: the pick probability)
   bool delta = false;
   Vec3 point, normal;  // on the light (area)
 };

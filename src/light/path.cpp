@@ -11,7 +11,6 @@
 namespace candela::light {
 namespace {
 
-
 float power_heuristic(float a, float b) {
   const float a2 = a * a, b2 = b * b;
   return a2 + b2 > 0 ? a2 / (a2 + b2) : 0;
@@ -19,8 +18,8 @@ float power_heuristic(float a, float b) {
 
 }  // namespace
 
-Color direct_light(const GiScene& g, const trace::SurfacePoint& sp, const Bsdf& b, Vec3 wo, SampleRng& rng,
-                   PathCounts& counts, bool mis) {
+Color direct_light(const GiScene& g, const trace::SurfacePoint& sp, const Bsdf& b, Vec3 wo,
+                   SampleRng& rng, PathCounts& counts, bool mis) {
   const float u0 = rng.next(), u1 = rng.next(), u2 = rng.next();
   LightSample ls;
   if (!sample_light(g.lights, sp.p, u0, u1, u2, ls)) return {};
@@ -42,8 +41,8 @@ Color direct_light(const GiScene& g, const trace::SurfacePoint& sp, const Bsdf& 
   return f * ls.li * (cos_i * w / ls.pdf);
 }
 
-Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray ray, trace::RayCone cone, SampleRng& rng,
-                    PathCounts& counts) {
+Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray ray,
+                    trace::RayCone cone, SampleRng& rng, PathCounts& counts) {
   const trace::TraceScene& s = *g.trace;
   Color L, beta{1, 1, 1};
   // The last bounce was a delta lobe (or the camera), or no light is sampled: no MIS on emission.
@@ -56,7 +55,8 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray r
     if (!find_surface(s, ray, cone, &rng, h, counts.alpha)) {
       if (g.lights.environment) {
         const Vec3 w = normalize(ray.d);
-        const float mis = specular ? 1.0f : power_heuristic(prev_pdf, environment_light_pdf(g.lights, w));
+        const float mis =
+            specular ? 1.0f : power_heuristic(prev_pdf, environment_light_pdf(g.lights, w));
         L += beta * escaped_radiance(g.lights, w) * mis;
       }
       break;
@@ -69,7 +69,9 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray r
     if (const uint32_t a = g.lights.area_of_instance[hit.instance]; a != trace::kNoHit) {
       const Color le = area_emission(g.lights.area[a], sp.ng, wo);
       if (max_component(le) > 0) {
-        const float w = specular ? 1.0f : power_heuristic(prev_pdf, light_pdf(g.lights, a, prev_p, sp.p, sp.ng));
+        const float w =
+            specular ? 1.0f
+                     : power_heuristic(prev_pdf, light_pdf(g.lights, a, prev_p, sp.p, sp.ng));
         L += beta * le * w;
       }
     }

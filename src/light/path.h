@@ -15,10 +15,10 @@
 #pragma once
 #include <cstdint>
 
+#include "core/rng.h"
 #include "light/light_sampler.h"
 #include "trace/ray_cone.h"
 #include "trace/surface_shading.h"
-#include "core/rng.h"
 #include "trace/trace_scene.h"
 
 namespace candela::light {
@@ -49,7 +49,8 @@ struct PathCounts {
   uint64_t nonfinite = 0;  // estimates replaced by black (should stay 0)
   uint64_t total() const { return camera + bounce + shadow; }
   void add(const PathCounts& o) {
-    camera += o.camera, bounce += o.bounce, shadow += o.shadow, alpha += o.alpha, nonfinite += o.nonfinite;
+    camera += o.camera, bounce += o.bounce, shadow += o.shadow, alpha += o.alpha,
+        nonfinite += o.nonfinite;
   }
 };
 
@@ -61,13 +62,13 @@ struct GiScene {
 };
 
 // ray.d unit; cone: the camera ray's (ray_cone.h).
-Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray ray, trace::RayCone cone, SampleRng& rng,
-                    PathCounts& counts);
+Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray ray,
+                    trace::RayCone cone, SampleRng& rng, PathCounts& counts);
 
 // Direct lighting at a surface by one light sample with MIS against the BSDF (shared with the
 // photon mapper): the NEE term of the path tracer.
 struct Bsdf;
-Color direct_light(const GiScene& g, const trace::SurfacePoint& sp, const Bsdf& b, Vec3 wo, SampleRng& rng,
-                   PathCounts& counts, bool mis);
+Color direct_light(const GiScene& g, const trace::SurfacePoint& sp, const Bsdf& b, Vec3 wo,
+                   SampleRng& rng, PathCounts& counts, bool mis);
 
 }  // namespace candela::light

@@ -10,11 +10,13 @@ void build(std::vector<Photon>& ph, std::vector<uint8_t>& axis, size_t lo, size_
   if (hi - lo < 1) return;
   Vec3 mn = ph[lo].p, mx = ph[lo].p;
   for (size_t i = lo + 1; i < hi; ++i)
-    for (int a = 0; a < 3; ++a) mn[a] = std::min(mn[a], ph[i].p[a]), mx[a] = std::max(mx[a], ph[i].p[a]);
+    for (int a = 0; a < 3; ++a)
+      mn[a] = std::min(mn[a], ph[i].p[a]), mx[a] = std::max(mx[a], ph[i].p[a]);
   const Vec3 ext = mx - mn;
   const uint8_t ax = ext.x >= ext.y && ext.x >= ext.z ? 0 : (ext.y >= ext.z ? 1 : 2);
   const size_t mid = lo + (hi - lo) / 2;
-  std::nth_element(ph.begin() + static_cast<std::ptrdiff_t>(lo), ph.begin() + static_cast<std::ptrdiff_t>(mid),
+  std::nth_element(ph.begin() + static_cast<std::ptrdiff_t>(lo),
+                   ph.begin() + static_cast<std::ptrdiff_t>(mid),
                    ph.begin() + static_cast<std::ptrdiff_t>(hi),
                    [ax](const Photon& a, const Photon& b) { return a.p[ax] < b.p[ax]; });
   axis[mid] = ax;
@@ -30,7 +32,9 @@ struct Query {
   std::vector<PhotonNeighbour>& heap;
 };
 
-bool farther(const PhotonNeighbour& a, const PhotonNeighbour& b) { return a.d2 < b.d2; }
+bool farther(const PhotonNeighbour& a, const PhotonNeighbour& b) {
+  return a.d2 < b.d2;
+}
 
 void search(Query& q, size_t lo, size_t hi) {
   while (hi > lo) {

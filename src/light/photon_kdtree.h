@@ -18,8 +18,8 @@ struct Photon {
 };
 
 struct PhotonKdTree {
-  std::vector<Photon> photons;   // in tree order
-  std::vector<uint8_t> axis;     // split axis of the node at each index
+  std::vector<Photon> photons;  // in tree order
+  std::vector<uint8_t> axis;    // split axis of the node at each index
   size_t size() const { return photons.size(); }
 };
 

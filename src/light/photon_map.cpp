@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "light/bsdf.h"
+#include "light/render_gi.h"
 #include "trace/ray_offset.h"
 #include "trace/surface_shading.h"
-#include "light/render_gi.h"
 
 namespace candela::light {
 namespace {
@@ -15,13 +15,12 @@ namespace {
 constexpr float kPi = 3.14159265358979f;
 constexpr int kGatherDeltaBounces = 4;  // delta bounces a final-gather ray may follow
 
-
 // Traces photons [begin, end) of one emission; caustic: store only L S+ D paths.
-void trace_photons(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, uint64_t seed, float inv_n,
-                   size_t begin, size_t end, bool caustic,
-                   std::vector<Photon>& out) {
+void trace_photons(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, uint64_t seed,
+                   float inv_n, size_t begin, size_t end, bool caustic, std::vector<Photon>& out) {
   for (size_t i = begin; i < end; ++i) {
-    SampleRng rng = SampleRng::make(static_cast<uint32_t>(i), map_id, static_cast<uint32_t>(i >> 32), seed);
+    SampleRng rng =
+        SampleRng::make(static_cast<uint32_t>(i), map_id, static_cast<uint32_t>(i >> 32), seed);
     const float u0 = rng.next(), u1 = rng.next(), u2 = rng.next(), u3 = rng.next(), u4 = rng.next();
     const EmittedPhoton e = emit_photon(g.lights, u0, u1, u2, u3, u4);
     Color power = e.power * inv_n;
@@ -33,7 +32,8 @@ void trace_photons(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, 
     for (int bounce = 0; bounce < ps.max_bounces; ++bounce) {
       trace::SurfaceHit h;
       uint64_t passes = 0;
-      if (!find_surface(*g.trace, ray, trace::RayCone{}, &rng, h, passes)) break;  // photons: level 0
+      if (!find_surface(*g.trace, ray, trace::RayCone{}, &rng, h, passes))
+        break;  // photons: level 0
       const trace::SurfacePoint sp = trace::surface_point(*g.trace, h.segment, h.hit);
       const trace::SurfaceShading sh = trace::shade_surface(*g.trace, sp, ray.d, 0);
       const scene::Material& m = g.trace->scene->materials[sp.material];
@@ -59,8 +59,8 @@ void trace_photons(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, 
   }
 }
 
-PhotonKdTree shoot(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, uint64_t seed, int count,
-                   bool caustic, parallel::Executor& ex) {
+PhotonKdTree shoot(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, uint64_t seed,
+                   int count, bool caustic, parallel::Executor& ex) {
   constexpr size_t kChunk = 4096;
   const size_t n = static_cast<size_t>(std::max(0, count));
   const size_t chunks = (n + kChunk - 1) / kChunk;
@@ -68,8 +68,8 @@ PhotonKdTree shoot(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, 
   const float inv_n = n ? 1.0f / static_cast<float>(n) : 0;
   ex.parallel_for(chunks, 1, [&](size_t b, size_t e) {
     for (size_t c = b; c < e; ++c)
-      trace_photons(g, ps, map_id, seed, inv_n, c * kChunk, std::min(n, (c + 1) * kChunk),
-                    caustic, parts[c]);
+      trace_photons(g, ps, map_id, seed, inv_n, c * kChunk, std::min(n, (c + 1) * kChunk), caustic,
+                    parts[c]);
   });
   std::vector<Photon> all;
   for (auto& p : parts) all.insert(all.end(), p.begin(), p.end());
@@ -78,8 +78,8 @@ PhotonKdTree shoot(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, 
 
 }  // namespace
 
-PhotonMaps build_photon_maps(const GiScene& g, const PhotonSettings& ps, const PathSettings&, uint64_t seed,
-                             parallel::Executor& ex) {
+PhotonMaps build_photon_maps(const GiScene& g, const PhotonSettings& ps, const PathSettings&,
+                             uint64_t seed, parallel::Executor& ex) {
   PhotonMaps maps;
   maps.radius = ps.max_radius > 0 ? ps.max_radius : 0.05f * g.lights.scene_radius;
   maps.global = shoot(g, ps, 1, seed, ps.global_photons, false, ex);
@@ -87,8 +87,8 @@ PhotonMaps build_photon_maps(const GiScene& g, const PhotonSettings& ps, const P
   return maps;
 }
 
-Color photon_estimate(const PhotonKdTree& map, const PhotonSettings& ps, float radius, const Bsdf& b, Vec3 p,
-                      Vec3 wo) {
+Color photon_estimate(const PhotonKdTree& map, const PhotonSettings& ps, float radius,
+                      const Bsdf& b, Vec3 p, Vec3 wo) {
   if (map.size() == 0) return {};
   thread_local std::vector<PhotonNeighbour> found;
   float max_d2 = radius * radius;
@@ -111,8 +111,9 @@ Color photon_estimate(const PhotonKdTree& map, const PhotonSettings& ps, float r
   return sum * (1 / ((1 - 2.0f / 3.0f) * kPi * r2));
 }
 
-Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSettings& ps, const PathSettings& path,
-                      trace::Ray ray, trace::RayCone cone, SampleRng& rng, PathCounts& counts) {
+Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSettings& ps,
+                      const PathSettings& path, trace::Ray ray, trace::RayCone cone, SampleRng& rng,
+                      PathCounts& counts) {
   const trace::TraceScene& s = *g.trace;
   Color L, beta{1, 1, 1};
   ++counts.camera;
@@ -144,13 +145,15 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
           const std::optional<BsdfSample> bs = bsdf_sample(b, wo, ul, u1, u2);
           if (!bs || bs->delta) continue;
           Color w = bs->weight * p_smooth;  // the lobe pick was forced into the smooth lobes
-          trace::Ray gr{trace::offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi), bs->wi, trace::kInfinity};
+          trace::Ray gr{trace::offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi), bs->wi,
+                        trace::kInfinity};
           for (int d = 0; d <= kGatherDeltaBounces; ++d) {
             trace::SurfaceHit gh;
             ++counts.bounce;
             // An escaping gather ray adds nothing: the environment is a light, so its direct
             // part is direct_light's and its caustics are the caustic map's.
-            if (!find_surface(s, gr, trace::RayCone{}, &rng, gh, counts.alpha)) break;  // after a diffuse bounce: level 0
+            if (!find_surface(s, gr, trace::RayCone{}, &rng, gh, counts.alpha))
+              break;  // after a diffuse bounce: level 0
             const trace::SurfacePoint gp = trace::surface_point(s, gh.segment, gh.hit);
             const trace::SurfaceShading gsh = trace::shade_surface(s, gp, gr.d, 0);
             const scene::Material& gm = s.scene->materials[gp.material];
@@ -162,10 +165,12 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
                       (1.0f / static_cast<float>(ps.gather_rays));
               break;
             }
-            const std::optional<BsdfSample> gs = bsdf_sample(gb, gwo, rng.next(), rng.next(), rng.next());
+            const std::optional<BsdfSample> gs =
+                bsdf_sample(gb, gwo, rng.next(), rng.next(), rng.next());
             if (!gs) break;
             w = w * gs->weight;
-            gr = trace::Ray{trace::offset_ray_origin(gp.p, gp.p_error, gb.ng, gs->wi), gs->wi, trace::kInfinity};
+            gr = trace::Ray{trace::offset_ray_origin(gp.p, gp.p_error, gb.ng, gs->wi), gs->wi,
+                            trace::kInfinity};
           }
         }
       }
@@ -176,14 +181,16 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
       const std::optional<BsdfSample> bs = bsdf_sample(b, wo, ul, rng.next(), rng.next());
       if (!bs) break;
       beta = beta * bs->weight * (1 - p_smooth);
-      ray = trace::Ray{trace::offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi), bs->wi, trace::kInfinity};
+      ray = trace::Ray{trace::offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi), bs->wi,
+                       trace::kInfinity};
       ++counts.bounce;
       continue;
     }
     const std::optional<BsdfSample> bs = bsdf_sample(b, wo, rng.next(), rng.next(), rng.next());
     if (!bs) break;
     beta = beta * bs->weight;
-    ray = trace::Ray{trace::offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi), bs->wi, trace::kInfinity};
+    ray = trace::Ray{trace::offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi), bs->wi,
+                     trace::kInfinity};
     ++counts.bounce;
     if (depth >= path.rr_depth && !survive_russian_roulette(beta, rng)) break;
   }

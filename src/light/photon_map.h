@@ -14,9 +14,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "parallel/parallel_for.h"
 #include "light/path.h"
 #include "light/photon_kdtree.h"
+#include "parallel/parallel_for.h"
 
 namespace candela::light {
 
@@ -27,8 +27,8 @@ struct PhotonMaps {
   float radius = 0;  // the search radius used
 };
 
-PhotonMaps build_photon_maps(const GiScene& g, const PhotonSettings& settings, const PathSettings& path,
-                             uint64_t seed, parallel::Executor& executor);
+PhotonMaps build_photon_maps(const GiScene& g, const PhotonSettings& settings,
+                             const PathSettings& path, uint64_t seed, parallel::Executor& executor);
 
 // The cone-filtered radiance estimate at p (normal n, BSDF b, toward wo) from `map`.
 struct Bsdf;
@@ -36,6 +36,7 @@ Color photon_estimate(const PhotonKdTree& map, const PhotonSettings& settings, f
                       const Bsdf& b, Vec3 p, Vec3 wo);
 
 Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSettings& settings,
-                      const PathSettings& path, trace::Ray ray, trace::RayCone cone, SampleRng& rng, PathCounts& counts);
+                      const PathSettings& path, trace::Ray ray, trace::RayCone cone, SampleRng& rng,
+                      PathCounts& counts);
 
 }  // namespace candela::light

@@ -5,15 +5,17 @@
 #include <cmath>
 
 #include "core/timer.h"
-#include "raster/pipeline.h"
 #include "light/hemicube.h"
 #include "light/radiosity_patches.h"
+#include "raster/pipeline.h"
 
 namespace candela::light {
 
 namespace {
 
-double luminance(Color c) { return (double(c.x) + c.y + c.z) / 3; }
+double luminance(Color c) {
+  return (double(c.x) + c.y + c.z) / 3;
+}
 
 // Area-weighted mean of the patch radiances around each welded vertex.
 RadiositySolution to_vertices(const PatchMesh& pm, const std::vector<Color>& shown) {
@@ -41,7 +43,8 @@ RadiositySolution to_vertices(const PatchMesh& pm, const std::vector<Color>& sho
 }  // namespace
 
 Result<RadiositySolution> solve_radiosity(const scene::Scene& scene, const RadiositySettings& st,
-                                          RadiosityStats* stats_out, RadiosityPatchResult* patches_out) {
+                                          RadiosityStats* stats_out,
+                                          RadiosityPatchResult* patches_out) {
   RadiosityStats stats;
   Stopwatch sw;
   auto sub = subdivide_patches(scene, st.max_patch_area);
@@ -104,9 +107,12 @@ Result<RadiositySolution> solve_radiosity(const scene::Scene& scene, const Radio
   if (st.ambient && pm.total_area > 0) {
     Color unshot_c;
     Color rho_mean;
-    for (size_t i = 0; i < n; ++i) unshot_c += dB[i] * pm.patches[i].area, rho_mean += pm.patches[i].reflectance * pm.patches[i].area;
+    for (size_t i = 0; i < n; ++i)
+      unshot_c += dB[i] * pm.patches[i].area,
+          rho_mean += pm.patches[i].reflectance * pm.patches[i].area;
     rho_mean = rho_mean / float(pm.total_area);
-    for (int c = 0; c < 3; ++c) stats.ambient[c] = float(unshot_c[c] / pm.total_area / (1 - rho_mean[c]));
+    for (int c = 0; c < 3; ++c)
+      stats.ambient[c] = float(unshot_c[c] / pm.total_area / (1 - rho_mean[c]));
     for (size_t i = 0; i < n; ++i) shown[i] += pm.patches[i].reflectance * stats.ambient;
   }
   stats.ms_solve = solve.milliseconds();
@@ -114,15 +120,16 @@ Result<RadiositySolution> solve_radiosity(const scene::Scene& scene, const Radio
     patches_out->radiance = shown;
     patches_out->area.resize(n);
     patches_out->emission.resize(n);
-    for (size_t i = 0; i < n; ++i) patches_out->area[i] = pm.patches[i].area, patches_out->emission[i] = pm.patches[i].emission;
+    for (size_t i = 0; i < n; ++i)
+      patches_out->area[i] = pm.patches[i].area, patches_out->emission[i] = pm.patches[i].emission;
   }
   RadiositySolution sol = to_vertices(pm, shown);
   if (stats_out) *stats_out = stats;
   return sol;
 }
 
-Result<bool> draw_radiosity(const RadiositySolution& sol, const scene::Scene& view, int width, int height, int threads,
-                            trace::TraceImage& image, double* ms) {
+Result<bool> draw_radiosity(const RadiositySolution& sol, const scene::Scene& view, int width,
+                            int height, int threads, trace::TraceImage& image, double* ms) {
   Stopwatch sw;
   scene::Scene s;
   s.camera = view.camera;
@@ -143,7 +150,8 @@ Result<bool> draw_radiosity(const RadiositySolution& sol, const scene::Scene& vi
     s.nodes.push_back(node);
     s.roots.push_back(scene::NodeId(k));
   }
-  auto fb = raster::make_framebuffer(width, height, false, 0, 8);  // 8x MSAA: edges like a box filter
+  auto fb =
+      raster::make_framebuffer(width, height, false, 0, 8);  // 8x MSAA: edges like a box filter
   if (!fb) return fb.error();
   raster::RasterSettings rs;
   rs.threads = threads;
@@ -153,7 +161,8 @@ Result<bool> draw_radiosity(const RadiositySolution& sol, const scene::Scene& vi
   image.width = width, image.height = height;
   image.pixels.resize(size_t(width) * height);
   for (int row = 0; row < height; ++row)
-    for (int x = 0; x < width; ++x) image.pixels[size_t(row) * width + x] = fb->color(x, height - 1 - row);
+    for (int x = 0; x < width; ++x)
+      image.pixels[size_t(row) * width + x] = fb->color(x, height - 1 - row);
   if (ms) *ms = sw.milliseconds();
   return true;
 }

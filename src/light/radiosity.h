@@ -42,8 +42,8 @@ struct RadiosityStats {
   // ms_solve = ms_form_factors (item buffers + summing F) + ms_shoot (choosing the shooter,
   // distributing its power) + the ambient term.
   double ms_subdivide = 0, ms_solve = 0, ms_form_factors = 0, ms_shoot = 0;
-  double emitted_power = 0;   // sum of luminance(emission) x area
-  double unshot_power = 0;    // what is left when the solve stops
+  double emitted_power = 0;  // sum of luminance(emission) x area
+  double unshot_power = 0;   // what is left when the solve stops
   double unshot_fraction() const { return emitted_power > 0 ? unshot_power / emitted_power : 0; }
   Color ambient;
 };
@@ -62,13 +62,15 @@ struct RadiosityPatchResult {
 };
 
 // Errors: a bad patch area or hemicube size, too many patches, a rasterizer failure.
-Result<RadiositySolution> solve_radiosity(const scene::Scene& scene, const RadiositySettings& settings,
+Result<RadiositySolution> solve_radiosity(const scene::Scene& scene,
+                                          const RadiositySettings& settings,
                                           RadiosityStats* stats = nullptr,
                                           RadiosityPatchResult* patches = nullptr);
 
 // Draws the solution from scene's camera (its background for empty pixels) at width x height
 // into image (linear radiance). Errors: a bad camera or size.
-Result<bool> draw_radiosity(const RadiositySolution& solution, const scene::Scene& scene, int width, int height,
-                            int threads, trace::TraceImage& image, double* ms = nullptr);
+Result<bool> draw_radiosity(const RadiositySolution& solution, const scene::Scene& scene, int width,
+                            int height, int threads, trace::TraceImage& image,
+                            double* ms = nullptr);
 
 }  // namespace candela::light

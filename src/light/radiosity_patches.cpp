@@ -50,12 +50,15 @@ Color clamp_albedo(Color c) {
 
 Result<PatchMesh> subdivide_patches(const scene::Scene& scene, float max_area) {
   if (!(max_area > 0) || !std::isfinite(max_area))
-    return Error{"", 0, "radiosity: the maximum patch area must be positive, got " + std::to_string(max_area)};
+    return Error{
+        "", 0,
+        "radiosity: the maximum patch area must be positive, got " + std::to_string(max_area)};
   const scene::FlattenResult flat = scene::flatten(scene);
   // Welding tolerance: a millionth of the scene's extent.
   Bounds3 world;
   for (const scene::Instance& in : flat.instances)
-    for (const Vec3& p : scene.meshes[in.mesh].positions) world.extend(transform_point(in.world_from_object, p));
+    for (const Vec3& p : scene.meshes[in.mesh].positions)
+      world.extend(transform_point(in.world_from_object, p));
   const Vec3 ext = !world.empty() ? world.diagonal() : Vec3{1, 1, 1};
   const float tol = std::max(1e-6f * std::max({ext.x, ext.y, ext.z}), 1e-9f);
 
@@ -71,7 +74,9 @@ Result<PatchMesh> subdivide_patches(const scene::Scene& scene, float max_area) {
     Welder weld{tol, {}, &surf};
     for (size_t t = 0; t < mesh.triangle_count(); ++t) {
       const uint32_t* ix = &mesh.indices[3 * t];
-      if (ix[0] >= mesh.vertex_count() || ix[1] >= mesh.vertex_count() || ix[2] >= mesh.vertex_count()) continue;
+      if (ix[0] >= mesh.vertex_count() || ix[1] >= mesh.vertex_count() ||
+          ix[2] >= mesh.vertex_count())
+        continue;
       const Vec3 a = transform_point(in.world_from_object, mesh.positions[ix[0]]);
       const Vec3 b = transform_point(in.world_from_object, mesh.positions[ix[1]]);
       const Vec3 c = transform_point(in.world_from_object, mesh.positions[ix[2]]);
@@ -81,8 +86,9 @@ Result<PatchMesh> subdivide_patches(const scene::Scene& scene, float max_area) {
       const Vec3 n = nc / (2 * area);
       const int k = std::max(1, int(std::ceil(std::sqrt(double(area) / max_area) - 1e-6)));
       if (out.patches.size() + size_t(k) * k > kMaxPatches)
-        return Error{"", 0, "radiosity: more than " + std::to_string(kMaxPatches) +
-                                " patches; raise --patch-area"};
+        return Error{
+            "", 0,
+            "radiosity: more than " + std::to_string(kMaxPatches) + " patches; raise --patch-area"};
       // Grid vertices P(i, j) = a + (b - a) i/k + (c - a) j/k, i + j <= k.
       std::vector<uint32_t> grid;
       grid.reserve(size_t(k + 1) * (k + 2) / 2);

@@ -18,12 +18,12 @@
 namespace candela::light {
 
 struct Patch {
-  Vec3 p[3];              // world space, counter-clockwise seen from the front
-  Vec3 centre, normal;    // centroid, unit face normal
+  Vec3 p[3];            // world space, counter-clockwise seen from the front
+  Vec3 centre, normal;  // centroid, unit face normal
   float area = 0;
-  Color reflectance;      // diffuse albedo (material.color, clamped to [0, 1))
-  Color emission;         // emitted radiance (material.emissive), front side only
-  uint32_t surface = 0;   // index into PatchMesh::surfaces
+  Color reflectance;          // diffuse albedo (material.color, clamped to [0, 1))
+  Color emission;             // emitted radiance (material.emissive), front side only
+  uint32_t surface = 0;       // index into PatchMesh::surfaces
   uint32_t v[3] = {0, 0, 0};  // welded vertex indices within the surface
 };
 

@@ -7,13 +7,13 @@
 #include <cstdio>
 #include <string>
 
-#include "core/fixed.h"
-#include "core/timer.h"
 #include "color/color_space.h"
-#include "light/photon_map.h"
-#include "trace/pixel_samples.h"
+#include "core/fixed.h"
 #include "core/rng.h"
+#include "core/timer.h"
+#include "light/photon_map.h"
 #include "light/sobol.h"
+#include "trace/pixel_samples.h"
 
 namespace candela::light {
 namespace {
@@ -50,15 +50,17 @@ double GiStats::samples_per_s() const {
   return ms_render > 0 ? static_cast<double>(samples) * 1e3 / ms_render : 0;
 }
 
-Result<std::unique_ptr<GiFrame>> prepare_gi(const scene::Scene& scene, const GiSettings& settings, int width, int height,
-                           parallel::Executor& executor) {
+Result<std::unique_ptr<GiFrame>> prepare_gi(const scene::Scene& scene, const GiSettings& settings,
+                                            int width, int height, parallel::Executor& executor) {
   if (width < 1 || height < 1 || width > kMaxImageSize || height > kMaxImageSize)
-    return Error{"", 0, "image size " + std::to_string(width) + "x" + std::to_string(height) +
-                            " must be between 1 and " + std::to_string(kMaxImageSize) + " per side"};
+    return Error{"", 0,
+                 "image size " + std::to_string(width) + "x" + std::to_string(height) +
+                     " must be between 1 and " + std::to_string(kMaxImageSize) + " per side"};
   if (settings.spp < 1 || settings.spp > (1 << 20))
     return Error{"", 0, "--spp must be between 1 and " + std::to_string(1 << 20)};
   if (settings.path.max_depth < 0 || settings.path.max_depth > trace::kMaxTraceDepth)
-    return Error{"", 0, "--max-depth must be between 0 and " + std::to_string(trace::kMaxTraceDepth)};
+    return Error{"", 0,
+                 "--max-depth must be between 0 and " + std::to_string(trace::kMaxTraceDepth)};
   auto camera = trace::make_camera_rays(scene.camera, width, height);
   if (!camera) return camera.error();
   auto frame = std::make_unique<GiFrame>();
@@ -81,8 +83,8 @@ Result<std::unique_ptr<GiFrame>> prepare_gi(const scene::Scene& scene, const GiS
   return frame;
 }
 
-PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t count, GiAccumulator& acc,
-                          parallel::Executor& executor) {
+PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t count,
+                          GiAccumulator& acc, parallel::Executor& executor) {
   const int width = f.width, height = f.height;
   if (acc.width != width || acc.height != height || acc.sum.size() != size_t(width) * height) {
     acc.width = width, acc.height = height, acc.samples = 0;
@@ -111,13 +113,15 @@ PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t
             SampleRng rng = SampleRng::make(ux, uy, first + i, settings.seed ^ kPathSalt);
             // Positions from the pixel's scrambled Sobol points, numbered across passes.
             Vec2 off = sobol_pixel_sample(ux, uy, first + i, settings.seed);
-            off = settings.filter == trace::PixelFilter::Tent ? Vec2{trace::sample_tent(off.x), trace::sample_tent(off.y)}
-                                                       : Vec2{off.x - 0.5f, off.y - 0.5f};
+            off = settings.filter == trace::PixelFilter::Tent
+                      ? Vec2{trace::sample_tent(off.x), trace::sample_tent(off.y)}
+                      : Vec2{off.x - 0.5f, off.y - 0.5f};
             const trace::Ray ray = trace::camera_ray(f.camera, static_cast<float>(x) + 0.5f + off.x,
-                                       static_cast<float>(y) + 0.5f + off.y);
+                                                     static_cast<float>(y) + 0.5f + off.y);
             const trace::RayCone cone = trace::camera_ray_cone(camera_cone, ray);
             const Color c = settings.method == GiMethod::Photon
-                                ? photon_radiance(f.scene, *f.photons, settings.photon, settings.path, ray, cone, rng, counts)
+                                ? photon_radiance(f.scene, *f.photons, settings.photon,
+                                                  settings.path, ray, cone, rng, counts)
                                 : path_radiance(f.scene, settings.path, ray, cone, rng, counts);
             sum += c;
             const double l = luminance(c);
@@ -140,8 +144,8 @@ PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t
   return total;
 }
 
-Result<GiStats> render_gi(const scene::Scene& scene, const GiSettings& settings, int width, int height,
-                          trace::TraceImage& image, GiAccumulator* acc_out) {
+Result<GiStats> render_gi(const scene::Scene& scene, const GiSettings& settings, int width,
+                          int height, trace::TraceImage& image, GiAccumulator* acc_out) {
   parallel::Executor executor(settings.threads);
   auto prepared = prepare_gi(scene, settings, width, height, executor);
   if (!prepared) return prepared.error();
@@ -161,7 +165,8 @@ Result<GiStats> render_gi(const scene::Scene& scene, const GiSettings& settings,
   Stopwatch sw;
   stats.rays = render_gi_pass(*frame, settings, static_cast<uint32_t>(settings.spp), acc, executor);
   stats.ms_render = sw.milliseconds();
-  stats.samples = static_cast<uint64_t>(settings.spp) * static_cast<uint64_t>(width) * static_cast<uint64_t>(height);
+  stats.samples = static_cast<uint64_t>(settings.spp) * static_cast<uint64_t>(width) *
+                  static_cast<uint64_t>(height);
   stats.mean_variance = acc.mean_variance();
   acc.to_image(image);
   return stats;

@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "core/result.h"
+#include "light/path.h"
 #include "parallel/parallel_for.h"
 #include "scene/scene.h"
 #include "trace/camera_rays.h"
-#include "light/path.h"
 #include "trace/render.h"
 
 namespace candela::light {
@@ -26,7 +26,7 @@ struct PhotonSettings {
   int caustic_photons = 200000;  // emitted for the caustic map (only paths L S+ D are stored)
   int k_nearest = 100;           // photons per radiance estimate
   float max_radius = 0;          // search radius (0: 5% of the scene's radius)
-  int gather_rays = 0;           // final-gather rays per camera sample (0: visualise the global map)
+  int gather_rays = 0;  // final-gather rays per camera sample (0: visualise the global map)
   int max_bounces = 16;
 };
 
@@ -45,12 +45,12 @@ struct GiSettings {
 
 struct GiAccumulator {
   int width = 0, height = 0;
-  uint32_t samples = 0;           // per pixel so far
-  std::vector<Color> sum;         // radiance sums, row-major, top row first
-  std::vector<double> sum_sq;     // sums of squared luminance (variance estimate)
+  uint32_t samples = 0;        // per pixel so far
+  std::vector<Color> sum;      // radiance sums, row-major, top row first
+  std::vector<double> sum_sq;  // sums of squared luminance (variance estimate)
   Color mean(size_t i) const { return samples ? sum[i] / static_cast<float>(samples) : Color{}; }
   void to_image(trace::TraceImage& image) const;
-  double mean_variance() const;    // mean over pixels of the luminance variance of the pixel mean
+  double mean_variance() const;  // mean over pixels of the luminance variance of the pixel mean
 };
 
 struct PhotonMaps;  // integrators/photon_map.h
@@ -81,13 +81,13 @@ struct GiStats {
 };
 
 // Errors: a bad camera or size, spp out of range, a bad index of refraction.
-Result<std::unique_ptr<GiFrame>> prepare_gi(const scene::Scene& scene, const GiSettings& settings, int width, int height,
-                           parallel::Executor& executor);
+Result<std::unique_ptr<GiFrame>> prepare_gi(const scene::Scene& scene, const GiSettings& settings,
+                                            int width, int height, parallel::Executor& executor);
 // Adds `count` samples per pixel, numbered from acc.samples, to acc (allocated on first use).
 PathCounts render_gi_pass(const GiFrame& frame, const GiSettings& settings, uint32_t count,
                           GiAccumulator& acc, parallel::Executor& executor);
 // One-shot: prepare, settings.spp samples per pixel, image = the mean.
-Result<GiStats> render_gi(const scene::Scene& scene, const GiSettings& settings, int width, int height,
-                          trace::TraceImage& image, GiAccumulator* acc = nullptr);
+Result<GiStats> render_gi(const scene::Scene& scene, const GiSettings& settings, int width,
+                          int height, trace::TraceImage& image, GiAccumulator* acc = nullptr);
 
 }  // namespace candela::light

@@ -9,8 +9,8 @@
 #pragma once
 #include <cstdint>
 
-#include "core/vec.h"
 #include "core/rng.h"
+#include "core/vec.h"
 
 namespace candela::light {
 

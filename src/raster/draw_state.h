@@ -20,11 +20,11 @@ namespace candela::raster {
 //                 checker's colour multiplies them per pixel
 struct VaryingLayout {
   int count = 3;
-  int color = 0;      // lit (Flat, Gouraud) or base (Unlit) colour; -1 in Phong
-  int position = -1;  // Phong: view-space position
-  int normal = -1;    // Phong: view-space normal
-  int base = -1;      // Phong: base colour (material times vertex colour)
-  int uv = -1;        // texture coordinates, when a texture is used
+  int color = 0;             // lit (Flat, Gouraud) or base (Unlit) colour; -1 in Phong
+  int position = -1;         // Phong: view-space position
+  int normal = -1;           // Phong: view-space normal
+  int base = -1;             // Phong: base colour (material times vertex colour)
+  int uv = -1;               // texture coordinates, when a texture is used
   int object_position = -1;  // object space, for the procedural checker
 };
 

@@ -15,7 +15,7 @@ namespace candela::raster {
 struct FrameMemory {
   TransformedVertices vertices;
   std::vector<TriangleSetup> setups;
-  std::vector<float> depth_keys;  // painter's algorithm
+  std::vector<float> depth_keys;           // painter's algorithm
   std::vector<TriangleSetup> transparent;  // alpha-blended triangles, drawn last
   std::vector<float> transparent_keys;
   Bins bins;

@@ -17,12 +17,14 @@ Result<Framebuffer> make_framebuffer(int width, int height, bool count_overdraw,
   if (samples != 1 && samples != 2 && samples != 4 && samples != 8)
     return Error{"", 0, "MSAA takes 1, 2, 4 or 8 samples, not " + std::to_string(samples)};
   if (width < 1 || height < 1)
-    return Error{"", 0, "image size " + std::to_string(width) + "x" + std::to_string(height) +
-                            " is empty or negative"};
+    return Error{"", 0,
+                 "image size " + std::to_string(width) + "x" + std::to_string(height) +
+                     " is empty or negative"};
   if (width > kMaxImageSize || height > kMaxImageSize)
-    return Error{"", 0, "image size " + std::to_string(width) + "x" + std::to_string(height) +
-                            " exceeds the maximum of " + std::to_string(kMaxImageSize) +
-                            " pixels per side"};
+    return Error{"", 0,
+                 "image size " + std::to_string(width) + "x" + std::to_string(height) +
+                     " exceeds the maximum of " + std::to_string(kMaxImageSize) +
+                     " pixels per side"};
   Framebuffer fb;
   fb.width = width;
   fb.height = height;
@@ -57,8 +59,9 @@ Result<Framebuffer> make_framebuffer(int width, int height, bool count_overdraw,
     if (aovs & kAovObjectId) a.object_id.resize(n);
     if (aovs & kAovMaterialId) a.material_id.resize(n);
   } catch (const std::bad_alloc&) {
-    return Error{"", 0, "image buffers of " + std::to_string(width) + "x" + std::to_string(height) +
-                            " do not fit in memory"};
+    return Error{"", 0,
+                 "image buffers of " + std::to_string(width) + "x" + std::to_string(height) +
+                     " do not fit in memory"};
   }
   return fb;
 }
@@ -74,7 +77,9 @@ void clear(Framebuffer& fb, Color background, float depth) {
   std::fill(fb.sample_b.begin(), fb.sample_b.end(), background.z);
   std::fill(fb.sample_depth.begin(), fb.sample_depth.end(), depth);
   AovBuffers& a = fb.aov;
-  const auto zero = [](auto& v) { std::fill(v.begin(), v.end(), typename std::decay_t<decltype(v)>::value_type{}); };
+  const auto zero = [](auto& v) {
+    std::fill(v.begin(), v.end(), typename std::decay_t<decltype(v)>::value_type{});
+  };
   zero(a.depth), zero(a.distance), zero(a.mask), zero(a.object_id), zero(a.material_id);
   for (int c = 0; c < 3; ++c) zero(a.normal_world[c]), zero(a.normal_view[c]), zero(a.albedo[c]);
   zero(a.uv[0]), zero(a.uv[1]);
@@ -86,7 +91,8 @@ void resolve_samples(Framebuffer& fb) {
   const float inv = 1.0f / static_cast<float>(fb.samples);
   for (size_t i = 0; i < n; ++i) {
     float r = 0, g = 0, b = 0;
-    for (size_t k = 0; k < s; ++k) r += fb.sample_r[i * s + k], g += fb.sample_g[i * s + k], b += fb.sample_b[i * s + k];
+    for (size_t k = 0; k < s; ++k)
+      r += fb.sample_r[i * s + k], g += fb.sample_g[i * s + k], b += fb.sample_b[i * s + k];
     fb.r[i] = r * inv, fb.g[i] = g * inv, fb.b[i] = b * inv;
   }
 }

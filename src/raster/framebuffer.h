@@ -38,9 +38,9 @@ struct AovBuffers {
 struct Framebuffer {
   int width = 0, height = 0;
   int tiles_x = 0, tiles_y = 0;
-  std::vector<float> r, g, b;     // linear colour
-  std::vector<float> depth;       // window depth, cleared to the far value 1
-  std::vector<uint16_t> overdraw; // fragments written per pixel (only with count_overdraw)
+  std::vector<float> r, g, b;      // linear colour
+  std::vector<float> depth;        // window depth, cleared to the far value 1
+  std::vector<uint16_t> overdraw;  // fragments written per pixel (only with count_overdraw)
   AovBuffers aov;
   // Multisampling: `samples` colour and depth values per pixel at slot index(x, y) * samples + s,
   // resolved into r, g, b by averaging (resolve_samples). depth then holds the pixel-centre
@@ -73,7 +73,8 @@ template <class T>
 std::vector<T> rows_top_first(const Framebuffer& fb, const std::vector<T>& plane) {
   std::vector<T> out(size_t(fb.width) * fb.height);
   for (int y = 0; y < fb.height; ++y)
-    for (int x = 0; x < fb.width; ++x) out[size_t(fb.height - 1 - y) * fb.width + x] = plane[fb.index(x, y)];
+    for (int x = 0; x < fb.width; ++x)
+      out[size_t(fb.height - 1 - y) * fb.width + x] = plane[fb.index(x, y)];
   return out;
 }
 // Depth of covered pixels (depth < 1) normalised to [0, 255] over [near_value, far_value],

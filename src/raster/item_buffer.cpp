@@ -15,8 +15,8 @@ namespace {
 
 // One window-space triangle: orient, set up (no varyings), scan its box. Stepping one pixel
 // right adds a * kSubpixelOne to an edge function: the same integers `covers` evaluates.
-void draw_window_triangle(ItemBuffer& buf, const WindowVertex& a, const WindowVertex& b, const WindowVertex& c,
-                          uint32_t id) {
+void draw_window_triangle(ItemBuffer& buf, const WindowVertex& a, const WindowVertex& b,
+                          const WindowVertex& c, uint32_t id) {
   const int64_t area = signed_area_fixed(a, b, c);
   if (area == 0) return;  // degenerate after snapping: covers nothing
   TriangleSetup t;
@@ -25,7 +25,8 @@ void draw_window_triangle(ItemBuffer& buf, const WindowVertex& a, const WindowVe
   const EdgeFunction& e0 = t.edge[0];
   const EdgeFunction& e1 = t.edge[1];
   const EdgeFunction& e2 = t.edge[2];
-  const int64_t step0 = e0.a * kSubpixelOne, step1 = e1.a * kSubpixelOne, step2 = e2.a * kSubpixelOne;
+  const int64_t step0 = e0.a * kSubpixelOne, step1 = e1.a * kSubpixelOne,
+                step2 = e2.a * kSubpixelOne;
   const int64_t x0 = pixel_center_fixed(t.min_x);
   for (int j = t.min_y; j <= t.max_y; ++j) {
     const int64_t y = pixel_center_fixed(j);
@@ -71,7 +72,8 @@ void draw_item_triangle(ItemBuffer& buf, const Vec4& a, const Vec4& b, const Vec
   if (poly.count < 3) return;
   for (int k = 0; k < poly.count; ++k)
     if (!to_window(poly.v[k], vp, 0, win[k])) return;
-  for (int k = 1; k + 1 < poly.count; ++k) draw_window_triangle(buf, win[0], win[k], win[k + 1], id);
+  for (int k = 1; k + 1 < poly.count; ++k)
+    draw_window_triangle(buf, win[0], win[k], win[k + 1], id);
 }
 
 }  // namespace candela::raster

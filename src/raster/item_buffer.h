@@ -22,7 +22,7 @@ struct ItemBuffer {
   int width = 0, height = 0;
   std::vector<uint32_t> id;  // row-major, row 0 at the bottom
   std::vector<float> depth;
-  size_t fragments = 0;      // pixel centres covered (depth-tested) since the clear
+  size_t fragments = 0;  // pixel centres covered (depth-tested) since the clear
 };
 
 // Sizes the buffer (reusing its storage) and clears it: id 0, depth 1. width, height in
@@ -30,6 +30,7 @@ struct ItemBuffer {
 void clear_item_buffer(ItemBuffer& buffer, int width, int height);
 
 // Draws triangle (a, b, c), clip space, either winding, with id (> 0 to be told from empty).
-void draw_item_triangle(ItemBuffer& buffer, const Vec4& a, const Vec4& b, const Vec4& c, uint32_t id);
+void draw_item_triangle(ItemBuffer& buffer, const Vec4& a, const Vec4& b, const Vec4& c,
+                        uint32_t id);
 
 }  // namespace candela::raster

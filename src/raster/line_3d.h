@@ -3,15 +3,15 @@
 // homogeneous coordinates (geometry/clip_line.h), divided by w and
 // mapped to window coordinates exactly as geometry/viewport.cpp maps triangle vertices
 // (x right, y up, pixel centres at half-integers, z_win = (z/w + 1) / 2), then rasterized by the
-// sub-pixel DDA of draw2d/line_subpixel.h with z interpolated linearly in screen space (window depth is
-// affine in screen space). plot(x, y, z) gets pixel indices in the pipeline's y-up framebuffer
-// convention and the window depth at the pixel; the caller depth-tests (for --edges: against the
-// shaded surfaces' depth buffer, with a small bias so edges of visible faces win) and writes.
-// Returns false when the segment is entirely outside the view volume.
+// sub-pixel DDA of draw2d/line_subpixel.h with z interpolated linearly in screen space (window
+// depth is affine in screen space). plot(x, y, z) gets pixel indices in the pipeline's y-up
+// framebuffer convention and the window depth at the pixel; the caller depth-tests (for --edges:
+// against the shaded surfaces' depth buffer, with a small bias so edges of visible faces win) and
+// writes. Returns false when the segment is entirely outside the view volume.
 #pragma once
 #include "core/vec.h"
-#include "raster/geometry/clip_line.h"
 #include "draw2d/line_subpixel.h"
+#include "raster/geometry/clip_line.h"
 
 namespace candela::raster {
 

@@ -13,8 +13,8 @@
 #include "parallel/parallel_for.h"
 #include "raster/draw_state.h"
 #include "raster/fragment/output.h"
-#include "raster/frame_memory.h"
 #include "raster/fragment/shade.h"
+#include "raster/frame_memory.h"
 #include "raster/geometry/clip.h"
 #include "raster/geometry/cull.h"
 #include "raster/geometry/vertex_transform.h"
@@ -74,14 +74,16 @@ class FrameRenderer {
     const bool deferred = blend && !painter();
     std::vector<TriangleSetup>& list = deferred ? transparent_ : setups_;
     TriangleSetup& t = list.emplace_back();
-    if (!setup_triangle(a, ccw ? b : c, ccw ? c : b, num_varyings, Viewport{fb_.width, fb_.height}, t,
-                        fb_.samples > 1 ? 1 : 0)) {
+    if (!setup_triangle(a, ccw ? b : c, ccw ? c : b, num_varyings, Viewport{fb_.width, fb_.height},
+                        t, fb_.samples > 1 ? 1 : 0)) {
       list.pop_back();
       return;
     }
     t.draw = draw;
     if (const int at = ctx.draws[draw].layout.position; at >= 0 && wants_exact_depth_) {
-      const auto p = [&](const WindowVertex& v) { return Vec3{v.var[at], v.var[at + 1], v.var[at + 2]}; };
+      const auto p = [&](const WindowVertex& v) {
+        return Vec3{v.var[at], v.var[at + 1], v.var[at + 2]};
+      };
       const Vec3 n = normalize(cross(p(b) - p(a), p(c) - p(a)));
       t.view_normal = n;
       t.view_d = dot(n, p(a));
@@ -92,7 +94,8 @@ class FrameRenderer {
       (deferred ? transparent_keys_ : depth_keys_).push_back(a.z + b.z + c.z);
       return;
     }
-    stats_.tile_bins += static_cast<size_t>(bin_triangle(bins_, t, static_cast<uint32_t>(setups_.size() - 1)));
+    stats_.tile_bins +=
+        static_cast<size_t>(bin_triangle(bins_, t, static_cast<uint32_t>(setups_.size() - 1)));
     if (setups_.size() >= kSetupBatch) flush();
   }
 
@@ -101,7 +104,8 @@ class FrameRenderer {
   void sort_back_to_front(std::vector<TriangleSetup>& list, std::vector<float>& keys) {
     std::vector<uint32_t> order(list.size());
     std::iota(order.begin(), order.end(), 0u);
-    std::stable_sort(order.begin(), order.end(), [&](uint32_t i, uint32_t j) { return keys[i] > keys[j]; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](uint32_t i, uint32_t j) { return keys[i] > keys[j]; });
     setups_.clear();
     bins_.clear();
     for (uint32_t i : order) setups_.push_back(list[i]);
@@ -205,7 +209,8 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   RasterStats stats;
   const auto cam = scene::camera_matrices(scene.camera, float(fb.width) / float(fb.height));
   if (!cam) return cam.error();
-  if (scene.materials.empty()) return Error{"", 0, "scene has no materials (index 0 is the default)"};
+  if (scene.materials.empty())
+    return Error{"", 0, "scene has no materials (index 0 is the default)"};
 
   parallel::Executor executor(settings.threads);
   const std::vector<shading::ShadingLight> lights =
@@ -231,7 +236,8 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   frame.ctx.depth_func = frame.painter() ? DepthFunc::Always : settings.depth_func;
   frame.ctx.depth_write = !frame.painter();
   frame.ctx.world_from_view = inverse(cam->view_from_world).value_or(Mat4{});
-  frame.ctx.view_ray_scale = {1.0f / cam->clip_from_view.m[0][0], 1.0f / cam->clip_from_view.m[1][1]};
+  frame.ctx.view_ray_scale = {1.0f / cam->clip_from_view.m[0][0],
+                              1.0f / cam->clip_from_view.m[1][1]};
   frame.ctx.orthographic = ortho;
   frame.wants_exact_depth_ = (fb.aov.enabled & (kAovDepth | kAovDistance)) != 0;
 
@@ -261,7 +267,8 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
     draw.material = &scene.materials[inst.material];
     draw.shading = shading_for(*draw.material, mesh, settings);
     const auto texture_of = [&](const scene::TextureRef& ref) -> const scene::Texture* {
-      return ref.valid() && ref.texture < scene.textures.size() ? &scene.textures[ref.texture] : nullptr;
+      return ref.valid() && ref.texture < scene.textures.size() ? &scene.textures[ref.texture]
+                                                                : nullptr;
     };
     draw.color_texture = texture_of(draw.material->color_texture);
     draw.emissive_texture = texture_of(draw.material->emissive_texture);
@@ -339,7 +346,8 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
           for (int k = 0; k < 3; ++k) set_face(win[k].var);
           frame.emit(win[0], win[1], win[2], draw_index, two_sided, nv, draw.blend);
         } else {
-          frame.emit(tv.window[i0], tv.window[i1], tv.window[i2], draw_index, two_sided, nv, draw.blend);
+          frame.emit(tv.window[i0], tv.window[i1], tv.window[i2], draw_index, two_sided, nv,
+                     draw.blend);
         }
         continue;
       }

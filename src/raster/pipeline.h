@@ -43,17 +43,17 @@ struct RasterStats {
   size_t instances = 0, instances_culled = 0, instances_inside = 0, instances_intersecting = 0;
   size_t vertices = 0;
   size_t triangles_submitted = 0;
-  size_t triangles_invalid = 0;      // NaN/inf coordinates or bad indices
-  size_t triangles_degenerate = 0;   // zero snapped area
-  size_t triangles_culled = 0;       // back (or front) faces
-  size_t triangles_clipped = 0;      // sent through the clipper
+  size_t triangles_invalid = 0;        // NaN/inf coordinates or bad indices
+  size_t triangles_degenerate = 0;     // zero snapped area
+  size_t triangles_culled = 0;         // back (or front) faces
+  size_t triangles_clipped = 0;        // sent through the clipper
   size_t triangles_clip_rejected = 0;  // entirely outside one plane
   size_t triangles_from_clipping = 0;  // produced by fanning clipped polygons
-  size_t triangles_rasterized = 0;   // set up and binned
-  size_t tile_bins = 0;              // (triangle, tile) pairs
-  size_t fragments_covered = 0;      // pixel centres inside a triangle
+  size_t triangles_rasterized = 0;     // set up and binned
+  size_t tile_bins = 0;                // (triangle, tile) pairs
+  size_t fragments_covered = 0;        // pixel centres inside a triangle
   size_t depth_failures = 0;
-  size_t fragments_discarded = 0;    // alpha test (MASK materials)
+  size_t fragments_discarded = 0;  // alpha test (MASK materials)
   size_t fragments_shaded = 0;
   size_t edges_drawn = 0, edge_pixels = 0;  // --wireframe / --edges
   double ms_vertex = 0, ms_geometry = 0, ms_raster = 0, ms_total = 0;

@@ -25,16 +25,18 @@ WireframeStats draw_wireframe(const scene::Scene& scene, const scene::CameraMatr
     }
     seen.clear();
     const auto edge = [&](uint32_t a, uint32_t b) {
-      if (a >= clip.size() || b >= clip.size() || !is_finite(clip[a]) || !is_finite(clip[b])) return;
+      if (a >= clip.size() || b >= clip.size() || !is_finite(clip[a]) || !is_finite(clip[b]))
+        return;
       const uint64_t key = uint64_t{std::min(a, b)} << 32 | std::max(a, b);
       if (!seen.insert(key).second) return;
       ++stats.edges;
-      raster::draw_clip_space_line(clip[a], clip[b], fb.width, fb.height, [&](int x, int y, double z) {
-        const size_t i = fb.index(x, y);
-        if (depth_test && !(static_cast<float>(z) <= fb.depth[i] + kEdgeDepthBias)) return;
-        fb.r[i] = color.x, fb.g[i] = color.y, fb.b[i] = color.z;
-        ++stats.pixels;
-      });
+      raster::draw_clip_space_line(
+          clip[a], clip[b], fb.width, fb.height, [&](int x, int y, double z) {
+            const size_t i = fb.index(x, y);
+            if (depth_test && !(static_cast<float>(z) <= fb.depth[i] + kEdgeDepthBias)) return;
+            fb.r[i] = color.x, fb.g[i] = color.y, fb.b[i] = color.z;
+            ++stats.pixels;
+          });
     };
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
       edge(mesh.indices[t], mesh.indices[t + 1]);

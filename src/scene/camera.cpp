@@ -101,7 +101,7 @@ Result<bool> set_opencv(Camera& camera, const OpenCvCamera& cv) {
   camera.opencv = cv;
   camera.projection = Projection::Perspective;
   camera.eye = transform_point(world_from_camera, {0, 0, 0});
-  camera.target = transform_point(world_from_camera, {0, 0, 1});       // OpenCV looks down +z
+  camera.target = transform_point(world_from_camera, {0, 0, 1});           // OpenCV looks down +z
   camera.up = normalize(transform_vector(world_from_camera, {0, -1, 0}));  // and y is down
   camera.fov_y_deg = 2 * std::atan(static_cast<float>(cv.height) / (2 * cv.fy)) * 180.0f / kPi;
   return true;

@@ -21,8 +21,12 @@ struct Vec2d {
   friend constexpr Vec2d operator*(double s, Vec2d a) { return {a.x * s, a.y * s}; }
   friend constexpr bool operator==(Vec2d, Vec2d) = default;
 };
-constexpr double dot(Vec2d a, Vec2d b) { return a.x * b.x + a.y * b.y; }
-constexpr double cross(Vec2d a, Vec2d b) { return a.x * b.y - a.y * b.x; }
+constexpr double dot(Vec2d a, Vec2d b) {
+  return a.x * b.x + a.y * b.y;
+}
+constexpr double cross(Vec2d a, Vec2d b) {
+  return a.x * b.y - a.y * b.x;
+}
 
 // 2D affine map p' = (a*x + c*y + e, b*x + d*y + f), the SVG matrix(a b c d e f) order.
 struct Affine2 {
@@ -33,7 +37,7 @@ struct Affine2 {
 };
 // (l * r) applies r first, then l.
 constexpr Affine2 operator*(const Affine2& l, const Affine2& r) {
-  return {l.a * r.a + l.c * r.b, l.b * r.a + l.d * r.b, l.a * r.c + l.c * r.d,
+  return {l.a * r.a + l.c * r.b, l.b * r.a + l.d * r.b,       l.a * r.c + l.c * r.d,
           l.b * r.c + l.d * r.d, l.a * r.e + l.c * r.f + l.e, l.b * r.e + l.d * r.f + l.f};
 }
 
@@ -60,7 +64,7 @@ struct Rgba {
 
 struct StrokeStyle {
   Rgba color;
-  double width = 1;        // in user space after the transform (scaled by sqrt|det|)
+  double width = 1;  // in user space after the transform (scaled by sqrt|det|)
   LineJoin join = LineJoin::Miter;
   LineCap cap = LineCap::Butt;
   double miter_limit = 4;  // SVG default: miter length / width beyond which a bevel is used
@@ -74,8 +78,8 @@ struct DrawItem {
 };
 
 struct Drawing {
-  double width = 0, height = 0;          // intrinsic size in pixels (svg width/height)
-  double view_x = 0, view_y = 0;         // viewBox origin, user units
+  double width = 0, height = 0;            // intrinsic size in pixels (svg width/height)
+  double view_x = 0, view_y = 0;           // viewBox origin, user units
   double view_width = 0, view_height = 0;  // viewBox size, user units (> 0)
   std::vector<DrawItem> items;
 };

@@ -2,10 +2,10 @@
 // scene is in view. The bounding sphere of the world-space bounds (mesh bounds through each
 // instance's transform, finite positions only) is fitted into the narrower field of view:
 // distance = radius / sin(fov / 2).
+#include "scene/frame_scene.h"
+
 #include <algorithm>
 #include <cmath>
-
-#include "scene/frame_scene.h"
 
 namespace candela::scene {
 
@@ -23,7 +23,8 @@ void frame_scene_default(scene::Scene& scene, float aspect) {
       if (is_finite(p)) world.extend(p);
     }
   }
-  if (world.empty() || !is_finite(world.lo) || !is_finite(world.hi)) world = {{-1, -1, -1}, {1, 1, 1}};
+  if (world.empty() || !is_finite(world.lo) || !is_finite(world.hi))
+    world = {{-1, -1, -1}, {1, 1, 1}};
   const Sphere s = bounding_sphere(world);
   const float radius = std::max(s.radius, 1e-3f);
   constexpr float kFovY = 45.0f;
@@ -41,7 +42,8 @@ void frame_scene_default(scene::Scene& scene, float aspect) {
   cam.far = (distance + radius) * 2.0f;
   scene.camera = cam;
   if (scene.lights.empty())
-    scene.lights.push_back(scene::DirectionalLight{normalize(Vec3{0.5f, -1.0f, -0.8f}), {1, 1, 1}, 1});
+    scene.lights.push_back(
+        scene::DirectionalLight{normalize(Vec3{0.5f, -1.0f, -0.8f}), {1, 1, 1}, 1});
 }
 
 }  // namespace candela::scene

@@ -63,15 +63,15 @@ enum class BsdfKind : uint8_t { Auto, Diffuse, Glossy, Mirror, Dielectric };
 // I = ka*Ia*C + sum_lights (kd*max(0,N.L)*C + ks*max(0,R.V or N.H)^shininess*S) * light.
 struct Material {
   std::string name = "default";
-  Color color{0.8f, 0.8f, 0.8f};     // diffuse (and ambient) reflectance, linear
+  Color color{0.8f, 0.8f, 0.8f};  // diffuse (and ambient) reflectance, linear
   Color specular_color{1, 1, 1};
-  float ka = 1.0f;                    // ambient coefficient, times the scene's ambient light
+  float ka = 1.0f;  // ambient coefficient, times the scene's ambient light
   float kd = 1.0f;
   float ks = 0.0f;
   float shininess = 32.0f;
-  bool blinn = true;                  // Blinn-Phong half vector instead of the reflected ray
+  bool blinn = true;  // Blinn-Phong half vector instead of the reflected ray
   ShadingMode shading = ShadingMode::Phong;
-  bool two_sided = false;             // never culled; back faces lit with the flipped normal
+  bool two_sided = false;  // never culled; back faces lit with the flipped normal
   // Used by the ray tracer (recursive reflection and refraction).
   float reflectivity = 0.0f;
   float transparency = 0.0f;
@@ -82,13 +82,13 @@ struct Material {
   float checker_size = 0.0f;
   Color checker_color{0.1f, 0.1f, 0.1f};
   // Textures and transparency (glTF metal-roughness mapped onto the model above, OBJ map_Kd).
-  TextureRef color_texture;           // multiplies color; its alpha multiplies opacity
-  TextureRef normal_texture;          // tangent-space normal map
+  TextureRef color_texture;   // multiplies color; its alpha multiplies opacity
+  TextureRef normal_texture;  // tangent-space normal map
   TextureRef emissive_texture;
-  Color emissive{0, 0, 0};            // added after lighting
-  float opacity = 1.0f;               // alpha, times the texture's and the vertex colour's
+  Color emissive{0, 0, 0};  // added after lighting
+  float opacity = 1.0f;     // alpha, times the texture's and the vertex colour's
   AlphaMode alpha_mode = AlphaMode::Opaque;
-  float alpha_cutoff = 0.5f;          // Mask: fragments with alpha below are discarded
+  float alpha_cutoff = 0.5f;                // Mask: fragments with alpha below are discarded
   float metallic = 0.0f, roughness = 1.0f;  // the glTF factors ks..reflectivity came from
   // glTF metallicRoughnessTexture (linear; B = metallic, G = roughness, times the factors
   // above): where set, both renderers re-derive specular_color, ks, shininess and reflectivity
@@ -148,8 +148,8 @@ struct Camera {
   Vec3 target{0, 0, 0};
   Vec3 up{0, 1, 0};
   Projection projection = Projection::Perspective;
-  float fov_y_deg = 45;       // perspective: vertical field of view
-  float ortho_height = 2;     // orthographic: height of the view volume in world units
+  float fov_y_deg = 45;    // perspective: vertical field of view
+  float ortho_height = 2;  // orthographic: height of the view volume in world units
   float near = 0.1f;
   float far = 100.0f;
   // When set, replaces eye/target/up/fov in camera_matrices (eye, target, up and fov_y_deg are
@@ -177,11 +177,11 @@ struct ImageSettings {
 // u in [i, i+1)/width, v in [j, j+1)/height; v = 0 is the zenith (+y), v = 1 the nadir, and
 // u = 0.5 looks toward -z with u growing toward +x (docs/scene-format.md).
 struct EnvironmentMap {
-  std::string name;             // the file, for messages
+  std::string name;  // the file, for messages
   int width = 0, height = 0;
-  std::vector<Color> texels;    // linear radiance, row-major, top row (+y, the zenith) first
-  float intensity = 1;          // multiplies every texel
-  float rotation_deg = 0;       // turns the map about +y (counter-clockwise seen from above)
+  std::vector<Color> texels;  // linear radiance, row-major, top row (+y, the zenith) first
+  float intensity = 1;        // multiplies every texel
+  float rotation_deg = 0;     // turns the map about +y (counter-clockwise seen from above)
 };
 
 struct Scene {
@@ -216,7 +216,7 @@ struct Instance {
 constexpr size_t kMaxInstances = size_t{1} << 22;
 struct FlattenResult {
   std::vector<Instance> instances;
-  size_t edges_cut = 0;       // cycles and references to nodes that do not exist
+  size_t edges_cut = 0;          // cycles and references to nodes that do not exist
   size_t instances_dropped = 0;  // past kMaxInstances
 };
 FlattenResult flatten(const Scene& scene);

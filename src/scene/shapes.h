@@ -6,7 +6,7 @@
 
 namespace candela::scene {
 
-Mesh make_cube(float size = 1);                                   // [-size/2, size/2]^3
+Mesh make_cube(float size = 1);  // [-size/2, size/2]^3
 Mesh make_uv_sphere(float radius = 1, int segments = 32, int rings = 16);
 Mesh make_plane(float size_x = 1, float size_z = 1, int divisions = 1);  // in y = 0, facing +y
 Mesh make_disk(float radius = 0.5f, int segments = 64);  // a fan in y = 0, facing +y

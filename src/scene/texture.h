@@ -23,7 +23,7 @@ struct MipLevel {
 };
 
 struct Texture {
-  std::string name;          // file or glTF image name, for messages
+  std::string name;              // file or glTF image name, for messages
   std::vector<MipLevel> levels;  // levels[0] is the full image; box-filtered down to 1x1
 };
 

@@ -19,10 +19,10 @@ namespace candela::shading {
 // intensity, cosines precomputed.
 struct ShadingLight {
   enum class Kind : uint8_t { Directional, Point, Spot } kind = Kind::Directional;
-  Vec3 position;       // point and spot
-  Vec3 to_light;       // directional: unit vector toward the light
-  Vec3 spot_axis;      // spot: unit vector along which the light shines
-  Color radiance;      // colour * intensity
+  Vec3 position;   // point and spot
+  Vec3 to_light;   // directional: unit vector toward the light
+  Vec3 spot_axis;  // spot: unit vector along which the light shines
+  Color radiance;  // colour * intensity
   scene::Attenuation attenuation;
   float cos_inner = 1, cos_outer = 1;
 };

@@ -63,8 +63,10 @@ scene::Texel sample_bilinear(const scene::MipLevel& l, const scene::TextureRef& 
   const int64_t i0 = floor_index(x), j0 = floor_index(y);
   const float fx = static_cast<float>(std::clamp(x, -kMaxCoord, kMaxCoord) - double(i0));
   const float fy = static_cast<float>(std::clamp(y, -kMaxCoord, kMaxCoord) - double(j0));
-  const int64_t xa = wrap_index(i0, l.width, ref.wrap_s), xb = wrap_index(i0 + 1, l.width, ref.wrap_s);
-  const int64_t ya = wrap_index(j0, l.height, ref.wrap_t), yb = wrap_index(j0 + 1, l.height, ref.wrap_t);
+  const int64_t xa = wrap_index(i0, l.width, ref.wrap_s),
+                xb = wrap_index(i0 + 1, l.width, ref.wrap_s);
+  const int64_t ya = wrap_index(j0, l.height, ref.wrap_t),
+                yb = wrap_index(j0 + 1, l.height, ref.wrap_t);
   const scene::Texel lo = mix(texel(l, xa, ya), texel(l, xb, ya), fx);
   const scene::Texel hi = mix(texel(l, xa, yb), texel(l, xb, yb), fx);
   return mix(lo, hi, fy);
@@ -80,7 +82,8 @@ Vec2 apply_uv_transform(const scene::UvTransform& t, Vec2 uv) {
 
 float texture_lod(const scene::Texture& tex, Vec2 duv_dx, Vec2 duv_dy) {
   if (tex.levels.empty()) return 0;
-  const float w = static_cast<float>(tex.levels[0].width), h = static_cast<float>(tex.levels[0].height);
+  const float w = static_cast<float>(tex.levels[0].width),
+              h = static_cast<float>(tex.levels[0].height);
   const float ax = duv_dx.x * w, ay = duv_dx.y * h, bx = duv_dy.x * w, by = duv_dy.y * h;
   const float rho = std::sqrt(std::max(ax * ax + ay * ay, bx * bx + by * by));
   if (!std::isfinite(rho)) return static_cast<float>(tex.levels.size() - 1);
@@ -137,8 +140,8 @@ void build_mipmaps(scene::Texture& tex) {
             sum.r += t.r, sum.g += t.g, sum.b += t.b, sum.a += t.a;
           }
         const float n = static_cast<float>((y1 - y0 + 1) * (x1 - x0 + 1));
-        dst.texels[static_cast<size_t>(j) * static_cast<size_t>(dst.width) + static_cast<size_t>(i)] =
-            {sum.r / n, sum.g / n, sum.b / n, sum.a / n};
+        dst.texels[static_cast<size_t>(j) * static_cast<size_t>(dst.width) +
+                   static_cast<size_t>(i)] = {sum.r / n, sum.g / n, sum.b / n, sum.a / n};
       }
     }
     tex.levels.push_back(std::move(dst));

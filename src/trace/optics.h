@@ -9,7 +9,9 @@
 namespace candela::trace {
 
 // d reflected about n: d - 2 (d.n) n.
-inline Vec3 reflect(Vec3 d, Vec3 n) { return d - n * (2 * dot(d, n)); }
+inline Vec3 reflect(Vec3 d, Vec3 n) {
+  return d - n * (2 * dot(d, n));
+}
 
 // The refracted direction of unit d through a surface with unit normal n facing the incident
 // side, eta = n_incident / n_transmitted; empty past the critical angle (total internal

@@ -13,8 +13,8 @@ float sample_tent(float u) {
   return 1 - std::sqrt(2 - 2 * u);
 }
 
-Vec2 pixel_sample_offset(uint32_t x, uint32_t y, uint32_t sample, uint32_t samples,
-                         uint64_t seed, PixelFilter filter) {
+Vec2 pixel_sample_offset(uint32_t x, uint32_t y, uint32_t sample, uint32_t samples, uint64_t seed,
+                         PixelFilter filter) {
   if (samples <= 1) return {0, 0};
   const uint32_t gx = static_cast<uint32_t>(std::ceil(std::sqrt(static_cast<double>(samples))));
   const uint32_t gy = (samples + gx - 1) / gx;

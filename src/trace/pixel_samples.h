@@ -13,8 +13,8 @@ namespace candela::trace {
 
 enum class PixelFilter : uint8_t { Box, Tent };
 
-Vec2 pixel_sample_offset(uint32_t x, uint32_t y, uint32_t sample, uint32_t samples,
-                         uint64_t seed, PixelFilter filter);
+Vec2 pixel_sample_offset(uint32_t x, uint32_t y, uint32_t sample, uint32_t samples, uint64_t seed,
+                         PixelFilter filter);
 
 // The tent warp of one coordinate: u in [0, 1) to x in [-1, 1] with density 1 - |x|.
 float sample_tent(float u);

@@ -26,6 +26,8 @@ constexpr float gamma(int n) {
   return (n * u) / (1 - n * u);
 }
 
-inline Vec3 abs(Vec3 v) { return {std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)}; }
+inline Vec3 abs(Vec3 v) {
+  return {std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)};
+}
 
 }  // namespace candela::trace

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "core/fixed.h"
-#include "core/timer.h"
 #include "core/srgb.h"
+#include "core/timer.h"
 #include "trace/camera_rays.h"
 
 namespace candela::trace {
@@ -16,8 +16,9 @@ namespace candela::trace {
 Result<TraceStats> render_trace(const scene::Scene& scene, const TraceSettings& settings, int width,
                                 int height, TraceImage& image) {
   if (width < 1 || height < 1 || width > kMaxImageSize || height > kMaxImageSize)
-    return Error{"", 0, "image size " + std::to_string(width) + "x" + std::to_string(height) +
-                            " must be between 1 and " + std::to_string(kMaxImageSize) + " per side"};
+    return Error{"", 0,
+                 "image size " + std::to_string(width) + "x" + std::to_string(height) +
+                     " must be between 1 and " + std::to_string(kMaxImageSize) + " per side"};
   if (settings.spp < 1 || settings.spp > kMaxSpp)
     return Error{"", 0, "--spp must be between 1 and " + std::to_string(kMaxSpp)};
   if (settings.max_depth < 0 || settings.max_depth > kMaxTraceDepth)
@@ -58,12 +59,13 @@ Result<TraceStats> render_trace(const scene::Scene& scene, const TraceSettings& 
         for (int x = x0; x < std::min(x0 + kTraceTile, width); ++x) {
           Color sum;
           for (uint32_t i = 0; i < spp; ++i) {
-            const Vec2 off = pixel_sample_offset(static_cast<uint32_t>(x), static_cast<uint32_t>(y), i,
-                                                 spp, settings.seed, settings.filter);
+            const Vec2 off = pixel_sample_offset(static_cast<uint32_t>(x), static_cast<uint32_t>(y),
+                                                 i, spp, settings.seed, settings.filter);
             const Ray ray = camera_ray(*camera, static_cast<float>(x) + 0.5f + off.x,
                                        static_cast<float>(y) + 0.5f + off.y);
             ++counts.primary;
-            sum += whitted_radiance(*ts, ws, ray, camera_ray_cone(cone, ray), 0, 1.0f, counts, scratch);
+            sum += whitted_radiance(*ts, ws, ray, camera_ray_cone(cone, ray), 0, 1.0f, counts,
+                                    scratch);
           }
           image.pixels[size_t(row) * width + x] = sum * inv_spp;
         }

@@ -11,9 +11,9 @@
 #include "core/image.h"
 #include "core/result.h"
 #include "scene/scene.h"
-#include "trace/whitted.h"
 #include "trace/pixel_samples.h"
 #include "trace/trace_scene.h"
+#include "trace/whitted.h"
 
 namespace candela::trace {
 

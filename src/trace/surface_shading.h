@@ -14,11 +14,11 @@
 #pragma once
 #include <cstdint>
 
+#include "core/rng.h"
 #include "shading/checker.h"
 #include "shading/metal_roughness.h"
 #include "trace/ray_cone.h"
 #include "trace/ray_offset.h"
-#include "core/rng.h"
 #include "trace/trace_scene.h"
 
 namespace candela::trace {

@@ -40,9 +40,10 @@ Vec3 transform_point_error(const Mat4& m, Vec3 p, Vec3 e) {
   Vec3 out;
   for (int i = 0; i < 3; ++i) {
     const float* r = m.m[i];
-    out[i] = (gamma(3) + 1) * (std::fabs(r[0]) * e.x + std::fabs(r[1]) * e.y + std::fabs(r[2]) * e.z) +
-             gamma(3) * (std::fabs(r[0] * p.x) + std::fabs(r[1] * p.y) + std::fabs(r[2] * p.z) +
-                         std::fabs(r[3]));
+    out[i] =
+        (gamma(3) + 1) * (std::fabs(r[0]) * e.x + std::fabs(r[1]) * e.y + std::fabs(r[2]) * e.z) +
+        gamma(3) * (std::fabs(r[0] * p.x) + std::fabs(r[1] * p.y) + std::fabs(r[2] * p.z) +
+                    std::fabs(r[3]));
   }
   return out;
 }
@@ -54,7 +55,8 @@ Result<TraceScene> build_trace_scene(const scene::Scene& sc, AccelKind accel, bo
   for (const scene::Material& m : sc.materials)
     if (!(m.ior > 0) || !std::isfinite(m.ior))
       return Error{"", 0,
-                   "material \"" + m.name + "\": the index of refraction must be greater than 0 (got " +
+                   "material \"" + m.name +
+                       "\": the index of refraction must be greater than 0 (got " +
                        std::to_string(m.ior) + ")"};
   TraceScene s;
   s.scene = &sc;
@@ -82,7 +84,9 @@ Result<TraceScene> build_trace_scene(const scene::Scene& sc, AccelKind accel, bo
     ti.material = inst.material < sc.materials.size() ? inst.material : 0;
     {
       const scene::Material& mat = sc.materials[ti.material];
-      const auto has = [&](const scene::TextureRef& r) { return r.valid() && r.texture < sc.textures.size(); };
+      const auto has = [&](const scene::TextureRef& r) {
+        return r.valid() && r.texture < sc.textures.size();
+      };
       ti.textured = has(mat.color_texture) || has(mat.normal_texture) ||
                     has(mat.emissive_texture) || has(mat.metallic_roughness_texture) ||
                     has(mat.occlusion_texture);
@@ -118,8 +122,9 @@ Result<TraceScene> build_trace_scene(const scene::Scene& sc, AccelKind accel, bo
   std::vector<Bounds3> boxes;
   boxes.reserve(s.instances.size());
   for (const TraceInstance& ti : s.instances)
-    boxes.push_back(transform_bounds(
-        ti.world_from_object, ti.accel == kNoHit ? shape_bounds(ti.shape) : s.meshes[ti.accel].bounds));
+    boxes.push_back(transform_bounds(ti.world_from_object, ti.accel == kNoHit
+                                                               ? shape_bounds(ti.shape)
+                                                               : s.meshes[ti.accel].bounds));
   if (accel != AccelKind::None) {
     BvhBuildStats st;
     s.top = build_bvh(boxes, executor, &st);
@@ -176,7 +181,8 @@ namespace {
   return true;
 }
 
-[[gnu::always_inline]] inline bool occluded_instance(const TraceScene& s, uint32_t i, const Ray& ray) {
+[[gnu::always_inline]] inline bool occluded_instance(const TraceScene& s, uint32_t i,
+                                                     const Ray& ray) {
   const TraceInstance& ti = s.instances[i];
   if (ti.alpha_tested) return occluded_alpha_tested(s, i, ray);
   const Vec3 o = transform_point(ti.object_from_world, ray.o);
@@ -195,7 +201,8 @@ bool intersect(const TraceScene& s, const Ray& ray, SceneHit& hit) {
   } else {
     const BoxRay br = make_box_ray(ray.o, ray.d);
     traverse(s.top, br, hit.t, [&](uint32_t first, uint32_t count) {
-      for (uint32_t k = first; k < first + count; ++k) intersect_instance(s, s.top.order[k], ray, hit);
+      for (uint32_t k = first; k < first + count; ++k)
+        intersect_instance(s, s.top.order[k], ray, hit);
       return false;
     });
   }
@@ -243,11 +250,13 @@ SurfacePoint surface_point(const TraceScene& s, const Ray& ray, const SceneHit& 
     ng_obj = cross(p1 - p0, p2 - p0);
     ns_obj = ng_obj;
     if (m.normals.size() == m.positions.size()) {
-      const Vec3 n = m.normals[idx[0]] * hit.b0 + m.normals[idx[1]] * hit.b1 + m.normals[idx[2]] * hit.b2;
+      const Vec3 n =
+          m.normals[idx[0]] * hit.b0 + m.normals[idx[1]] * hit.b1 + m.normals[idx[2]] * hit.b2;
       if (dot(n, n) > 0 && is_finite(n)) ns_obj = n;  // zero-length normals: the face normal
     }
     if (m.colors.size() == m.positions.size())
-      sp.vertex_color = m.colors[idx[0]] * hit.b0 + m.colors[idx[1]] * hit.b1 + m.colors[idx[2]] * hit.b2;
+      sp.vertex_color =
+          m.colors[idx[0]] * hit.b0 + m.colors[idx[1]] * hit.b1 + m.colors[idx[2]] * hit.b2;
     if (m.uvs.size() == m.positions.size()) {
       const Vec2 uv0 = m.uvs[idx[0]], uv1 = m.uvs[idx[1]], uv2 = m.uvs[idx[2]];
       sp.uv = uv0 * hit.b0 + uv1 * hit.b1 + uv2 * hit.b2;

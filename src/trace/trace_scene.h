@@ -45,7 +45,7 @@ struct TraceScene {
   AccelKind accel = AccelKind::Bvh;
   std::vector<MeshAccel> meshes;
   std::vector<TraceInstance> instances;
-  Bvh top;  // over instances; leaves index top.order
+  Bvh top;                                    // over instances; leaves index top.order
   std::vector<shading::ShadingLight> lights;  // world space
   SceneBuildStats stats;
 };
@@ -71,10 +71,10 @@ bool occluded(const TraceScene& s, const Ray& ray);
 
 // What shading needs at a hit, in world space.
 struct SurfacePoint {
-  Vec3 p, p_error;      // point and its absolute error bound per axis
-  Vec3 ng;              // unit geometric normal (winding / outward)
-  Vec3 ns;              // unit shading normal (interpolated), same orientation as ng
-  Vec3 p_object;        // for object-space textures
+  Vec3 p, p_error;  // point and its absolute error bound per axis
+  Vec3 ng;          // unit geometric normal (winding / outward)
+  Vec3 ns;          // unit shading normal (interpolated), same orientation as ng
+  Vec3 p_object;    // for object-space textures
   Vec2 uv;
   Color vertex_color{1, 1, 1};
   scene::MaterialId material = 0;

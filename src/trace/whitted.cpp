@@ -36,7 +36,8 @@ void visible_lights(const TraceScene& s, const SurfacePoint& sp, Vec3 ng, Vec3 n
     }
     if (dot(ns, l) <= 0) continue;
     shadow.o = offset_ray_origin(sp.p, sp.p_error, ng, l);
-    if (light.kind != shading::ShadingLight::Kind::Directional) shadow.d = light.position - shadow.o;
+    if (light.kind != shading::ShadingLight::Kind::Directional)
+      shadow.d = light.position - shadow.o;
     ++counts.shadow;
     if (!occluded(s, shadow)) out.push_back(light);
   }
@@ -62,7 +63,8 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
   const Color base = sh.base;
   const float kt = m.transparency, kr = sh.spec.reflectivity;
   // Blend: the surface takes alpha of the result, the ray continuing behind it the rest.
-  const bool blend = m.alpha_mode == scene::AlphaMode::Blend && sh.alpha < 1 && layer < kMaxAlphaLayers;
+  const bool blend =
+      m.alpha_mode == scene::AlphaMode::Blend && sh.alpha < 1 && layer < kMaxAlphaLayers;
   const float coverage = blend ? std::fmax(sh.alpha, 0.0f) : 1.0f;
   const RayCone out_cone = continue_cone(cone, h.distance);
 
@@ -111,15 +113,16 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
   if (!front && kt > 0) {  // the ray travelled inside this medium for distance t
     const Color& a = m.absorption;
     if (a.x > 0 || a.y > 0 || a.z > 0)
-      result = result * Color{std::exp(-a.x * hit.t), std::exp(-a.y * hit.t), std::exp(-a.z * hit.t)};
+      result =
+          result * Color{std::exp(-a.x * hit.t), std::exp(-a.y * hit.t), std::exp(-a.z * hit.t)};
   }
   if (blend) {  // after this surface's lights and branches are done with scratch.visible[depth]
     Ray behind = h.segment;
     behind.o = offset_ray_origin(sp.p, sp.p_error, sp.ng, ray.d);
     behind.t_max -= hit.t;
     ++counts.alpha;
-    const Color continued =
-        whitted_radiance(s, settings, behind, out_cone, depth, weight * (1 - coverage), counts, scratch, layer + 1);
+    const Color continued = whitted_radiance(s, settings, behind, out_cone, depth,
+                                             weight * (1 - coverage), counts, scratch, layer + 1);
     result = result * coverage + continued * (1 - coverage);
   }
   if (!is_finite(result)) {

@@ -25,7 +25,8 @@ inline ImageDiff compare(const Image8& a, const Image8& b) {
   for (size_t p = 0; p < pixels; ++p) {
     int worst = 0;
     for (int c = 0; c < a.channels; ++c) {
-      const int diff = std::abs(int(a.pixels[p * a.channels + c]) - int(b.pixels[p * a.channels + c]));
+      const int diff =
+          std::abs(int(a.pixels[p * a.channels + c]) - int(b.pixels[p * a.channels + c]));
       sum += double(diff) * diff;
       worst = std::max(worst, diff);
     }

@@ -1,13 +1,13 @@
 // The command line as a user meets it: exit status 0 / 1 (bad input, message naming the file
 // and the problem) / 2 (usage), and the files it writes.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
 
 #include "io/image_file.h"
 
@@ -34,7 +34,9 @@ CliRun run(const std::string& args) {
   return r;
 }
 
-fs::path temp(const std::string& name) { return fs::temp_directory_path() / ("candela_cli_" + name); }
+fs::path temp(const std::string& name) {
+  return fs::temp_directory_path() / ("candela_cli_" + name);
+}
 
 TEST(Cli, RendersTheBuiltInDemoWithStats) {
   const fs::path out = temp("demo.png");
@@ -50,8 +52,8 @@ TEST(Cli, RendersTheBuiltInDemoWithStats) {
 
 TEST(Cli, WritesTheDepthImageAndPrintsItsRange) {
   const fs::path out = temp("ex.png"), depth = temp("depth.png");
-  const CliRun r = run("render " + std::string(CANDELA_EXAMPLES) + "/tables.json -o " + out.string() +
-                    " --width 64 --height 48 --depth " + depth.string());
+  const CliRun r = run("render " + std::string(CANDELA_EXAMPLES) + "/tables.json -o " +
+                       out.string() + " --width 64 --height 48 --depth " + depth.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("depth:"), std::string::npos);
   auto img = io::read_png(depth.string(), 1);
@@ -105,14 +107,16 @@ TEST(Cli, EveryOptionCombinationRenders) {
                            "--cull front --front-face cw", "--shading flat", "--shading gouraud",
                            "--shading unlit", "--depth-func lequal", "--threads 1", "--threads 3",
                            "--wireframe", "--edges", "--edges --aa msaa4"}) {
-    const CliRun r = run(std::string("render -o ") + temp("opt.png").string() + " --width 64 --height 36 " + opts);
+    const CliRun r = run(std::string("render -o ") + temp("opt.png").string() +
+                         " --width 64 --height 36 " + opts);
     EXPECT_EQ(r.status, 0) << opts << "\n" << r.output;
   }
 }
 
 TEST(Cli, DrawsAnSvgAtTheRequestedSize) {
   const fs::path out = temp("drawing.png");
-  const CliRun r = run("draw " + std::string(CANDELA_GOLDEN) + "/svg/shapes.svg -o " + out.string() + " --width 300");
+  const CliRun r = run("draw " + std::string(CANDELA_GOLDEN) + "/svg/shapes.svg -o " +
+                       out.string() + " --width 300");
   ASSERT_EQ(r.status, 0) << r.output;
   auto img = io::read_png(out.string());
   ASSERT_TRUE(img);
@@ -129,7 +133,8 @@ TEST(Cli, MalformedSvgIsExitOneNamingTheFile) {
 
 TEST(Cli, AntiAliasingModesRender) {
   for (const char* aa : {"msaa2", "msaa4", "msaa8", "ssaa2", "ssaa3"}) {
-    const CliRun r = run("render -o " + temp("aa.png").string() + " --width 64 --height 36 --aa " + aa);
+    const CliRun r =
+        run("render -o " + temp("aa.png").string() + " --width 64 --height 36 --aa " + aa);
     EXPECT_EQ(r.status, 0) << aa << "\n" << r.output;
   }
   EXPECT_EQ(run("render --aa msaa3").status, 2);
@@ -139,11 +144,13 @@ TEST(Cli, AntiAliasingModesRender) {
 TEST(Cli, AovsGoToOneExrOrToSeparateFiles) {
   const fs::path exr = temp("aov.exr");
   fs::remove(exr);
-  CliRun r = run("render -o " + temp("a.png").string() + " --width 48 --height 32 --aov all --aov-out " + exr.string());
+  CliRun r = run("render -o " + temp("a.png").string() +
+                 " --width 48 --height 32 --aov all --aov-out " + exr.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_GT(fs::file_size(exr), 1000u);
   const fs::path prefix = temp("aovs");
-  r = run("render -o " + temp("a.png").string() + " --width 48 --height 32 --aov depth,id,mask --aov-out " + prefix.string());
+  r = run("render -o " + temp("a.png").string() +
+          " --width 48 --height 32 --aov depth,id,mask --aov-out " + prefix.string());
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* f : {"_depth.npy", "_id.npy", "_id.png", "_mask.png"})
     EXPECT_TRUE(fs::exists(prefix.string() + f)) << f;
@@ -154,8 +161,10 @@ TEST(Cli, PathTracerRendersProgressivelyForATimeBudget) {
   const fs::path out = temp("progressive.png");
   fs::remove(out);
   const std::string scene = std::string(CANDELA_EXAMPLES) + "/cornell_diffuse.json";
-  const CliRun r = run("render " + scene + " --renderer path --width 32 --height 32 --spp 4 --time 600ms "
-                       "--write-every 0.1 --stats -o " + out.string());
+  const CliRun r = run("render " + scene +
+                       " --renderer path --width 32 --height 32 --spp 4 --time 600ms "
+                       "--write-every 0.1 --stats -o " +
+                       out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(out));
   EXPECT_NE(r.output.find(" spp, "), std::string::npos) << r.output;  // progress on stderr
@@ -170,12 +179,15 @@ TEST(Cli, PathTracerRendersProgressivelyForATimeBudget) {
 
 TEST(Cli, ViewsRenderEveryCameraFromOneLoad) {
   const fs::path views = temp("views.json");
-  std::ofstream(views) << R"({"views": [{"eye": [0, 2, 8]}, {"eye": [5, 2, 5]}, {"eye": [-5, 3, 5]}]})";
+  std::ofstream(views)
+      << R"({"views": [{"eye": [0, 2, 8]}, {"eye": [5, 2, 5]}, {"eye": [-5, 3, 5]}]})";
   const fs::path out = temp("view.png");
-  const CliRun r = run("render -o " + out.string() + " --width 40 --height 30 --views " + views.string());
+  const CliRun r =
+      run("render -o " + out.string() + " --width 40 --height 30 --views " + views.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("3 rendered"), std::string::npos) << r.output;
-  for (const char* f : {"view_000.png", "view_001.png", "view_002.png"}) EXPECT_TRUE(fs::exists(temp(f))) << f;
+  for (const char* f : {"view_000.png", "view_001.png", "view_002.png"})
+    EXPECT_TRUE(fs::exists(temp(f))) << f;
   std::ofstream(views) << R"({"views": [{"eye": [0, 5, 0], "up": [0, 1, 0]}]})";
   EXPECT_EQ(run("render -o " + out.string() + " --views " + views.string()).status, 1);
 }
@@ -184,7 +196,8 @@ TEST(Cli, EnvironmentMapSceneRendersWithEitherLightPick) {
   for (const char* pick : {"power", "uniform"}) {
     const fs::path out = temp(std::string("sky_") + pick + ".png");
     fs::remove(out);
-    const CliRun r = run("render " + std::string(CANDELA_EXAMPLES) + "/sky_spheres.json --renderer path --spp 1 " +
+    const CliRun r = run("render " + std::string(CANDELA_EXAMPLES) +
+                         "/sky_spheres.json --renderer path --spp 1 " +
                          "--width 48 --height 27 --light-pick " + pick + " -o " + out.string());
     ASSERT_EQ(r.status, 0) << r.output;
     auto img = io::read_png(out.string());
@@ -197,7 +210,8 @@ TEST(Cli, EnvironmentMapSceneRendersWithEitherLightPick) {
 TEST(Cli, MissingEnvironmentMapIsExitOneNamingTheFile) {
   const fs::path scene = temp("env_missing.json");
   std::ofstream(scene) << R"({"environment": {"map": "no_such_sky.hdr"}})";
-  const CliRun r = run("render " + scene.string() + " --renderer path -o " + temp("x.png").string());
+  const CliRun r =
+      run("render " + scene.string() + " --renderer path -o " + temp("x.png").string());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.output.find("no_such_sky.hdr"), std::string::npos) << r.output;
 }

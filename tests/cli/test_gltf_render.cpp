@@ -46,8 +46,10 @@ TEST(GltfRender, TexturedBoxIsTheSameFromGlbAndEmbedded) {
   const std::string base = kGltf + "/assimp-glTF2/BoxTextured-glTF";
   if (!std::filesystem::exists(base)) GTEST_SKIP() << base << " is absent";
   const Image8 gltf = render_file(base + "/BoxTextured.gltf", 128, 96, 1);
-  const Image8 glb = render_file(kGltf + "/assimp-glTF2/BoxTextured-glTF-Binary/BoxTextured.glb", 128, 96, 1);
-  const Image8 embedded = render_file(kGltf + "/assimp-glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf", 128, 96, 1);
+  const Image8 glb =
+      render_file(kGltf + "/assimp-glTF2/BoxTextured-glTF-Binary/BoxTextured.glb", 128, 96, 1);
+  const Image8 embedded =
+      render_file(kGltf + "/assimp-glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf", 128, 96, 1);
   // .glb and embedded share every byte of glTF content: identical pictures. The corpus's .gltf
   // variant has another sampler (MIRRORED_REPEAT / CLAMP_TO_EDGE instead of REPEAT), which the
   // filtered, mipmapped lookups near the texture's borders show, so it is only checked to be
@@ -57,7 +59,8 @@ TEST(GltfRender, TexturedBoxIsTheSameFromGlbAndEmbedded) {
   for (const Image8* image : {&gltf, &glb}) {
     std::set<uint32_t> colours;
     for (size_t i = 0; i + 2 < image->pixels.size(); i += 3)
-      colours.insert(uint32_t(image->pixels[i]) << 16 | uint32_t(image->pixels[i + 1]) << 8 | image->pixels[i + 2]);
+      colours.insert(uint32_t(image->pixels[i]) << 16 | uint32_t(image->pixels[i + 1]) << 8 |
+                     image->pixels[i + 2]);
     EXPECT_GT(colours.size(), 50u);
   }
 }

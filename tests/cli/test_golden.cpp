@@ -35,13 +35,16 @@ void check_golden(const scene::Scene& scene, const std::string& name) {
   EXPECT_LE(d.rmse, kMaxRmse) << name;
   EXPECT_LE(d.large_fraction, kMaxLargeFraction) << name;
   if (d.rmse > kMaxRmse || d.large_fraction > kMaxLargeFraction) {
-    const std::string actual = (std::filesystem::temp_directory_path() / (name + "_actual.png")).string();
+    const std::string actual =
+        (std::filesystem::temp_directory_path() / (name + "_actual.png")).string();
     (void)io::write_png(actual, image);
     ADD_FAILURE() << "rendered picture written to " << actual;
   }
 }
 
-TEST(Golden, BuiltInDemo) { check_golden(scene::make_demo_scene(), "demo_builtin"); }
+TEST(Golden, BuiltInDemo) {
+  check_golden(scene::make_demo_scene(), "demo_builtin");
+}
 
 TEST(Golden, Examples) {
   for (const char* name : {"demo", "tables", "shading", "ground"}) {

@@ -18,18 +18,26 @@ struct Expected {
 TEST(RealMeshes, LoadAndRenderWithTheExpectedTriangleCounts) {
   const std::string dir = std::string(CANDELA_SHARED_DATA) + "/meshes";
   if (!std::filesystem::exists(dir)) GTEST_SKIP() << dir << " is absent: real-mesh test skipped";
-  for (const Expected& e : {Expected{"stanford-bunny.obj", 69451}, {"spot.obj", 5856}, {"teapot.obj", 6320},
-                            {"cow.obj", 5804}, {"fandisk.obj", 12946}, {"suzanne.obj", 968}}) {
+  for (const Expected& e : {Expected{"stanford-bunny.obj", 69451},
+                            {"spot.obj", 5856},
+                            {"teapot.obj", 6320},
+                            {"cow.obj", 5804},
+                            {"fandisk.obj", 12946},
+                            {"suzanne.obj", 968}}) {
     scene::Scene sc;
     sc.materials.push_back({});
     auto node = io::add_obj(sc, dir + "/" + e.file, scene::kNone);
     ASSERT_TRUE(node) << node.error().to_string();
     // Frame the model: its bounding sphere at the origin, radius 1, camera at distance 3.
     Bounds3 b;
-    for (const auto& m : sc.meshes) b.extend(scene::mesh_bounds(m).lo), b.extend(scene::mesh_bounds(m).hi);
+    for (const auto& m : sc.meshes)
+      b.extend(scene::mesh_bounds(m).lo), b.extend(scene::mesh_bounds(m).hi);
     const Sphere s = bounding_sphere(b);
-    sc.nodes.push_back({"frame", scale({1 / s.radius, 1 / s.radius, 1 / s.radius}) * translate(-s.center),
-                        scene::kNone, scene::kNone, {*node}});
+    sc.nodes.push_back({"frame",
+                        scale({1 / s.radius, 1 / s.radius, 1 / s.radius}) * translate(-s.center),
+                        scene::kNone,
+                        scene::kNone,
+                        {*node}});
     sc.roots = {static_cast<scene::NodeId>(sc.nodes.size() - 1)};
     sc.camera.eye = {0, 0, 3};
     sc.lights.push_back(scene::DirectionalLight{});

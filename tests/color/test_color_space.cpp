@@ -24,31 +24,48 @@ TEST(ColorSpace, SrgbPrimariesToXyz) {
   EXPECT_NEAR(xy.y, 0.3290f, 2e-4f);
   const Vec3 xr = xyy_from_xyz(r), xg = xyy_from_xyz(xyz_from_linear_srgb({0, 1, 0})),
              xb = xyy_from_xyz(xyz_from_linear_srgb({0, 0, 1}));
-  EXPECT_NEAR(xr.x, 0.64f, 1e-3f); EXPECT_NEAR(xr.y, 0.33f, 1e-3f);  // Rec. 709 primaries
-  EXPECT_NEAR(xg.x, 0.30f, 1e-3f); EXPECT_NEAR(xg.y, 0.60f, 1e-3f);
-  EXPECT_NEAR(xb.x, 0.15f, 1e-3f); EXPECT_NEAR(xb.y, 0.06f, 1e-3f);
+  EXPECT_NEAR(xr.x, 0.64f, 1e-3f);
+  EXPECT_NEAR(xr.y, 0.33f, 1e-3f);  // Rec. 709 primaries
+  EXPECT_NEAR(xg.x, 0.30f, 1e-3f);
+  EXPECT_NEAR(xg.y, 0.60f, 1e-3f);
+  EXPECT_NEAR(xb.x, 0.15f, 1e-3f);
+  EXPECT_NEAR(xb.y, 0.06f, 1e-3f);
 }
 
 TEST(ColorSpace, XyzRoundTrips) {
   for (Color c : {Color{0.2f, 0.5f, 0.9f}, Color{1, 0, 0}, Color{0.01f, 0.7f, 0.3f}}) {
     const Color back = linear_srgb_from_xyz(xyz_from_xyy(xyy_from_xyz(xyz_from_linear_srgb(c))));
-    EXPECT_NEAR(back.x, c.x, 1e-3f); EXPECT_NEAR(back.y, c.y, 1e-3f); EXPECT_NEAR(back.z, c.z, 1e-3f);
+    EXPECT_NEAR(back.x, c.x, 1e-3f);
+    EXPECT_NEAR(back.y, c.y, 1e-3f);
+    EXPECT_NEAR(back.z, c.z, 1e-3f);
   }
 }
 
 TEST(ColorSpace, HsvHslPublishedValues) {
   const Hsv a = hsv_from_rgb({1, 0.5f, 0});  // orange
-  EXPECT_NEAR(a.h, 30, 1e-4f); EXPECT_NEAR(a.s, 1, 1e-6f); EXPECT_NEAR(a.v, 1, 1e-6f);
+  EXPECT_NEAR(a.h, 30, 1e-4f);
+  EXPECT_NEAR(a.s, 1, 1e-6f);
+  EXPECT_NEAR(a.v, 1, 1e-6f);
   const Hsl b = hsl_from_rgb({0.5f, 1, 0.5f});
-  EXPECT_NEAR(b.h, 120, 1e-4f); EXPECT_NEAR(b.s, 1, 1e-6f); EXPECT_NEAR(b.l, 0.75f, 1e-6f);
+  EXPECT_NEAR(b.h, 120, 1e-4f);
+  EXPECT_NEAR(b.s, 1, 1e-6f);
+  EXPECT_NEAR(b.l, 0.75f, 1e-6f);
   const Hsv c = hsv_from_rgb({0.5f, 1, 0.5f});
-  EXPECT_NEAR(c.h, 120, 1e-4f); EXPECT_NEAR(c.s, 0.5f, 1e-6f); EXPECT_NEAR(c.v, 1, 1e-6f);
+  EXPECT_NEAR(c.h, 120, 1e-4f);
+  EXPECT_NEAR(c.s, 0.5f, 1e-6f);
+  EXPECT_NEAR(c.v, 1, 1e-6f);
   const Hsl d = hsl_from_rgb({0, 0, 1});
-  EXPECT_NEAR(d.h, 240, 1e-4f); EXPECT_NEAR(d.s, 1, 1e-6f); EXPECT_NEAR(d.l, 0.5f, 1e-6f);
+  EXPECT_NEAR(d.h, 240, 1e-4f);
+  EXPECT_NEAR(d.s, 1, 1e-6f);
+  EXPECT_NEAR(d.l, 0.5f, 1e-6f);
   for (Color x : {Color{0.2f, 0.4f, 0.9f}, Color{0.9f, 0.1f, 0.3f}, Color{0.3f, 0.3f, 0.3f}}) {
     const Color p = rgb_from_hsv(hsv_from_rgb(x)), q = rgb_from_hsl(hsl_from_rgb(x));
-    EXPECT_NEAR(p.x, x.x, 1e-5f); EXPECT_NEAR(p.y, x.y, 1e-5f); EXPECT_NEAR(p.z, x.z, 1e-5f);
-    EXPECT_NEAR(q.x, x.x, 1e-5f); EXPECT_NEAR(q.y, x.y, 1e-5f); EXPECT_NEAR(q.z, x.z, 1e-5f);
+    EXPECT_NEAR(p.x, x.x, 1e-5f);
+    EXPECT_NEAR(p.y, x.y, 1e-5f);
+    EXPECT_NEAR(p.z, x.z, 1e-5f);
+    EXPECT_NEAR(q.x, x.x, 1e-5f);
+    EXPECT_NEAR(q.y, x.y, 1e-5f);
+    EXPECT_NEAR(q.z, x.z, 1e-5f);
   }
 }
 
@@ -70,7 +87,8 @@ TEST(Dither, PreservesTheMean) {
   const int w = 64, h = 64;
   std::vector<float> v(w * h);
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) v[y * w + x] = 0.3f + 0.002f * static_cast<float>(x) / w;  // < 1 code of range
+    for (int x = 0; x < w; ++x)
+      v[y * w + x] = 0.3f + 0.002f * static_cast<float>(x) / w;  // < 1 code of range
   double want = 0;
   for (float f : v) want += f * 255;
   want /= v.size();

@@ -49,7 +49,8 @@ TEST(Mat4, InverseOfRandomWellConditionedMatrices) {
   std::uniform_real_distribution<float> u(-1, 1), us(0.3f, 3), ua(-180, 180), ut(-10, 10);
   for (int trial = 0; trial < 200; ++trial) {
     const Mat4 a = translate({ut(rng), ut(rng), ut(rng)}) *
-                   rotate_axis_angle(random_unit(rng), ua(rng)) * scale({us(rng), us(rng), us(rng)});
+                   rotate_axis_angle(random_unit(rng), ua(rng)) *
+                   scale({us(rng), us(rng), us(rng)});
     Mat4 b;
     for (auto& row : b.m)
       for (float& x : row) x = u(rng);
@@ -101,7 +102,8 @@ TEST(Mat4, RotateAxisAngleIsRightHanded) {
   expect_vec_near(transform_vector(rotate_axis_angle({0, 1, 0}, 90), {0, 0, 1}), {1, 0, 0}, kTol);
   // The axis is normalised here; the axis itself is fixed.
   expect_vec_near(transform_vector(rotate_axis_angle({0, 0, 7}, 90), {1, 0, 0}), {0, 1, 0}, kTol);
-  expect_vec_near(transform_vector(rotate_axis_angle({1, 1, 1}, 37), {2, 2, 2}), {2, 2, 2}, kTol * 4);
+  expect_vec_near(transform_vector(rotate_axis_angle({1, 1, 1}, 37), {2, 2, 2}), {2, 2, 2},
+                  kTol * 4);
   // 120 degrees about (1,1,1) cycles the axes.
   expect_vec_near(transform_vector(rotate_axis_angle({1, 1, 1}, 120), {1, 0, 0}), {0, 1, 0}, kTol);
 }
@@ -123,10 +125,9 @@ TEST(Mat4, NormalMatrixKeepsNormalsPerpendicular) {
   std::mt19937 rng(4);
   std::uniform_real_distribution<float> us(0.2f, 5), ua(-180, 180), ut(-10, 10);
   for (int trial = 0; trial < 200; ++trial) {
-    const Mat4 m = translate({ut(rng), ut(rng), ut(rng)}) *
-                   rotate_axis_angle(random_unit(rng), ua(rng)) *
-                   scale({us(rng), us(rng), -us(rng)}) *
-                   rotate_axis_angle(random_unit(rng), ua(rng));
+    const Mat4 m =
+        translate({ut(rng), ut(rng), ut(rng)}) * rotate_axis_angle(random_unit(rng), ua(rng)) *
+        scale({us(rng), us(rng), -us(rng)}) * rotate_axis_angle(random_unit(rng), ua(rng));
     const Mat4 nm = normal_matrix(m);
     const Vec3 n = random_unit(rng);
     const Vec3 t = normalize(cross(n, random_unit(rng)));  // a tangent

@@ -9,8 +9,8 @@
 
 #include "draw2d/line_clip.h"
 #include "draw2d/polygon_clip.h"
-#include "raster/geometry/clip_line.h"
 #include "raster/geometry/clip.h"
+#include "raster/geometry/clip_line.h"
 
 namespace candela::draw2d {
 namespace {
@@ -28,8 +28,10 @@ TEST(Draw2dLineClip, CohenSutherlandAndLiangBarskyAgree2d) {
     ASSERT_EQ(cs, lb) << a.x << "," << a.y << " " << b.x << "," << b.y;
     if (!cs) continue;
     ++accepted;
-    EXPECT_NEAR(a1.x, a2.x, 1e-9); EXPECT_NEAR(a1.y, a2.y, 1e-9);
-    EXPECT_NEAR(b1.x, b2.x, 1e-9); EXPECT_NEAR(b1.y, b2.y, 1e-9);
+    EXPECT_NEAR(a1.x, a2.x, 1e-9);
+    EXPECT_NEAR(a1.y, a2.y, 1e-9);
+    EXPECT_NEAR(b1.x, b2.x, 1e-9);
+    EXPECT_NEAR(b1.y, b2.y, 1e-9);
     EXPECT_EQ(outcode_2d(a2, {-1e-9, -1e-9, 100 + 1e-9, 60 + 1e-9}), 0);
   }
   EXPECT_GT(accepted, 3000);
@@ -63,12 +65,15 @@ TEST(Draw2dLineClip, HomogeneousAgreeAndStayInside) {
 }
 
 Ring convex_hull(std::vector<Vec2d> p) {
-  std::sort(p.begin(), p.end(), [](Vec2d a, Vec2d b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
+  std::sort(p.begin(), p.end(),
+            [](Vec2d a, Vec2d b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
   Ring h;
   for (int pass = 0; pass < 2; ++pass) {
     const size_t base = h.size();
     for (const Vec2d& v : p) {
-      while (h.size() >= base + 2 && scene::cross(h[h.size() - 1] - h[h.size() - 2], v - h[h.size() - 2]) <= 0) h.pop_back();
+      while (h.size() >= base + 2 &&
+             scene::cross(h[h.size() - 1] - h[h.size() - 2], v - h[h.size() - 2]) <= 0)
+        h.pop_back();
       h.push_back(v);
     }
     h.pop_back();
@@ -86,8 +91,10 @@ bool inside_convex(Vec2d p, const Ring& c) {
 // Exact reference: the hull of the vertices of each inside the other and all edge crossings.
 double intersection_area(const Ring& a, const Ring& b) {
   std::vector<Vec2d> pts;
-  for (const Vec2d& v : a) if (inside_convex(v, b)) pts.push_back(v);
-  for (const Vec2d& v : b) if (inside_convex(v, a)) pts.push_back(v);
+  for (const Vec2d& v : a)
+    if (inside_convex(v, b)) pts.push_back(v);
+  for (const Vec2d& v : b)
+    if (inside_convex(v, a)) pts.push_back(v);
   for (size_t i = 0; i < a.size(); ++i)
     for (size_t j = 0; j < b.size(); ++j) {
       const Vec2d p = a[i], r = a[(i + 1) % a.size()] - p, q = b[j], s = b[(j + 1) % b.size()] - q;

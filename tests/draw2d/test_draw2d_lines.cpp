@@ -9,10 +9,10 @@
 
 #include "draw2d/canvas.h"
 #include "draw2d/line_area.h"
-#include "raster/line_3d.h"
 #include "draw2d/line_bresenham.h"
 #include "draw2d/line_subpixel.h"
 #include "draw2d/line_wu.h"
+#include "raster/line_3d.h"
 
 namespace candela::draw2d {
 namespace {
@@ -22,7 +22,10 @@ namespace {
 std::vector<PixelXY> brute_force(int x0, int y0, int x1, int y1) {
   const bool steep = std::abs(y1 - y0) > std::abs(x1 - x0);
   int a0 = steep ? y0 : x0, b0 = steep ? x0 : y0, a1 = steep ? y1 : x1, b1 = steep ? x1 : y1;
-  if (a0 > a1) { std::swap(a0, a1); std::swap(b0, b1); }
+  if (a0 > a1) {
+    std::swap(a0, a1);
+    std::swap(b0, b1);
+  }
   std::vector<PixelXY> out;
   const int64_t da = a1 - a0, db = b1 - b0;
   for (int a = a0; a <= a1; ++a) {
@@ -32,7 +35,10 @@ std::vector<PixelXY> brute_force(int x0, int y0, int x1, int y1) {
     int64_t best_err = -1;
     for (int b = std::min(b0, b1) - 1; b <= std::max(b0, b1) + 1; ++b) {
       const int64_t err = std::llabs(2 * std::max<int64_t>(da, 1) * b - target);
-      if (best_err < 0 || err < best_err) { best = b; best_err = err; }
+      if (best_err < 0 || err < best_err) {
+        best = b;
+        best_err = err;
+      }
     }
     out.push_back(steep ? PixelXY{best, a} : PixelXY{a, best});
   }
@@ -50,8 +56,10 @@ TEST(Draw2dBresenham, MatchesBruteForceInAllEightOctants) {
     octants_seen |= 1 << octant;
     auto got = bresenham_pixels(x0, y0, x1, y1);
     auto want = brute_force(x0, y0, x1, y1);
-    std::sort(got.begin(), got.end(), [](PixelXY a, PixelXY b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
-    std::sort(want.begin(), want.end(), [](PixelXY a, PixelXY b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
+    std::sort(got.begin(), got.end(),
+              [](PixelXY a, PixelXY b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
+    std::sort(want.begin(), want.end(),
+              [](PixelXY a, PixelXY b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
     ASSERT_EQ(got, want) << x0 << "," << y0 << " -> " << x1 << "," << y1;
   }
   EXPECT_EQ(octants_seen, 0xff);
@@ -70,7 +78,10 @@ TEST(Draw2dBresenham, SymmetricInDirectionAndExactOnDiagonals) {
 std::vector<PixelXY> subpixel_reference(Vec2d a, Vec2d b, int w, int h) {
   std::vector<PixelXY> out;
   const bool steep = std::fabs(b.y - a.y) > std::fabs(b.x - a.x);
-  if (steep) { std::swap(a.x, a.y); std::swap(b.x, b.y); }
+  if (steep) {
+    std::swap(a.x, a.y);
+    std::swap(b.x, b.y);
+  }
   if (a.x > b.x) std::swap(a, b);
   if (a.x == b.x) return out;
   for (int i = -2; i < 80; ++i) {
@@ -106,14 +117,18 @@ TEST(Draw2dSubpixelLine, PolylineLightsSharedVertexOnceAndHugeOrNanIsSafe) {
   subpixel_line({10.5, 0.5}, {20.5, 0.5}, r, [&](int, int) { ++count; });
   EXPECT_EQ(count, 20);
   count = 0;
-  subpixel_line({-1e30, 5.5}, {1e30, 5.5}, r, [&](int, int y) { EXPECT_EQ(y, 5); ++count; });
+  subpixel_line({-1e30, 5.5}, {1e30, 5.5}, r, [&](int, int y) {
+    EXPECT_EQ(y, 5);
+    ++count;
+  });
   EXPECT_EQ(count, 32);
   subpixel_line({std::nan(""), 1}, {5, 5}, r, [&](int, int) { ADD_FAILURE(); });
 }
 
 TEST(Draw2dAaLines, WuSumsToOnePerColumnAndAreaLineToItsArea) {
   float wu_total = 0;
-  wu_line({2.5, 3.2}, {42.5, 17.9}, PixelRect{0, 0, 64, 64}, [&](int, int, float c) { wu_total += c; });
+  wu_line({2.5, 3.2}, {42.5, 17.9}, PixelRect{0, 0, 64, 64},
+          [&](int, int, float c) { wu_total += c; });
   EXPECT_NEAR(wu_total, 40.0, 1e-3);
   auto c = make_canvas(64, 64);
   ASSERT_TRUE(c.ok());
@@ -134,14 +149,17 @@ TEST(Draw2dAaLines, WuClipsLikeTheUnclippedLineAndAreaLinesSurviveHugeEnds) {
   for (int t = 0; t < 200; ++t) {
     const Vec2d a{u(rng), u(rng)}, b{u(rng), u(rng)};
     std::vector<float> full(300 * 300, 0.0f), part(300 * 300, 0.0f);
-    wu_line(a, b, large, [&](int x, int y, float k) { full[size_t(y + 100) * 300 + x + 100] += k; });
+    wu_line(a, b, large,
+            [&](int x, int y, float k) { full[size_t(y + 100) * 300 + x + 100] += k; });
     wu_line(a, b, small, [&](int x, int y, float k) {
       EXPECT_TRUE(x >= small.x0 && x < small.x1 && y >= small.y0 && y < small.y1);
       part[size_t(y + 100) * 300 + x + 100] += k;
     });
     for (int y = small.y0; y < small.y1; ++y)
       for (int x = small.x0; x < small.x1; ++x)
-        EXPECT_NEAR(part[size_t(y + 100) * 300 + x + 100], full[size_t(y + 100) * 300 + x + 100], 1e-4) << t;
+        EXPECT_NEAR(part[size_t(y + 100) * 300 + x + 100], full[size_t(y + 100) * 300 + x + 100],
+                    1e-4)
+            << t;
   }
   // Area line: a horizontal 1-wide line exactly covering row 10, with ends at +-1e30.
   auto c = make_canvas(32, 32);
@@ -163,15 +181,16 @@ TEST(Draw2dAaLines, WuClipsLikeTheUnclippedLineAndAreaLinesSurviveHugeEnds) {
 
 TEST(Draw2dLine3d, ClipsToTheViewVolumeAndInterpolatesDepth) {
   std::vector<double> zs;
-  const bool drawn = raster::draw_clip_space_line(Vec4{-2, 0, -0.5f, 1}, Vec4{2, 0, 0.5f, 1}, 100, 50,
-                                          [&](int x, int y, double z) {
-                                            EXPECT_TRUE(x >= 0 && x < 100 && (y == 24 || y == 25));
-                                            zs.push_back(z);
-                                          });
+  const bool drawn = raster::draw_clip_space_line(
+      Vec4{-2, 0, -0.5f, 1}, Vec4{2, 0, 0.5f, 1}, 100, 50, [&](int x, int y, double z) {
+        EXPECT_TRUE(x >= 0 && x < 100 && (y == 24 || y == 25));
+        zs.push_back(z);
+      });
   EXPECT_TRUE(drawn);
   ASSERT_EQ(zs.size(), 100u);
   EXPECT_NEAR(zs.front(), 0.37625, 1e-4);  // z_ndc -0.25 at x_ndc -1, + 0.0025 at the first centre
-  EXPECT_FALSE(raster::draw_clip_space_line(Vec4{0, 0, 0, -1}, Vec4{1, 0, 0, -1}, 10, 10, [](int, int, double) {}));
+  EXPECT_FALSE(raster::draw_clip_space_line(Vec4{0, 0, 0, -1}, Vec4{1, 0, 0, -1}, 10, 10,
+                                            [](int, int, double) {}));
 }
 
 }  // namespace

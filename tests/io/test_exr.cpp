@@ -81,7 +81,8 @@ TEST(Npy, HeaderBytesAndData) {
   const size_t len = size_t(uint8_t(b[8])) | size_t(uint8_t(b[9])) << 8;
   EXPECT_EQ((10 + len) % 64, 0u);
   const std::string header = b.substr(10, len);
-  EXPECT_EQ(header.find("{'descr': '<f4', 'fortran_order': False, 'shape': (2,3), }"), 0u) << header;
+  EXPECT_EQ(header.find("{'descr': '<f4', 'fortran_order': False, 'shape': (2,3), }"), 0u)
+      << header;
   EXPECT_EQ(header.back(), '\n');
   ASSERT_EQ(b.size(), 10 + len + 6 * 4);
   float v[6];
@@ -90,9 +91,11 @@ TEST(Npy, HeaderBytesAndData) {
   EXPECT_EQ(v[5], 6.0f);
 
   ASSERT_TRUE(write_npy(path, std::vector<uint32_t>{7, 8}, {2}));
-  EXPECT_NE(bytes_of(path).find("'descr': '<u4', 'fortran_order': False, 'shape': (2,), }"), std::string::npos);
+  EXPECT_NE(bytes_of(path).find("'descr': '<u4', 'fortran_order': False, 'shape': (2,), }"),
+            std::string::npos);
   ASSERT_TRUE(write_npy(path, std::vector<uint16_t>{7, 8, 9, 10}, {2, 2, 1}));
-  EXPECT_NE(bytes_of(path).find("'descr': '<u2', 'fortran_order': False, 'shape': (2,2,1), }"), std::string::npos);
+  EXPECT_NE(bytes_of(path).find("'descr': '<u2', 'fortran_order': False, 'shape': (2,2,1), }"),
+            std::string::npos);
   EXPECT_FALSE(write_npy(path, std::vector<float>{1, 2, 3}, {2, 2}));
   std::filesystem::remove(path);
 }

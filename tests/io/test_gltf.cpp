@@ -1,6 +1,6 @@
 // glTF import on small files written here: strips and fans, non-indexed and interleaved (strided)
-// buffers, the v flip, bounds checks, URIs outside the folder, required extensions, schema types, camera
-// selection, KHR_lights_punctual, KHR_texture_transform and the default framing.
+// buffers, the v flip, bounds checks, URIs outside the folder, required extensions, schema types,
+// camera selection, KHR_lights_punctual, KHR_texture_transform and the default framing.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -54,14 +54,17 @@ std::vector<uint8_t> square_buffer() {
   return b;
 }
 
-std::string square_gltf(int mode, const std::string& extra_top = "", const std::string& nodes = "") {
+std::string square_gltf(int mode, const std::string& extra_top = "",
+                        const std::string& nodes = "") {
   const std::vector<uint8_t> b = square_buffer();
   return R"({"asset": {"version": "2.0"}, )" + extra_top + R"("scenes": [{"nodes": [0]}],
-    "nodes": [{"mesh": 0, "name": "sq"})" + nodes + R"(],
+    "nodes": [{"mesh": 0, "name": "sq"})" +
+         nodes + R"(],
     "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1}, "mode": )" +
          std::to_string(mode) + R"(}]}],
-    "buffers": [{"byteLength": )" + std::to_string(b.size()) +
-         R"(, "uri": "data:application/octet-stream;base64,)" + base64(b) + R"("}],
+    "buffers": [{"byteLength": )" +
+         std::to_string(b.size()) + R"(, "uri": "data:application/octet-stream;base64,)" +
+         base64(b) + R"("}],
     "bufferViews": [{"buffer": 0, "byteLength": 80, "byteStride": 20}],
     "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"},
                   {"bufferView": 0, "byteOffset": 12, "componentType": 5126, "count": 4, "type": "VEC2"}]})";
@@ -80,7 +83,7 @@ TEST(Gltf, StripFromAnInterleavedNonIndexedBufferWithVFlipped) {
   EXPECT_EQ(m.positions[3].x, 1.0f);
   EXPECT_EQ(m.normals.size(), 4u);  // computed
   EXPECT_NEAR(m.normals[0].z, 1.0f, 1e-6f);
-  EXPECT_FALSE(s->lights.empty());  // default light
+  EXPECT_FALSE(s->lights.empty());   // default light
   EXPECT_GT(s->camera.eye.z, 0.5f);  // default framing from +z
 }
 
@@ -93,7 +96,8 @@ TEST(Gltf, FanAndLinesSkipped) {
   ASSERT_TRUE(lines);
   EXPECT_TRUE(lines->meshes.empty());
   bool warned = false;
-  for (const auto& w : stats.warnings) warned |= w.find("line primitives skipped") != std::string::npos;
+  for (const auto& w : stats.warnings)
+    warned |= w.find("line primitives skipped") != std::string::npos;
   EXPECT_TRUE(warned);
 }
 
@@ -111,7 +115,8 @@ TEST(Gltf, UriOutsideTheFolderIsRefusedUnlessAllowed) {
   const fs::path d = fs::temp_directory_path() / "candela_gltf_test";
   fs::create_directories(d / "inner");
   const std::vector<uint8_t> b = square_buffer();
-  std::ofstream(d / "outside.bin", std::ios::binary).write(reinterpret_cast<const char*>(b.data()), long(b.size()));
+  std::ofstream(d / "outside.bin", std::ios::binary)
+      .write(reinterpret_cast<const char*>(b.data()), long(b.size()));
   std::string j = square_gltf(4);
   const size_t at = j.find("\"uri\": \"");
   j.replace(at, j.find('"', at + 8) + 1 - at, "\"uri\": \"../outside.bin\"");
@@ -128,11 +133,21 @@ TEST(Gltf, UriOutsideTheFolderIsRefusedUnlessAllowed) {
 }
 
 TEST(Gltf, RequiredExtensionsRefusedOptionalOnesWarn) {
-  auto req = load_gltf(write("req.gltf", square_gltf(4, R"("extensionsUsed": ["EXT_meshopt_compression"], "extensionsRequired": ["EXT_meshopt_compression"], )")).string());
+  auto req = load_gltf(
+      write(
+          "req.gltf",
+          square_gltf(
+              4,
+              R"("extensionsUsed": ["EXT_meshopt_compression"], "extensionsRequired": ["EXT_meshopt_compression"], )"))
+          .string());
   ASSERT_FALSE(req);
   EXPECT_NE(req.error().message.find("EXT_meshopt_compression"), std::string::npos);
   LoadStats stats;
-  auto opt = load_gltf(write("opt.gltf", square_gltf(4, R"("extensionsUsed": ["EXT_foo", "KHR_texture_transform"], )")).string(), {}, &stats);
+  auto opt =
+      load_gltf(write("opt.gltf",
+                      square_gltf(4, R"("extensionsUsed": ["EXT_foo", "KHR_texture_transform"], )"))
+                    .string(),
+                {}, &stats);
   ASSERT_TRUE(opt);
   size_t n = 0;
   for (const auto& w : stats.warnings) n += w.find("EXT_foo") != std::string::npos;
@@ -145,13 +160,17 @@ TEST(Gltf, WronglyTypedPropertiesAreRefusedNamingTheirPath) {
   struct Case {
     std::string from, to, path;
   } cases[] = {
-      {R"("mode": 4)", R"("mode": -4)", "meshes[0].primitives[0].mode: expected an integer >= 0, got -4"},
-      {R"("scenes": [{"nodes": [0]}])", R"("scenes": {"nodes": [0]})", "scenes: expected an array, got an object"},
+      {R"("mode": 4)", R"("mode": -4)",
+       "meshes[0].primitives[0].mode: expected an integer >= 0, got -4"},
+      {R"("scenes": [{"nodes": [0]}])", R"("scenes": {"nodes": [0]})",
+       "scenes: expected an array, got an object"},
       {R"("name": "sq")", R"("name": 7)", "nodes[0].name: expected a string, got 7"},
-      {R"("mesh": 0)", R"("mesh": 0, "translation": [1, 2])", "nodes[0].translation: expected 3 elements, got 2"},
+      {R"("mesh": 0)", R"("mesh": 0, "translation": [1, 2])",
+       "nodes[0].translation: expected 3 elements, got 2"},
       {R"("count": 4, "type": "VEC3")", R"("count": "4", "type": "VEC3")",
        "accessors[0].count: expected an integer >= 0, got the string \"4\""},
-      {R"({"version": "2.0"})", R"({"generator": "x"})", "asset: missing the required property \"version\""},
+      {R"({"version": "2.0"})", R"({"generator": "x"})",
+       "asset: missing the required property \"version\""},
   };
   for (const Case& c : cases) {
     std::string j = square_gltf(4);

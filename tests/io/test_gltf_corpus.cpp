@@ -26,7 +26,8 @@ TEST(GltfCorpus, EveryFileLoadsOrIsRefusedNamingIt) {
     LoadStats stats;
     const auto t0 = std::chrono::steady_clock::now();
     auto scene = load_gltf(e.path().string(), {}, &stats);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (scene) {
       ++loaded;
       EXPECT_FALSE(scene->materials.empty());

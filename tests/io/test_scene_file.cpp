@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <filesystem>
 #include <fstream>
 
@@ -115,9 +114,10 @@ TEST(SceneFile, EveryExampleLoads) {
     EXPECT_TRUE(stats.warnings.empty()) << stats.warnings.front();
     EXPECT_FALSE(scene::flatten(*r).instances.empty());
     // Lit by light sources, or by emissive surfaces (the Cornell boxes' area light).
-    const bool emitters = std::any_of(r->materials.begin(), r->materials.end(), [](const scene::Material& m) {
-      return m.emissive.x > 0 || m.emissive.y > 0 || m.emissive.z > 0;
-    });
+    const bool emitters =
+        std::any_of(r->materials.begin(), r->materials.end(), [](const scene::Material& m) {
+          return m.emissive.x > 0 || m.emissive.y > 0 || m.emissive.z > 0;
+        });
     EXPECT_TRUE(!r->lights.empty() || emitters);
     ++count;
   }

@@ -10,9 +10,9 @@
 #include <cmath>
 #include <string>
 
+#include "draw2d/render_drawing.h"
 #include "io/image_file.h"
 #include "io/svg.h"
-#include "draw2d/render_drawing.h"
 
 namespace candela::io {
 namespace {
@@ -62,9 +62,11 @@ TEST_P(SvgGolden, MatchesTheGoldenImage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Drawings, SvgGolden,
-                         ::testing::Values("shapes", "paths", "strokes", "fill_rules", "transforms"));
+                         ::testing::Values("shapes", "paths", "strokes", "fill_rules",
+                                           "transforms"));
 
-const char* kHead = "<svg xmlns='http://www.w3.org/2000/svg' width='40' height='30' viewBox='0 0 40 30'>";
+const char* kHead =
+    "<svg xmlns='http://www.w3.org/2000/svg' width='40' height='30' viewBox='0 0 40 30'>";
 
 Result<scene::Drawing> parse(const std::string& body, SvgLoadStats* s = nullptr) {
   return parse_svg(std::string(kHead) + body + "</svg>", "test.svg", s);
@@ -82,7 +84,8 @@ TEST(Svg, MalformedXmlIsAnErrorWithFileAndLine) {
 
 TEST(Svg, UnknownElementsWarnOncePerKind) {
   SvgLoadStats s;
-  auto d = parse("<text>a</text><text>b</text><foo/><rect width='5' height='5'/><image/><image/>", &s);
+  auto d =
+      parse("<text>a</text><text>b</text><foo/><rect width='5' height='5'/><image/><image/>", &s);
   ASSERT_TRUE(d.ok());
   EXPECT_EQ(d->items.size(), 1u);
   EXPECT_EQ(s.elements_skipped, 5u);
@@ -91,20 +94,23 @@ TEST(Svg, UnknownElementsWarnOncePerKind) {
 
 TEST(Svg, GarbagePathDataIsDrawnUpToTheError) {
   SvgLoadStats s;
-  auto d = parse("<path d='M0,0 L10,0 L10,10 Z M 5 5 L 7 x 9 9'/><path d='L5,5'/><path d='M1,1 L NaN 3'/>", &s);
+  auto d = parse(
+      "<path d='M0,0 L10,0 L10,10 Z M 5 5 L 7 x 9 9'/><path d='L5,5'/><path d='M1,1 L NaN 3'/>",
+      &s);
   ASSERT_TRUE(d.ok());
   EXPECT_EQ(s.path_errors, 3u);
   ASSERT_GE(d->items.size(), 1u);
-  EXPECT_EQ(d->items[0].contours.size(), 2u);  // the square and the start of the second
+  EXPECT_EQ(d->items[0].contours.size(), 2u);              // the square and the start of the second
   EXPECT_EQ(d->items[0].contours[0].segments.size(), 2u);  // Z closes without a segment
 }
 
 TEST(Svg, HugeAndNanCoordinatesAreSafe) {
   SvgLoadStats s;
-  auto d = parse("<rect x='-1e30' y='-1e30' width='2e30' height='2e30' fill='red'/>"
-                 "<circle cx='NaN' cy='1' r='3'/><polygon points='0,0 1e308,1e308 -1e308,5'/>"
-                 "<path d='M0,0 C1e30,1e30 -1e30,1e30 10,10' stroke='black'/><rect width='1e999' height='3'/>",
-                 &s);
+  auto d = parse(
+      "<rect x='-1e30' y='-1e30' width='2e30' height='2e30' fill='red'/>"
+      "<circle cx='NaN' cy='1' r='3'/><polygon points='0,0 1e308,1e308 -1e308,5'/>"
+      "<path d='M0,0 C1e30,1e30 -1e30,1e30 10,10' stroke='black'/><rect width='1e999' height='3'/>",
+      &s);
   ASSERT_TRUE(d.ok());
   EXPECT_GE(s.shapes_skipped, 1u);  // NaN is not a number in SVG
   draw2d::DrawingRenderStats rs;
@@ -119,7 +125,8 @@ TEST(Svg, MillionVertexPolygon) {
   pts.reserve(14'000'000);
   for (int k = 0; k < 1'000'000; ++k) {
     const double a = 2 * 3.14159265358979 * k / 1e6;
-    pts += std::to_string(20 + 12 * std::cos(a)) + "," + std::to_string(15 + 12 * std::sin(a)) + " ";
+    pts +=
+        std::to_string(20 + 12 * std::cos(a)) + "," + std::to_string(15 + 12 * std::sin(a)) + " ";
   }
   SvgLoadStats s;
   auto d = parse("<polygon points='" + pts + "' fill='blue'/>", &s);
@@ -137,12 +144,14 @@ TEST(Svg, BadSizesAreErrorsOrCountedSkips) {
   EXPECT_FALSE(parse_svg("<svg viewBox='0 0 10'/>", "z.svg").ok());
   EXPECT_FALSE(parse_svg("<svg width='-5' height='10'/>", "z.svg").ok());
   SvgLoadStats s;
-  auto d = parse("<rect width='-5' height='5'/><circle r='-1'/><rect width='0' height='5'/>"
-                 "<line x1='0' y1='0' x2='9' y2='9' stroke='red' stroke-width='-2'/>", &s);
+  auto d = parse(
+      "<rect width='-5' height='5'/><circle r='-1'/><rect width='0' height='5'/>"
+      "<line x1='0' y1='0' x2='9' y2='9' stroke='red' stroke-width='-2'/>",
+      &s);
   ASSERT_TRUE(d.ok());
   EXPECT_EQ(s.shapes_skipped, 2u);
   EXPECT_EQ(s.warnings.size(), 3u);  // the two shapes and the stroke width
-  ASSERT_EQ(d->items.size(), 1u);  // the line, with the bad width ignored (inherited 1)
+  ASSERT_EQ(d->items.size(), 1u);    // the line, with the bad width ignored (inherited 1)
   EXPECT_DOUBLE_EQ(d->items[0].stroke->width, 1.0);
 }
 
@@ -159,8 +168,9 @@ TEST(Svg, TenThousandNestedGroups) {
 }
 
 TEST(Svg, TransformsColoursAndStyles) {
-  auto d = parse("<g fill='#0f0' opacity='0.5'><rect transform='translate(1 2) scale(2)' width='1' height='1' "
-                 "style='fill: rgb(255, 0, 0); fill-opacity: 0.5'/></g>");
+  auto d = parse(
+      "<g fill='#0f0' opacity='0.5'><rect transform='translate(1 2) scale(2)' width='1' height='1' "
+      "style='fill: rgb(255, 0, 0); fill-opacity: 0.5'/></g>");
   ASSERT_TRUE(d.ok());
   ASSERT_EQ(d->items.size(), 1u);
   const auto& it = d->items[0];

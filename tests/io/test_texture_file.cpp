@@ -7,10 +7,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/srgb.h"
 #include "io/obj.h"
 #include "io/scene_file.h"
 #include "io/texture_file.h"
-#include "core/srgb.h"
 
 namespace candela::io {
 namespace {
@@ -42,7 +42,7 @@ TEST(TextureFile, DecodesSrgbFlipsRowsAndBuildsMips) {
   EXPECT_EQ(l.texels[0].b, 1.0f);
   EXPECT_NEAR(l.texels[1].r, linear_from_srgb(128 / 255.0f), 1e-6f);
   EXPECT_NEAR(l.texels[1].a, 64 / 255.0f, 1e-6f);  // alpha stays linear
-  EXPECT_EQ(l.texels[2].r, 1.0f);                    // top-left: red
+  EXPECT_EQ(l.texels[2].r, 1.0f);                  // top-left: red
   EXPECT_EQ(l.texels[3].g, 1.0f);
   auto linear = load_texture(p, false);
   ASSERT_TRUE(linear);
@@ -64,7 +64,8 @@ TEST(TextureFile, ErrorsNameTheFile) {
   EXPECT_FALSE(load_texture_from_memory(junk, 0, "mem", true));
   // Declared size that does not match the data.
   std::ifstream in(write_test_png(d), std::ios::binary);
-  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                   std::istreambuf_iterator<char>());
   EXPECT_TRUE(load_texture_from_memory(bytes.data(), bytes.size(), "mem", true, 2, 2));
   auto wrong = load_texture_from_memory(bytes.data(), bytes.size(), "mem", true, 4, 2);
   ASSERT_FALSE(wrong);
@@ -74,10 +75,14 @@ TEST(TextureFile, ErrorsNameTheFile) {
 TEST(TextureFile, ObjMapKdLoadsAndAMissingOneIsMagenta) {
   const fs::path d = temp_dir("obj");
   write_test_png(d);
-  { std::ofstream(d / "m.mtl") << "newmtl a\nKd 1 1 1\nmap_Kd t.png\nnewmtl b\nKd 1 1 1\nmap_Kd gone.png\n"; }
   {
-    std::ofstream(d / "m.obj") << "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
-                                  "usemtl a\nf 1/1 2/2 3/3\nusemtl b\nf 1/1 3/3 2/2\n";
+    std::ofstream(d / "m.mtl")
+        << "newmtl a\nKd 1 1 1\nmap_Kd t.png\nnewmtl b\nKd 1 1 1\nmap_Kd gone.png\n";
+  }
+  {
+    std::ofstream(d / "m.obj")
+        << "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+           "usemtl a\nf 1/1 2/2 3/3\nusemtl b\nf 1/1 3/3 2/2\n";
   }
   scene::Scene scene;
   LoadStats stats;
@@ -107,7 +112,8 @@ TEST(TextureFile, SpotObjComesOutTextured) {
   bool textured = false;
   for (const scene::Node& n : scene->nodes)
     if (n.mesh != scene::kNone && n.material != scene::kNone)
-      textured |= scene->materials[n.material].color_texture.valid() && !scene->meshes[n.mesh].uvs.empty();
+      textured |=
+          scene->materials[n.material].color_texture.valid() && !scene->meshes[n.mesh].uvs.empty();
   EXPECT_TRUE(textured);
   EXPECT_FALSE(scene->lights.empty());
 }

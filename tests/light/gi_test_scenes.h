@@ -1,6 +1,6 @@
 // Scenes and measurements shared by the global-illumination tests: a scene file parsed from a
-// string, meshes and quads added as their own nodes, the closed unit box (faces facing inwards), and the
-// mean luminance of a render with its standard error.
+// string, meshes and quads added as their own nodes, the closed unit box (faces facing inwards),
+// and the mean luminance of a render with its standard error.
 #pragma once
 #include <gtest/gtest.h>
 
@@ -8,8 +8,8 @@
 #include <string>
 #include <utility>
 
-#include "io/scene_file.h"
 #include "color/color_space.h"
+#include "io/scene_file.h"
 #include "light/render_gi.h"
 
 namespace candela::test {

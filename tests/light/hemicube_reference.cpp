@@ -48,8 +48,9 @@ uint32_t decode_patch_id(float r, float g) {
   return uint32_t(rr) + (uint32_t(gg) << 12);
 }
 
-Result<double> hemicube_form_factors_full_render(scene::Scene& s, const light::PatchMesh& pm, uint32_t shooter,
-                                                 const light::Hemicube& cube, int threads, std::vector<float>& F) {
+Result<double> hemicube_form_factors_full_render(scene::Scene& s, const light::PatchMesh& pm,
+                                                 uint32_t shooter, const light::Hemicube& cube,
+                                                 int threads, std::vector<float>& F) {
   F.assign(pm.patches.size(), 0.0f);
   const light::Patch& sp = pm.patches[shooter];
   const Vec3 n = sp.normal;
@@ -90,7 +91,8 @@ Result<double> hemicube_form_factors_full_render(scene::Scene& s, const light::P
         const uint32_t id = decode_patch_id(fb->r[px], fb->g[px]);
         if (id == 0 || id > F.size()) continue;
         if (F[id - 1] == 0) seen.push_back(id - 1);
-        F[id - 1] += f.top ? cube.top[size_t(y) * res + x] : cube.side[size_t(y - res / 2) * res + x];
+        F[id - 1] +=
+            f.top ? cube.top[size_t(y) * res + x] : cube.side[size_t(y - res / 2) * res + x];
       }
   }
   s.camera = saved;

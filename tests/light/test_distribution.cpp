@@ -11,8 +11,8 @@
 #include <cmath>
 #include <vector>
 
-#include "light/distribution2d.h"
 #include "core/rng.h"
+#include "light/distribution2d.h"
 
 using namespace candela;
 using namespace candela::light;

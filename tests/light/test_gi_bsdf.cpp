@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "light/bsdf.h"
 #include "core/rng.h"
+#include "light/bsdf.h"
 
 using namespace candela;
 using namespace candela::light;
@@ -31,7 +31,8 @@ Color albedo_uniform(const Bsdf& b, Vec3 wo) {
   SampleRng rng = SampleRng::make(5, 6, 7, 8);
   Color sum;
   for (int i = 0; i < kSamples * 5; ++i) {
-    const float z = rng.next(), phi = 2 * kPi * rng.next(), r = std::sqrt(std::max(0.0f, 1 - z * z));
+    const float z = rng.next(), phi = 2 * kPi * rng.next(),
+                r = std::sqrt(std::max(0.0f, 1 - z * z));
     const Vec3 wi{r * std::cos(phi), r * std::sin(phi), z};
     sum += bsdf_eval(b, wo, wi) * (z * 2 * kPi);
   }
@@ -48,7 +49,8 @@ scene::Material material(scene::BsdfKind kind) {
 }
 
 const Vec3 kN{0, 0, 1};
-const Vec3 kWos[] = {normalize(Vec3{0, 0, 1}), normalize(Vec3{0.5f, 0, 1}), normalize(Vec3{1, 0.3f, 0.2f})};
+const Vec3 kWos[] = {normalize(Vec3{0, 0, 1}), normalize(Vec3{0.5f, 0, 1}),
+                     normalize(Vec3{1, 0.3f, 0.2f})};
 
 }  // namespace
 

@@ -20,13 +20,13 @@
 #include <fstream>
 #include <string>
 
+#include "core/rng.h"
+#include "gi_test_scenes.h"
 #include "io/environment_file.h"
 #include "io/exr_file.h"
 #include "io/scene_file.h"
 #include "light/environment.h"
 #include "light/render_gi.h"
-#include "core/rng.h"
-#include "gi_test_scenes.h"
 
 using namespace candela;
 using namespace candela::trace;
@@ -48,11 +48,11 @@ scene::EnvironmentMap patch_map() {
   return m;
 }
 
-
 std::string furnace(const std::string& environment) {
   return R"({
     "camera": {"eye": [0, 0, 4], "target": [0, 0, 0], "fov_y": 40},
-    "environment": )" + environment + R"(,
+    "environment": )" +
+         environment + R"(,
     "materials": {"grey": {"color": [0.5, 0.5, 0.5], "bsdf": "diffuse"}},
     "nodes": [{"shape": {"type": "sphere", "radius": 1}, "material": "grey"}]
   })";
@@ -90,8 +90,10 @@ TEST(GiEnvironment, DensityIntegratesToOne) {
     const double theta = 3.14159265358979 * (j + 0.5) / nv;
     for (int i = 0; i < nu; ++i) {
       const double phi = 2 * 3.14159265358979 * (i + 0.5) / nu;
-      const Vec3 w{float(std::sin(theta) * std::cos(phi)), float(std::cos(theta)), float(std::sin(theta) * std::sin(phi))};
-      integral += environment_pdf(e, w) * std::sin(theta) * (3.14159265358979 / nv) * (2 * 3.14159265358979 / nu);
+      const Vec3 w{float(std::sin(theta) * std::cos(phi)), float(std::cos(theta)),
+                   float(std::sin(theta) * std::sin(phi))};
+      integral += environment_pdf(e, w) * std::sin(theta) * (3.14159265358979 / nv) *
+                  (2 * 3.14159265358979 / nu);
     }
   }
   EXPECT_NEAR(integral, 1.0, 0.01);
@@ -115,18 +117,22 @@ TEST(GiEnvironment, LoadErrorsNameTheFile) {
   auto b = io::load_environment_map(garbage);
   ASSERT_FALSE(b.ok());
   EXPECT_NE(b.error().to_string().find(garbage), std::string::npos);
-  EXPECT_NE(b.error().to_string().find("cannot decode"), std::string::npos) << b.error().to_string();
+  EXPECT_NE(b.error().to_string().find("cannot decode"), std::string::npos)
+      << b.error().to_string();
 
   const std::string huge = temp_file("huge.hdr");  // a header promising 100000 x 100000 texels
-  std::ofstream(huge, std::ios::binary) << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 100000 +X 100000\n";
+  std::ofstream(huge, std::ios::binary)
+      << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 100000 +X 100000\n";
   auto c = io::load_environment_map(huge);
   ASSERT_FALSE(c.ok());
-  EXPECT_NE(c.error().to_string().find("100000x100000"), std::string::npos) << c.error().to_string();
+  EXPECT_NE(c.error().to_string().find("100000x100000"), std::string::npos)
+      << c.error().to_string();
 
   // Through the scene file: the error names the key and the file.
   auto d = io::parse_scene_json(R"({"environment": {"map": ")" + missing + R"("}})", "t.json", ".");
   ASSERT_FALSE(d.ok());
-  EXPECT_NE(d.error().to_string().find("environment.map"), std::string::npos) << d.error().to_string();
+  EXPECT_NE(d.error().to_string().find("environment.map"), std::string::npos)
+      << d.error().to_string();
   EXPECT_NE(d.error().to_string().find(missing), std::string::npos);
 
   const std::string ok = temp_file("roundtrip.hdr");
@@ -136,7 +142,8 @@ TEST(GiEnvironment, LoadErrorsNameTheFile) {
   ASSERT_TRUE(e.ok()) << e.error().to_string();
   ASSERT_EQ(e->width, 64);
   ASSERT_EQ(e->height, 32);
-  for (size_t i = 0; i < m.texels.size(); ++i) ASSERT_NEAR(e->texels[i].x, m.texels[i].x, 0.01f * m.texels[i].x) << i;
+  for (size_t i = 0; i < m.texels.size(); ++i)
+    ASSERT_NEAR(e->texels[i].x, m.texels[i].x, 0.01f * m.texels[i].x) << i;
   for (const std::string& f : {garbage, huge, ok}) std::filesystem::remove(f);
 }
 
@@ -165,7 +172,8 @@ TEST(GiEnvironment, ExrMapLoadsItsFloats) {
 TEST(GiEnvironment, ConstantMapIsAWhiteFurnace) {
   const std::string file = temp_file("white.hdr");
   ASSERT_TRUE(io::write_hdr(file, 16, 8, std::vector<Color>(16 * 8, Color{1, 1, 1})).ok());
-  const scene::Scene mapped = parse_scene(furnace(R"({"map": ")" + file + R"(", "rotation_deg": 30})"));
+  const scene::Scene mapped =
+      parse_scene(furnace(R"({"map": ")" + file + R"(", "rotation_deg": 30})"));
   ASSERT_TRUE(mapped.environment_map.has_value());
   const scene::Scene uniform = parse_scene(furnace("[1, 1, 1]"));
   GiSettings g;
@@ -193,7 +201,8 @@ TEST(GiEnvironment, ConstantMapIsAWhiteFurnace) {
   TraceImage p;
   render_mean(mapped, g, 16, 16, &p);
   EXPECT_NEAR(centre(p), 0.5, 0.025);
-  std::printf("furnace: map %.4f, uniform %.4f, photon map %.4f\n", centre(a), centre(b), centre(p));
+  std::printf("furnace: map %.4f, uniform %.4f, photon map %.4f\n", centre(a), centre(b),
+              centre(p));
   std::filesystem::remove(file);
 }
 
@@ -203,7 +212,8 @@ TEST(GiEnvironment, ImportanceSamplingBeatsBsdfSamplingOnASmallBrightPatch) {
   ASSERT_TRUE(io::write_hdr(file, m.width, m.height, m.texels).ok());
   const scene::Scene s = parse_scene(R"({
     "camera": {"eye": [0, 2, 0.001], "target": [0, 0, 0], "fov_y": 1},
-    "environment": {"map": ")" + file + R"(", "intensity": 1},
+    "environment": {"map": ")" + file +
+                                     R"(", "intensity": 1},
     "materials": {"grey": {"color": [0.5, 0.5, 0.5], "bsdf": "diffuse"}},
     "nodes": [{"shape": {"type": "plane", "size_x": 10, "size_z": 10}, "material": "grey"}]
   })");
@@ -216,9 +226,10 @@ TEST(GiEnvironment, ImportanceSamplingBeatsBsdfSamplingOnASmallBrightPatch) {
   const GiMean bsdf = render_mean(s, g, 8, 8);
   EXPECT_GT(nee.value, 0.1);
   EXPECT_NEAR(nee.value, bsdf.value, 4 * std::hypot(nee.stderr_, bsdf.stderr_))
-      << "nee " << nee.value << " +- " << nee.stderr_ << ", bsdf " << bsdf.value << " +- " << bsdf.stderr_;
-  std::printf("patch: nee %.5f +- %.5f (var %.4g), bsdf %.5f +- %.5f (var %.4g)\n", nee.value, nee.stderr_,
-              nee.pixel_variance, bsdf.value, bsdf.stderr_, bsdf.pixel_variance);
+      << "nee " << nee.value << " +- " << nee.stderr_ << ", bsdf " << bsdf.value << " +- "
+      << bsdf.stderr_;
+  std::printf("patch: nee %.5f +- %.5f (var %.4g), bsdf %.5f +- %.5f (var %.4g)\n", nee.value,
+              nee.stderr_, nee.pixel_variance, bsdf.value, bsdf.stderr_, bsdf.pixel_variance);
   EXPECT_GT(bsdf.pixel_variance, 20 * nee.pixel_variance)
       << "variance per sample: bsdf " << bsdf.pixel_variance << ", nee " << nee.pixel_variance;
   std::filesystem::remove(file);

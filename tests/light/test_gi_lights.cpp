@@ -17,11 +17,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/rng.h"
+#include "gi_test_scenes.h"
 #include "io/scene_file.h"
 #include "light/bsdf.h"
 #include "light/render_gi.h"
-#include "core/rng.h"
-#include "gi_test_scenes.h"
 
 using namespace candela;
 using namespace candela::trace;
@@ -55,7 +55,7 @@ TEST(GiLights, ConcentricDiskIsUniform) {
     r2 += p.x * p.x + p.y * p.y;
     ++quadrant[(p.x > 0) + 2 * (p.y > 0)];
   }
-  EXPECT_NEAR(r2 / n, 0.5, 0.005);  // standard error 0.29 / sqrt(n) = 0.0006
+  EXPECT_NEAR(r2 / n, 0.5, 0.005);                     // standard error 0.29 / sqrt(n) = 0.0006
   for (int q : quadrant) EXPECT_NEAR(q, n / 4, 1000);  // 4.5 sigma
 }
 
@@ -71,7 +71,8 @@ TEST(GiLights, DiskIsHitExactly) {
   // fan's rim but inside the circle too (where a 64-segment fan would miss), beyond it not.
   // Halfway between two rim vertices the fan's chord is at 0.5 cos(pi / 64) = 0.49940.
   const float a = 3.14159265f / 64;
-  for (Vec3 p : {Vec3{0, 0.5f, 0}, Vec3{0.3f, 0.5f, 0}, Vec3{0.4997f * std::cos(a), 0.5f, 0.4997f * std::sin(a)}}) {
+  for (Vec3 p : {Vec3{0, 0.5f, 0}, Vec3{0.3f, 0.5f, 0},
+                 Vec3{0.4997f * std::cos(a), 0.5f, 0.4997f * std::sin(a)}}) {
     SceneHit hit;
     ASSERT_TRUE(intersect(*ts, Ray{p, {0, 1, 0}, kInfinity}, hit)) << p.x;
     EXPECT_NEAR(hit.t, 0.5f, 1e-6f);
@@ -103,7 +104,8 @@ TEST(GiLights, DiskLightIrradianceMatchesTheClosedForm) {
   g.photon.caustic_photons = 0;
   g.photon.gather_rays = 1;
   const GiMean photon = render_mean(s, g, 4, 4);
-  EXPECT_NEAR(photon.value, kDiskExpected, 4 * photon.stderr_ + 1e-5) << "stderr " << photon.stderr_;
+  EXPECT_NEAR(photon.value, kDiskExpected, 4 * photon.stderr_ + 1e-5)
+      << "stderr " << photon.stderr_;
   std::printf("disk: photon (direct + gather) %.5f +- %.5f\n", photon.value, photon.stderr_);
 
   g.photon.gather_rays = 0;  // the global map alone: photons emitted from the disk
@@ -126,7 +128,8 @@ TEST(GiLights, PhotonsFromADiskCarryItsPower) {
   EXPECT_NEAR(l.area[0].area, 3.14159265f * 0.25f, 1e-6f);  // the exact disk, not the fan
   SampleRng rng{5};
   for (int i = 0; i < 1000; ++i) {
-    const EmittedPhoton e = emit_photon(l, rng.next(), rng.next(), rng.next(), rng.next(), rng.next());
+    const EmittedPhoton e =
+        emit_photon(l, rng.next(), rng.next(), rng.next(), rng.next(), rng.next());
     ASSERT_NEAR(e.power.x, 3.14159265f * l.area[0].area * 2, 1e-4f);
     ASSERT_NEAR(e.p.y, 1.0f, 1e-6f);
     ASSERT_LE(e.p.x * e.p.x + e.p.z * e.p.z, 0.25f + 1e-6f);
@@ -185,9 +188,10 @@ TEST(GiLights, PowerAndUniformPickingRenderTheSameMean) {
   g.light_pick = LightPick::Uniform;
   const GiMean uniform = render_mean(s, g, 16, 16);
   const double sigma = std::hypot(power.stderr_, uniform.stderr_);
-  EXPECT_NEAR(power.value, uniform.value, 4 * sigma) << "power " << power.value << " uniform " << uniform.value;
-  std::printf("picking: power %.5f +- %.5f, uniform %.5f +- %.5f\n", power.value, power.stderr_, uniform.value,
-              uniform.stderr_);
+  EXPECT_NEAR(power.value, uniform.value, 4 * sigma)
+      << "power " << power.value << " uniform " << uniform.value;
+  std::printf("picking: power %.5f +- %.5f, uniform %.5f +- %.5f\n", power.value, power.stderr_,
+              uniform.value, uniform.stderr_);
   EXPECT_LT(power.stderr_, uniform.stderr_);  // the bright light dominates: picking it pays
 }
 
@@ -202,6 +206,7 @@ TEST(GiLights, DiskAndQuadCornellBoxesAgree) {
   g.spp = 64;
   const GiMean a = render_mean(*quad, g, 32, 32);
   const GiMean b = render_mean(*disk, g, 32, 32);
-  std::printf("cornell: quad %.5f +- %.5f, disk %.5f +- %.5f\n", a.value, a.stderr_, b.value, b.stderr_);
+  std::printf("cornell: quad %.5f +- %.5f, disk %.5f +- %.5f\n", a.value, a.stderr_, b.value,
+              b.stderr_);
   EXPECT_NEAR(a.value, b.value, 4 * std::hypot(a.stderr_, b.stderr_));
 }

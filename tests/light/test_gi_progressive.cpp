@@ -20,13 +20,15 @@ namespace {
 
 constexpr int kSize = 24;
 
-std::unique_ptr<GiFrame> prepare(const scene::Scene& s, const GiSettings& g, parallel::Executor& ex) {
+std::unique_ptr<GiFrame> prepare(const scene::Scene& s, const GiSettings& g,
+                                 parallel::Executor& ex) {
   auto f = prepare_gi(s, g, kSize, kSize, ex);
   EXPECT_TRUE(f.ok()) << (f.ok() ? "" : f.error().to_string());
   return f.ok() ? std::move(f).value() : nullptr;
 }
 
-GiAccumulator passes(const scene::Scene& s, const GiSettings& g, int threads, int count, uint32_t spp) {
+GiAccumulator passes(const scene::Scene& s, const GiSettings& g, int threads, int count,
+                     uint32_t spp) {
   parallel::Executor ex(threads);
   GiAccumulator acc;
   const auto frame = prepare(s, g, ex);

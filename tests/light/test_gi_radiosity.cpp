@@ -16,13 +16,13 @@
 #include <filesystem>
 #include <numbers>
 
+#include "gi_test_scenes.h"
+#include "io/radiosity_file.h"
 #include "io/scene_file.h"
 #include "light/hemicube.h"
 #include "light/radiosity.h"
-#include "io/radiosity_file.h"
 #include "light/radiosity_patches.h"
 #include "light/render_gi.h"
-#include "gi_test_scenes.h"
 
 using namespace candela;
 using namespace candela::trace;
@@ -36,7 +36,8 @@ double opposed_squares_ff(double x) {  // Howell C-11 for X = Y = a / c
   return 2 / (pi * x * y) *
          (0.5 * std::log((1 + x * x) * (1 + y * y) / (1 + x * x + y * y)) +
           x * std::sqrt(1 + y * y) * std::atan(x / std::sqrt(1 + y * y)) +
-          y * std::sqrt(1 + x * x) * std::atan(y / std::sqrt(1 + x * x)) - x * std::atan(x) - y * std::atan(y));
+          y * std::sqrt(1 + x * x) * std::atan(y / std::sqrt(1 + x * x)) - x * std::atan(x) -
+          y * std::atan(y));
 }
 
 TraceImage path_render(const scene::Scene& s, int w, int h, int spp) {
@@ -142,8 +143,10 @@ TEST(GiRadiosity, AgreesWithThePathTracerOnTheDiffuseCornellBox) {
   // The pixel boxes of test_gi_render.cpp (64x64, top row first), except that the back wall's
   // starts at row 12, not 10: rows 10-11 hold the light's edge and the ceiling, where point-
   // sampled raster coverage and the path tracer's box filter legitimately differ.
-  const Region walls[] = {{"left (red)", 2, 20, 7, 45}, {"right (green)", 57, 20, 62, 45},
-                          {"back", 20, 12, 44, 20},     {"ceiling", 25, 2, 39, 5},
+  const Region walls[] = {{"left (red)", 2, 20, 7, 45},
+                          {"right (green)", 57, 20, 62, 45},
+                          {"back", 20, 12, 44, 20},
+                          {"ceiling", 25, 2, 39, 5},
                           {"floor", 15, 59, 25, 63}};
   for (const Region& r : walls) {
     Color a, b;
@@ -151,11 +154,13 @@ TEST(GiRadiosity, AgreesWithThePathTracerOnTheDiffuseCornellBox) {
     for (int y = r.y0; y < r.y1; ++y)
       for (int x = r.x0; x < r.x1; ++x) a += path.at(x, y), b += rad.at(x, y), ++n;
     a = a / float(n), b = b / float(n);
-    std::printf("%-14s path %.4f %.4f %.4f  radiosity %.4f %.4f %.4f\n", r.name, a.x, a.y, a.z, b.x, b.y, b.z);
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(a[c], b[c], 0.12f * a[c] + 0.01f) << r.name << " channel " << c;
+    std::printf("%-14s path %.4f %.4f %.4f  radiosity %.4f %.4f %.4f\n", r.name, a.x, a.y, a.z, b.x,
+                b.y, b.z);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(a[c], b[c], 0.12f * a[c] + 0.01f) << r.name << " channel " << c;
   }
-  std::printf("patches %zu shots %zu solve %.1f ms unshot %.4f\n", st.patches, st.shots, st.ms_solve,
-              st.unshot_fraction());
+  std::printf("patches %zu shots %zu solve %.1f ms unshot %.4f\n", st.patches, st.shots,
+              st.ms_solve, st.unshot_fraction());
 }
 
 TEST(GiRadiosity, SaveLoadRoundTripDrawsIdentically) {
@@ -167,7 +172,8 @@ TEST(GiRadiosity, SaveLoadRoundTripDrawsIdentically) {
   rs.threshold = 0.05f;
   auto sol = solve_radiosity(*s, rs);
   ASSERT_TRUE(sol.ok());
-  const std::string file = (std::filesystem::temp_directory_path() / "candela_test_radiosity.txt").string();
+  const std::string file =
+      (std::filesystem::temp_directory_path() / "candela_test_radiosity.txt").string();
   ASSERT_TRUE(io::save_radiosity(file, sol->surfaces).ok());
   auto back = io::load_radiosity(file);
   ASSERT_TRUE(back.ok()) << back.error().to_string();

@@ -8,14 +8,15 @@
 // - quadrupling spp about halves the RMS error against a 512-spp reference (24x24; 8 vs 32 spp;
 //   ratio accepted in [1.5, 3.2]) [~1 s];
 // - path vs photon mean colour of the walls of examples/cornell_diffuse.json (64x64; path 32 spp,
-//   photon 8 spp with 200k photons, one gather ray per sample): within 8% + 0.005 per channel [~2 s].
+//   photon 8 spp with 200k photons, one gather ray per sample): within 8% + 0.005 per channel [~2
+//   s].
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "gi_test_scenes.h"
 #include "io/scene_file.h"
 #include "light/render_gi.h"
-#include "gi_test_scenes.h"
 
 using namespace candela;
 using namespace candela::trace;
@@ -143,8 +144,10 @@ TEST(GiRender, PathAndPhotonAgreeOnTheDiffuseCornellBox) {
     int x0, y0, x1, y1;
   };
   // Pixel boxes (64x64, top row first) inside each wall in the camera's view.
-  const Region walls[] = {{"left (red)", 2, 20, 7, 45}, {"right (green)", 57, 20, 62, 45},
-                          {"back", 20, 10, 44, 20},     {"ceiling", 25, 2, 39, 5},
+  const Region walls[] = {{"left (red)", 2, 20, 7, 45},
+                          {"right (green)", 57, 20, 62, 45},
+                          {"back", 20, 10, 44, 20},
+                          {"ceiling", 25, 2, 39, 5},
                           {"floor", 15, 59, 25, 63}};
   for (const Region& r : walls) {
     Color a, b;

@@ -12,12 +12,12 @@
 #include <cmath>
 #include <numbers>
 
+#include "gi_test_scenes.h"
 #include "io/scene_file.h"
 #include "light/hemicube.h"
 #include "light/hemicube_reference.h"
 #include "light/radiosity.h"
 #include "light/radiosity_patches.h"
-#include "gi_test_scenes.h"
 
 using namespace candela;
 using namespace candela::trace;
@@ -42,8 +42,8 @@ void expect_matches_reference(const PatchMesh& pm, int res, uint32_t step) {
     EXPECT_LE(l1, 0.005) << "shooter " << i;
     EXPECT_NEAR(sum, *ref_sum, 1e-4) << "shooter " << i;
   }
-  std::printf("%zu patches, hemicube %d: worst L1 difference from the full render %.2e\n", pm.patches.size(), res,
-              worst);
+  std::printf("%zu patches, hemicube %d: worst L1 difference from the full render %.2e\n",
+              pm.patches.size(), res, worst);
 }
 
 }  // namespace
@@ -81,7 +81,8 @@ TEST(Hemicube, DifferentialAreaToAParallelCoaxialDisk) {
       const double a = 2 * std::numbers::pi * k / kSegments;
       disk.positions.push_back({float(r * std::cos(a)), float(r * std::sin(a)), h});
     }
-    for (uint32_t k = 0; k < kSegments; ++k) disk.indices.insert(disk.indices.end(), {0, 1 + (k + 1) % kSegments, 1 + k});
+    for (uint32_t k = 0; k < kSegments; ++k)
+      disk.indices.insert(disk.indices.end(), {0, 1 + (k + 1) % kSegments, 1 + k});
     add_mesh(s, disk);
     auto pm = subdivide_patches(s, 100.0f);
     ASSERT_TRUE(pm.ok());

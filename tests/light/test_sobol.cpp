@@ -21,10 +21,12 @@ TEST(Sobol, EveryPowerOfTwoPrefixIsA02Net) {
         for (uint32_t a = 0; a <= k; ++a) {  // intervals of 2^-a by 2^-(k-a)
           std::vector<int> count(n, 0);
           for (uint32_t i = 0; i < n; ++i) {
-            const uint32_t cx = uint32_t(pts[i].x * float(1u << a)), cy = uint32_t(pts[i].y * float(1u << (k - a)));
+            const uint32_t cx = uint32_t(pts[i].x * float(1u << a)),
+                           cy = uint32_t(pts[i].y * float(1u << (k - a)));
             ++count[cy * (1u << a) + cx];
           }
-          for (uint32_t c = 0; c < n; ++c) ASSERT_EQ(count[c], 1) << "k " << k << " a " << a << " cell " << c;
+          for (uint32_t c = 0; c < n; ++c)
+            ASSERT_EQ(count[c], 1) << "k " << k << " a " << a << " cell " << c;
         }
       }
       for (const Vec2& p : pts) {

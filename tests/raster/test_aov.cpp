@@ -14,8 +14,8 @@
 namespace candela::raster {
 namespace {
 
-constexpr uint32_t kAll = kAovDepth | kAovDistance | kAovNormalWorld | kAovNormalView | kAovObjectId |
-                          kAovMaterialId | kAovMask | kAovAlbedo | kAovUv;
+constexpr uint32_t kAll = kAovDepth | kAovDistance | kAovNormalWorld | kAovNormalView |
+                          kAovObjectId | kAovMaterialId | kAovMask | kAovAlbedo | kAovUv;
 
 scene::Scene two_spheres() {
   scene::Scene sc;

@@ -173,8 +173,8 @@ TEST(ClipTriangle, AreaMatchesAnalyticArea) {
   // Right triangle with legs 1.5 cut by x <= 1 and y <= 1: 1.5^2/2 - 2 * 0.5^2/2 = 0.875.
   // The same triangle with all coordinates scaled by w = 2 has the same NDC area.
   for (const float w : {1.0f, 2.0f, 0.25f}) {
-    const ClippedPolygon p = clip(vertex(0, 0, 0, w), vertex(1.5f * w, 0, 0, w),
-                                  vertex(0, 1.5f * w, 0, w));
+    const ClippedPolygon p =
+        clip(vertex(0, 0, 0, w), vertex(1.5f * w, 0, 0, w), vertex(0, 1.5f * w, 0, w));
     ASSERT_EQ(p.count, 5) << "w " << w;
     EXPECT_NEAR(ndc_area2(p) / 2, 0.875, 1e-6) << "w " << w;
   }
@@ -221,8 +221,8 @@ TEST(ClipTriangle, CrossingTheEyePlaneComesOutWithPositiveW) {
   const ClipVertex front1 = to_clip({-1, -0.5f, -3}), front2 = to_clip({1, -0.5f, -4});
   ASSERT_LT(behind.pos.w, 0);
   ASSERT_EQ(beside.pos.w, 0);
-  for (const ClippedPolygon& p : {clip(behind, front1, front2), clip(front1, beside, front2),
-                                  clip(behind, beside, front1)}) {
+  for (const ClippedPolygon& p :
+       {clip(behind, front1, front2), clip(front1, beside, front2), clip(behind, beside, front1)}) {
     ASSERT_GE(p.count, 3);
     for (int i = 0; i < p.count; ++i) {
       // w + z >= 0 means w >= near; near-plane vertices sit there up to round-off.

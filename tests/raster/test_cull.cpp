@@ -28,15 +28,17 @@ Frustum camera_frustum(scene::Projection projection) {
   return frustum_planes(m->clip_from_world);
 }
 
-float distance(const Plane& p, Vec3 x) { return dot(p.n, x) + p.d; }
+float distance(const Plane& p, Vec3 x) {
+  return dot(p.n, x) + p.d;
+}
 
 TEST(FrustumPlanes, NormalisedAndAtTheRightPlaces) {
   // Perspective: half-height = depth (fov 90), half-width = 2 * depth; near at world z = 4,
   // far at z = -5.
   const Frustum f = camera_frustum(scene::Projection::Perspective);
   for (const Plane& p : f) EXPECT_NEAR(length(p.n), 1.0f, 1e-6);
-  EXPECT_NEAR(distance(f[4], {0, 0, 0}), 4, 1e-5);   // near
-  EXPECT_NEAR(distance(f[5], {0, 0, 0}), 5, 1e-5);   // far
+  EXPECT_NEAR(distance(f[4], {0, 0, 0}), 4, 1e-5);    // near
+  EXPECT_NEAR(distance(f[5], {0, 0, 0}), 5, 1e-5);    // far
   EXPECT_NEAR(distance(f[0], {-10, 0, 0}), 0, 1e-5);  // left edge at depth 5
   EXPECT_NEAR(distance(f[1], {10, 0, 0}), 0, 1e-5);
   EXPECT_NEAR(distance(f[2], {0, -5, 0}), 0, 1e-5);
@@ -69,39 +71,39 @@ TEST(ClassifySphere, PerspectiveCamera) {
   const Frustum f = camera_frustum(scene::Projection::Perspective);
   using C = Containment;
   expect_cases(f, {
-      {{{0, 0, 0}, 1}, C::Inside, "centre"},
-      {{{-20, 0, 0}, 1}, C::Outside, "left"},
-      {{{20, 0, 0}, 1}, C::Outside, "right"},
-      {{{0, -20, 0}, 1}, C::Outside, "bottom"},
-      {{{0, 20, 0}, 1}, C::Outside, "top"},
-      {{{0, 0, 4.6f}, 0.3f}, C::Outside, "between eye and near plane"},
-      {{{0, 0, 7}, 1}, C::Outside, "behind the eye"},
-      {{{0, 0, -8}, 1}, C::Outside, "beyond far"},
-      {{{10, 0, 0}, 0.5f}, C::Intersecting, "on the right plane"},
-      {{{0, 0, 4}, 0.5f}, C::Intersecting, "on the near plane"},
-      {{{0, 0, -5}, 0.5f}, C::Intersecting, "on the far plane"},
-      {{{0, 0, 0}, 1000}, C::Intersecting, "contains the frustum"},
-      {{{0, 0, 0}, 0}, C::Inside, "a point"},
-  });
+                      {{{0, 0, 0}, 1}, C::Inside, "centre"},
+                      {{{-20, 0, 0}, 1}, C::Outside, "left"},
+                      {{{20, 0, 0}, 1}, C::Outside, "right"},
+                      {{{0, -20, 0}, 1}, C::Outside, "bottom"},
+                      {{{0, 20, 0}, 1}, C::Outside, "top"},
+                      {{{0, 0, 4.6f}, 0.3f}, C::Outside, "between eye and near plane"},
+                      {{{0, 0, 7}, 1}, C::Outside, "behind the eye"},
+                      {{{0, 0, -8}, 1}, C::Outside, "beyond far"},
+                      {{{10, 0, 0}, 0.5f}, C::Intersecting, "on the right plane"},
+                      {{{0, 0, 4}, 0.5f}, C::Intersecting, "on the near plane"},
+                      {{{0, 0, -5}, 0.5f}, C::Intersecting, "on the far plane"},
+                      {{{0, 0, 0}, 1000}, C::Intersecting, "contains the frustum"},
+                      {{{0, 0, 0}, 0}, C::Inside, "a point"},
+                  });
 }
 
 TEST(ClassifySphere, OrthographicCamera) {
   const Frustum f = camera_frustum(scene::Projection::Orthographic);
   using C = Containment;
   expect_cases(f, {
-      {{{0, 0, 0}, 1}, C::Inside, "centre"},
-      {{{-6, 0, 0}, 1}, C::Outside, "left"},
-      {{{6, 0, 0}, 1}, C::Outside, "right"},
-      {{{0, -4, 0}, 1}, C::Outside, "bottom"},
-      {{{0, 4, 0}, 1}, C::Outside, "top"},
-      {{{0, 0, 4.8f}, 0.5f}, C::Outside, "between eye and near plane"},
-      {{{0, 0, -7}, 1}, C::Outside, "beyond far"},
-      {{{4, 0, 0}, 0.5f}, C::Intersecting, "on the right plane"},
-      {{{0, 2.2f, 0}, 0.5f}, C::Intersecting, "centre outside, overlapping"},
-      {{{0, 0, 0}, 1000}, C::Intersecting, "contains the frustum"},
-      // Exactly tangent from inside: distance == r counts as inside.
-      {{{0, 0, 0}, 2}, C::Inside, "tangent to top and bottom"},
-  });
+                      {{{0, 0, 0}, 1}, C::Inside, "centre"},
+                      {{{-6, 0, 0}, 1}, C::Outside, "left"},
+                      {{{6, 0, 0}, 1}, C::Outside, "right"},
+                      {{{0, -4, 0}, 1}, C::Outside, "bottom"},
+                      {{{0, 4, 0}, 1}, C::Outside, "top"},
+                      {{{0, 0, 4.8f}, 0.5f}, C::Outside, "between eye and near plane"},
+                      {{{0, 0, -7}, 1}, C::Outside, "beyond far"},
+                      {{{4, 0, 0}, 0.5f}, C::Intersecting, "on the right plane"},
+                      {{{0, 2.2f, 0}, 0.5f}, C::Intersecting, "centre outside, overlapping"},
+                      {{{0, 0, 0}, 1000}, C::Intersecting, "contains the frustum"},
+                      // Exactly tangent from inside: distance == r counts as inside.
+                      {{{0, 0, 0}, 2}, C::Inside, "tangent to top and bottom"},
+                  });
 }
 
 TEST(ClassifySphere, NonFiniteIsIntersecting) {
@@ -177,8 +179,8 @@ TEST(ClassifyFace, DegenerateAlwaysDropped) {
                   FaceResult::Degenerate);
       }
   // The smallest non-degenerate triangle (area of half a sub-pixel) is kept, not culled as small.
-  EXPECT_EQ(classify_face(wv(0, 0), wv(1, 0), wv(0, 1), CullMode::Back,
-                          FrontFace::CounterClockwise, false),
+  EXPECT_EQ(classify_face(wv(0, 0), wv(1, 0), wv(0, 1), CullMode::Back, FrontFace::CounterClockwise,
+                          false),
             FaceResult::Front);
 }
 

@@ -31,13 +31,17 @@ TEST(ItemBuffer, CoverageIsTheTopLeftRuleOfTriangleSetup) {
       cv[k].pos = p[k];
       ASSERT_TRUE(to_window(cv[k], {kW, kH}, 0, w[k]));
     }
-    const int64_t area = int64_t{w[1].x - w[0].x} * (w[2].y - w[0].y) - int64_t{w[2].x - w[0].x} * (w[1].y - w[0].y);
+    const int64_t area =
+        int64_t{w[1].x - w[0].x} * (w[2].y - w[0].y) - int64_t{w[2].x - w[0].x} * (w[1].y - w[0].y);
     TriangleSetup t;
-    const bool any = area != 0 && setup_triangle(w[0], area > 0 ? w[1] : w[2], area > 0 ? w[2] : w[1], 0, {kW, kH}, t);
+    const bool any = area != 0 && setup_triangle(w[0], area > 0 ? w[1] : w[2],
+                                                 area > 0 ? w[2] : w[1], 0, {kW, kH}, t);
     for (int j = 0; j < kH; ++j)
       for (int i = 0; i < kW; ++i) {
-        const bool want = any && i >= t.min_x && i <= t.max_x && j >= t.min_y && j <= t.max_y && covers(t, i, j);
-        ASSERT_EQ(buf.id[size_t(j) * kW + i] == 5, want) << "trial " << trial << " pixel " << i << "," << j;
+        const bool want =
+            any && i >= t.min_x && i <= t.max_x && j >= t.min_y && j <= t.max_y && covers(t, i, j);
+        ASSERT_EQ(buf.id[size_t(j) * kW + i] == 5, want)
+            << "trial " << trial << " pixel " << i << "," << j;
       }
   }
 }
@@ -55,7 +59,8 @@ TEST(ItemBuffer, AFanTilingTheViewportCoversEveryPixelOnce) {
     const Vec4 pts[4] = {{s, -1, 0, 1}, {1, s, 0, 1}, {-s, 1, 0, 1}, {-1, -s, 0, 1}};
     return pts[side];
   };
-  for (int k = 0; k < kN; ++k) draw_item_triangle(buf, centre, boundary(k), boundary(k + 1), uint32_t(k + 1));
+  for (int k = 0; k < kN; ++k)
+    draw_item_triangle(buf, centre, boundary(k), boundary(k + 1), uint32_t(k + 1));
   EXPECT_EQ(buf.fragments, size_t(64) * 48);
   for (uint32_t id : buf.id) ASSERT_NE(id, 0u);
 }

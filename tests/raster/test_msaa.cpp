@@ -42,7 +42,8 @@ TEST(Msaa, JitteredGridCoversEverySampleExactlyOnce) {
           const int n = scan_tile_samples(t, samples, tx, ty, pixels);
           for (int p = 0; p < n; ++p)
             for (int s = 0; s < samples; ++s)
-              if (pixels[p].mask & (1u << s)) ++count[(size_t(pixels[p].y) * vp.width + pixels[p].x) * samples + s];
+              if (pixels[p].mask & (1u << s))
+                ++count[(size_t(pixels[p].y) * vp.width + pixels[p].x) * samples + s];
         }
     };
     for (int j = 0; j < kNy; ++j)
@@ -54,7 +55,8 @@ TEST(Msaa, JitteredGridCoversEverySampleExactlyOnce) {
         draw(a, b, d);
         draw(a, d, c);
       }
-    for (size_t k = 0; k < count.size(); ++k) ASSERT_EQ(count[k], 1) << samples << " samples, slot " << k;
+    for (size_t k = 0; k < count.size(); ++k)
+      ASSERT_EQ(count[k], 1) << samples << " samples, slot " << k;
   }
 }
 
@@ -101,7 +103,8 @@ double edge_error(int samples) {
 }
 
 TEST(Msaa, EdgesApproachTheSupersampledReference) {
-  const double none = edge_error(1), two = edge_error(2), four = edge_error(4), eight = edge_error(8);
+  const double none = edge_error(1), two = edge_error(2), four = edge_error(4),
+               eight = edge_error(8);
   // Without AA an edge pixel is all or nothing (mean error about 0.25); n samples quantise the
   // coverage to 1/n, so the error shrinks with n.
   EXPECT_GT(none, 0.18);
@@ -124,7 +127,8 @@ TEST(Msaa, LabelsAndDepthAreThoseOfTheUnAntiAliasedRender) {
   size_t diff = 0, first = 0;
   for (size_t i = 0; i < plain->depth.size(); ++i)
     if (plain->depth[i] != msaa->depth[i] && diff++ == 0) first = i;
-  EXPECT_EQ(diff, 0u) << "first at slot " << first << ": " << plain->depth[first] << " vs " << msaa->depth[first];
+  EXPECT_EQ(diff, 0u) << "first at slot " << first << ": " << plain->depth[first] << " vs "
+                      << msaa->depth[first];
   EXPECT_EQ(plain->aov.object_id, msaa->aov.object_id);
   EXPECT_EQ(plain->aov.depth, msaa->aov.depth);
   EXPECT_EQ(plain->depth, msaa->depth);

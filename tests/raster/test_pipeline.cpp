@@ -49,7 +49,8 @@ TEST(PipelineWatertight, ClosedSphereFrontAndBackCoverTheSamePixelsOnce) {
   std::uniform_real_distribution<float> angle(0, 360);
   for (int trial = 0; trial < 4; ++trial) {
     const Mat4 local = rotate_euler_xyz({angle(rng), angle(rng), angle(rng)});
-    auto sc = single_mesh_scene(scene::make_uv_sphere(1.3f, 61, 37), local, scene::ShadingMode::Unlit);
+    auto sc =
+        single_mesh_scene(scene::make_uv_sphere(1.3f, 61, 37), local, scene::ShadingMode::Unlit);
     sc.camera.eye = {0, 0, 4};
     RasterSettings rs;
     rs.count_overdraw = true;
@@ -118,7 +119,8 @@ TEST(PipelineDeterminism, OneTwoAndSevenThreadsGiveBitIdenticalPictures) {
 
 TEST(PipelineRasterizers, TiledAndScanlineGiveIdenticalPictures) {
   const scene::Scene sc = scene::make_demo_scene();
-  for (auto shading : {scene::ShadingMode::Flat, scene::ShadingMode::Gouraud, scene::ShadingMode::Phong}) {
+  for (auto shading :
+       {scene::ShadingMode::Flat, scene::ShadingMode::Gouraud, scene::ShadingMode::Phong}) {
     RasterSettings rs;
     rs.shading = shading;
     const Framebuffer tiled = render_or_die(sc, rs, 333, 201);
@@ -160,7 +162,8 @@ TEST(PipelineNearPlane, GroundPlaneThroughTheCameraHasNoHolesOrSpikes) {
 }
 
 TEST(PipelineCulling, FrustumCullsInstancesOutsideAndCountsThem) {
-  auto sc = single_mesh_scene(scene::make_cube(1), translate({100, 0, 0}), scene::ShadingMode::Flat);
+  auto sc =
+      single_mesh_scene(scene::make_cube(1), translate({100, 0, 0}), scene::ShadingMode::Flat);
   RasterStats stats;
   render_or_die(sc, RasterSettings{}, 64, 64, &stats);
   EXPECT_EQ(stats.instances, 1u);
@@ -169,7 +172,8 @@ TEST(PipelineCulling, FrustumCullsInstancesOutsideAndCountsThem) {
 }
 
 TEST(PipelineCulling, InsideInstanceSkipsClippingAndHalfTheCubeIsBackFacing) {
-  auto sc = single_mesh_scene(scene::make_cube(1), rotate_euler_xyz({20, 30, 0}), scene::ShadingMode::Flat);
+  auto sc = single_mesh_scene(scene::make_cube(1), rotate_euler_xyz({20, 30, 0}),
+                              scene::ShadingMode::Flat);
   RasterStats stats;
   render_or_die(sc, RasterSettings{}, 64, 64, &stats);
   EXPECT_EQ(stats.instances_inside, 1u);

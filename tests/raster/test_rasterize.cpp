@@ -138,9 +138,15 @@ const char* name(Raster r) {
 }
 void add(Raster r, const TriangleSetup& t, Coverage& cov) {
   switch (r) {
-    case Raster::Brute: add_brute(t, cov); break;
-    case Raster::Tiled: add_tiled(t, cov); break;
-    case Raster::Scanline: add_scanline(t, cov); break;
+    case Raster::Brute:
+      add_brute(t, cov);
+      break;
+    case Raster::Tiled:
+      add_tiled(t, cov);
+      break;
+    case Raster::Scanline:
+      add_scanline(t, cov);
+      break;
   }
 }
 
@@ -252,10 +258,18 @@ TEST(TriangleSetup, BoundingBoxIsTightOnPixelCentres) {
     EXPECT_LE(pixel_center_fixed(t.max_x), xmax);
     EXPECT_GE(pixel_center_fixed(t.min_y), ymin);
     EXPECT_LE(pixel_center_fixed(t.max_y), ymax);
-    if (t.min_x > 0) { EXPECT_LT(pixel_center_fixed(t.min_x - 1), xmin); }
-    if (t.max_x < vp.width - 1) { EXPECT_GT(pixel_center_fixed(t.max_x + 1), xmax); }
-    if (t.min_y > 0) { EXPECT_LT(pixel_center_fixed(t.min_y - 1), ymin); }
-    if (t.max_y < vp.height - 1) { EXPECT_GT(pixel_center_fixed(t.max_y + 1), ymax); }
+    if (t.min_x > 0) {
+      EXPECT_LT(pixel_center_fixed(t.min_x - 1), xmin);
+    }
+    if (t.max_x < vp.width - 1) {
+      EXPECT_GT(pixel_center_fixed(t.max_x + 1), xmax);
+    }
+    if (t.min_y > 0) {
+      EXPECT_LT(pixel_center_fixed(t.min_y - 1), ymin);
+    }
+    if (t.max_y < vp.height - 1) {
+      EXPECT_GT(pixel_center_fixed(t.max_y + 1), ymax);
+    }
   }
   EXPECT_GT(tested, 500);
 }
@@ -497,8 +511,8 @@ TEST(FillRule, PixelCentreOnASharedVertexIsCoveredOnce) {
 
 // Checks that brute force, scan_tile and scanline_spans agree on t over the whole viewport and
 // that nothing outside the box is covered; returns the number of pixels covered.
-int expect_same_coverage(const TriangleSetup& t, Coverage& brute, Coverage& tiled,
-                         Coverage& scan, int& failures) {
+int expect_same_coverage(const TriangleSetup& t, Coverage& brute, Coverage& tiled, Coverage& scan,
+                         int& failures) {
   brute.clear();
   tiled.clear();
   scan.clear();
@@ -513,10 +527,10 @@ int expect_same_coverage(const TriangleSetup& t, Coverage& brute, Coverage& tile
       const bool in_box = i >= t.min_x && i <= t.max_x && j >= t.min_y && j <= t.max_y;
       if ((!in_box && covers(t, i, j)) || tiled(i, j) != b || scan(i, j) != b) {
         if (++failures <= 10) {
-          ADD_FAILURE() << "pixel " << i << "," << j << ": covers " << b << " tiled "
-                        << tiled(i, j) << " scanline " << scan(i, j) << " in_box " << in_box
-                        << " triangle (" << t.x[0] << "," << t.y[0] << ") (" << t.x[1] << ","
-                        << t.y[1] << ") (" << t.x[2] << "," << t.y[2] << ")";
+          ADD_FAILURE() << "pixel " << i << "," << j << ": covers " << b << " tiled " << tiled(i, j)
+                        << " scanline " << scan(i, j) << " in_box " << in_box << " triangle ("
+                        << t.x[0] << "," << t.y[0] << ") (" << t.x[1] << "," << t.y[1] << ") ("
+                        << t.x[2] << "," << t.y[2] << ")";
         }
       }
     }
@@ -534,9 +548,12 @@ TEST(Rasterize, RandomTrianglesMatchBruteForce) {
   auto coord = [&](double v) {
     const int32_t whole = static_cast<int32_t>(std::floor(v));
     switch (frac_kind(rng)) {
-      case 0: return whole * kSubpixelOne + kSubpixelHalf;
-      case 1: return whole * kSubpixelOne;
-      default: return static_cast<int32_t>(std::lround(v * kSubpixelOne));
+      case 0:
+        return whole * kSubpixelOne + kSubpixelHalf;
+      case 1:
+        return whole * kSubpixelOne;
+      default:
+        return static_cast<int32_t>(std::lround(v * kSubpixelOne));
     }
   };
   Coverage brute(vp), tiled(vp), scan(vp);
@@ -586,8 +603,7 @@ TEST(Rasterize, LongThinSlivers) {
     const double nx = -std::sin(ang) * width / 2, ny = std::cos(ang) * width / 2;
     const P a = at(cx - dx - nx, cy - dy - ny), b = at(cx + dx - nx, cy + dy - ny);
     const P c = at(cx + dx + nx, cy + dy + ny), d = at(cx - dx + nx, cy - dy + ny);
-    if (area2(a, b, c) <= 0 || area2(a, c, d) <= 0 || area2(b, c, d) <= 0 ||
-        area2(a, b, d) <= 0) {
+    if (area2(a, b, c) <= 0 || area2(a, c, d) <= 0 || area2(b, c, d) <= 0 || area2(a, b, d) <= 0) {
       continue;  // snapping made the quad degenerate or non-convex
     }
     for (const auto& tri : {std::vector<P>{a, b, c}, std::vector<P>{a, c, d}}) {
@@ -605,10 +621,8 @@ TEST(Rasterize, LongThinSlivers) {
 
 // Convex hull (counter-clockwise, no collinear points) by Andrew's monotone chain.
 std::vector<P> convex_hull(std::vector<P> pts) {
-  std::sort(pts.begin(), pts.end(),
-            [](P a, P b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
-  pts.erase(std::unique(pts.begin(), pts.end(),
-                        [](P a, P b) { return a.x == b.x && a.y == b.y; }),
+  std::sort(pts.begin(), pts.end(), [](P a, P b) { return a.x != b.x ? a.x < b.x : a.y < b.y; });
+  pts.erase(std::unique(pts.begin(), pts.end(), [](P a, P b) { return a.x == b.x && a.y == b.y; }),
             pts.end());
   if (pts.size() < 3) return pts;
   std::vector<P> h(2 * pts.size());
@@ -641,17 +655,21 @@ TEST(Rasterize, SharedEdgeFansCoverThePolygonOnce) {
     for (int k = 0; k < count; ++k) {
       // Evenly spaced with jitter below half a step: no gap reaches pi, so c stays inside.
       const double ang = phase + 2 * kPi * (k + (u(rng) - 0.5) * 0.9) / count;
-      const double x = c.x / 256.0 + radius * std::cos(ang), y = c.y / 256.0 + radius * std::sin(ang);
-      ring.push_back(on_centres ? center(static_cast<int>(std::floor(x)), static_cast<int>(std::floor(y)))
-                                : at(x, y));
+      const double x = c.x / 256.0 + radius * std::cos(ang),
+                   y = c.y / 256.0 + radius * std::sin(ang);
+      ring.push_back(on_centres
+                         ? center(static_cast<int>(std::floor(x)), static_cast<int>(std::floor(y)))
+                         : at(x, y));
     }
     const std::vector<P> hull = convex_hull(ring);
     if (hull.size() < 3) continue;
     bool inside = true;
-    for (size_t k = 0; k < hull.size(); ++k) inside &= area2(hull[k], hull[(k + 1) % hull.size()], c) > 0;
+    for (size_t k = 0; k < hull.size(); ++k)
+      inside &= area2(hull[k], hull[(k + 1) % hull.size()], c) > 0;
     if (!inside) continue;
     std::vector<std::vector<P>> tris;
-    for (size_t k = 0; k < hull.size(); ++k) tris.push_back({c, hull[k], hull[(k + 1) % hull.size()]});
+    for (size_t k = 0; k < hull.size(); ++k)
+      tris.push_back({c, hull[k], hull[(k + 1) % hull.size()]});
     expect_exact_union(tris, hull, vp);
     ++fans;
   }
@@ -703,8 +721,8 @@ TEST(Watertight, JitteredGridCoversEveryPixelOnce) {
         }
       }
     }
-    const std::vector<P> screen = {{0, 0}, {vp.width * 256, 0}, {vp.width * 256, vp.height * 256},
-                                   {0, vp.height * 256}};
+    const std::vector<P> screen = {
+        {0, 0}, {vp.width * 256, 0}, {vp.width * 256, vp.height * 256}, {0, vp.height * 256}};
     expect_exact_union(tris, screen, vp);  // the screen polygon covers every pixel
     if (HasFailure()) break;
   }

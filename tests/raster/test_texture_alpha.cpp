@@ -54,10 +54,10 @@ TEST(RasterTexture, NearestTexelsCoverTheirQuadrants) {
   sc.nodes.push_back({"q", {}, 0, 0, {}});
   sc.roots = {0};
   const Framebuffer fb = draw(sc);
-  EXPECT_EQ(fb.color(10, 10), (Color{1, 0, 0}));   // lower left
-  EXPECT_EQ(fb.color(50, 10), (Color{0, 1, 0}));   // lower right
-  EXPECT_EQ(fb.color(10, 50), (Color{0, 0, 1}));   // upper left
-  EXPECT_EQ(fb.color(50, 50), (Color{1, 1, 1}));   // upper right
+  EXPECT_EQ(fb.color(10, 10), (Color{1, 0, 0}));  // lower left
+  EXPECT_EQ(fb.color(50, 10), (Color{0, 1, 0}));  // lower right
+  EXPECT_EQ(fb.color(10, 50), (Color{0, 0, 1}));  // upper left
+  EXPECT_EQ(fb.color(50, 50), (Color{1, 1, 1}));  // upper right
 }
 
 TEST(RasterTexture, PerspectiveCorrectUvOnAReceedingQuad) {

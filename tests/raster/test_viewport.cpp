@@ -99,7 +99,7 @@ TEST(ToWindow, UnusableVertices) {
   EXPECT_FALSE(to_window(vertex(0, nan, 0, 1), kVp, 0, v));
   EXPECT_FALSE(to_window(vertex(0, 0, nan, 1), kVp, 0, v));
   EXPECT_FALSE(to_window(vertex(inf, 0, 0, 1), kVp, 0, v));
-  EXPECT_FALSE(to_window(vertex(0, 0, 0, inf), kVp, 0, v));   // 1/w would be 0: no depth order
+  EXPECT_FALSE(to_window(vertex(0, 0, 0, inf), kVp, 0, v));     // 1/w would be 0: no depth order
   EXPECT_FALSE(to_window(vertex(0, 0, 0, 1e-40f), kVp, 0, v));  // 1/w overflows float
   // Far outside the window (only an unclipped vertex gets there): would overflow fixed point.
   EXPECT_FALSE(to_window(vertex(1e6f, 0, 0, 1), kVp, 0, v));

@@ -19,7 +19,8 @@ scene::Scene cube_scene() {
   return sc;
 }
 
-RasterStats draw(const scene::Scene& sc, EdgeMode mode, Framebuffer* out = nullptr, int w = 128, int h = 96) {
+RasterStats draw(const scene::Scene& sc, EdgeMode mode, Framebuffer* out = nullptr, int w = 128,
+                 int h = 96) {
   RasterSettings rs;
   rs.edges = mode;
   auto fb = make_framebuffer(w, h);

@@ -139,7 +139,9 @@ TEST(CameraMatrices, ValidatesTheCamera) {
   EXPECT_EQ(m->clip_from_world, m->clip_from_view * m->view_from_world);
 
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  const auto rejects = [](Camera c, float aspect = 1.5f) { return !camera_matrices(c, aspect).ok(); };
+  const auto rejects = [](Camera c, float aspect = 1.5f) {
+    return !camera_matrices(c, aspect).ok();
+  };
   Camera c;
   c.near = 0;
   EXPECT_TRUE(rejects(c));

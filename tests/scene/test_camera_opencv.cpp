@@ -43,8 +43,8 @@ void expect_matches(const OpenCvCamera& cv) {
   ASSERT_TRUE(set_opencv(cam, cv));
   auto m = camera_matrices(cam, float(cv.width) / float(cv.height));
   ASSERT_TRUE(m) << m.error().message;
-  const Vec3 points[] = {{0, 0, 0}, {0.5f, 0.3f, -0.2f}, {-0.7f, 0.4f, 0.6f}, {0.9f, -0.8f, 0.1f},
-                         {-0.3f, -0.6f, -0.9f}, {0.05f, 0.95f, 0.45f}};
+  const Vec3 points[] = {{0, 0, 0},           {0.5f, 0.3f, -0.2f},   {-0.7f, 0.4f, 0.6f},
+                         {0.9f, -0.8f, 0.1f}, {-0.3f, -0.6f, -0.9f}, {0.05f, 0.95f, 0.45f}};
   for (const Vec3& p : points) {
     const Vec4 clip = m->clip_from_world * Vec4{p.x, p.y, p.z, 1};
     ASSERT_GT(clip.w, 0);
@@ -59,7 +59,9 @@ void expect_matches(const OpenCvCamera& cv) {
   }
 }
 
-TEST(CameraOpenCv, ProjectsWhereOpenCvPredicts) { expect_matches(sample_camera()); }
+TEST(CameraOpenCv, ProjectsWhereOpenCvPredicts) {
+  expect_matches(sample_camera());
+}
 
 TEST(CameraOpenCv, SkewAndOddImageSize) {
   OpenCvCamera c = sample_camera();

@@ -105,8 +105,8 @@ TEST(Texture, TrilinearSelectsTheLevel) {
   EXPECT_NEAR(sample(t, r, {0.3f, 0.3f}, 0).r, 0.0f, 1e-6f);
   EXPECT_NEAR(sample(t, r, {0.3f, 0.3f}, 2).r, 2.0f, 1e-6f);
   EXPECT_NEAR(sample(t, r, {0.3f, 0.3f}, 1.25f).r, 1.25f, 1e-6f);
-  EXPECT_NEAR(sample(t, r, {0.3f, 0.3f}, 10).r, 3.0f, 1e-6f);   // clamped to the 1x1 level
-  EXPECT_NEAR(sample(t, r, {0.3f, 0.3f}, -3).r, 0.0f, 1e-6f);   // magnification
+  EXPECT_NEAR(sample(t, r, {0.3f, 0.3f}, 10).r, 3.0f, 1e-6f);  // clamped to the 1x1 level
+  EXPECT_NEAR(sample(t, r, {0.3f, 0.3f}, -3).r, 0.0f, 1e-6f);  // magnification
   // Lod from a derivative of 4 texels per pixel selects level 2.
   const float lod = texture_lod(t, {4.0f / 8, 0}, {0, 4.0f / 8});
   EXPECT_NEAR(sample(t, r, {0.3f, 0.3f}, lod).r, 2.0f, 1e-5f);

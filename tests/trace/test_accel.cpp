@@ -17,10 +17,9 @@ using namespace candela;
 using namespace candela::trace;
 
 bool load_obj_for_test(scene::Scene& sc, const std::string& path);  // test_util.cpp
-Vec3 random_unit(std::mt19937& rng);                                 // test_util.cpp
+Vec3 random_unit(std::mt19937& rng);                                // test_util.cpp
 
 namespace {
-
 
 // Seeded rays between random points of the mesh's slightly enlarged box (so they start inside,
 // outside, graze and miss), in both directions.
@@ -38,7 +37,8 @@ void compare_structures(const scene::Mesh& mesh, int rays, uint32_t seed, int br
   size_t hits = 0;
   for (int i = 0; i < rays; ++i) {
     const Vec3 o = c + Vec3{u(rng) * e.x, u(rng) * e.y, u(rng) * e.z};
-    const Vec3 d = (i % 2) ? random_unit(rng) : normalize(c + Vec3{u(rng) * e.x, u(rng) * e.y, u(rng) * e.z} - o);
+    const Vec3 d = (i % 2) ? random_unit(rng)
+                           : normalize(c + Vec3{u(rng) * e.x, u(rng) * e.y, u(rng) * e.z} - o);
     const MeshRay r = make_mesh_ray(o, d);
     MeshHit hb, hg, hn;
     const bool brute = i % brute_every == 0;
@@ -65,7 +65,9 @@ void compare_structures(const scene::Mesh& mesh, int rays, uint32_t seed, int br
 
 }  // namespace
 
-TEST(Bvh, NodesAre32Bytes) { EXPECT_EQ(sizeof(BvhNode), 32u); }
+TEST(Bvh, NodesAre32Bytes) {
+  EXPECT_EQ(sizeof(BvhNode), 32u);
+}
 
 TEST(Accel, BvhGridAndBruteForceAgreeOnATorus) {
 #if defined(__SANITIZE_ADDRESS__)  // ~10x slower: fewer rays
@@ -126,7 +128,8 @@ TEST(Bvh, WideNodesHoldEveryLeafOnce) {
     }
   EXPECT_EQ(leaves, a.build.leaves);
   EXPECT_EQ(triangles, a.size());
-  EXPECT_EQ(std::count(block_owners.begin(), block_owners.end(), 1), std::ptrdiff_t(block_owners.size()));
+  EXPECT_EQ(std::count(block_owners.begin(), block_owners.end(), 1),
+            std::ptrdiff_t(block_owners.size()));
   EXPECT_LT(a.wide.nodes.size(), a.build.nodes - a.build.leaves);
   // A single triangle is a root leaf: no wide nodes, and it is still hit.
   scene::Mesh one;
@@ -159,7 +162,7 @@ TEST(Bvh, WideSlabTestMatchesScalarTwin) {
       d = normalize(c - o);
     }
     if (i % 4 == 1) d = Vec3{0, 0, 0}, d[i % 3] = (i & 8) ? 1.0f : -1.0f;  // axis-parallel
-    if (i % 4 == 2) o[i % 3] = n.b[8 * (i % 3)];                          // on a slab plane
+    if (i % 4 == 2) o[i % 3] = n.b[8 * (i % 3)];                           // on a slab plane
     if (i % 8 == 3) d.x = -0.0f;
     const BoxRay br = make_box_ray(o, d);
     const float t_max = (i % 3 == 0) ? kInfinity : 2.0f;
@@ -188,7 +191,7 @@ TEST(Accel, DegenerateAndNanTrianglesAreDroppedAndCounted) {
   scene::Mesh m;
   const float nan = std::numeric_limits<float>::quiet_NaN();
   m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}, {nan, 0, 0}, {0, 0, kInfinity}};
-  m.indices = {0, 1, 2,   0, 1, 3,   0, 4, 2,   5, 1, 2,   0, 1, 99,   0, 0, 2};
+  m.indices = {0, 1, 2, 0, 1, 3, 0, 4, 2, 5, 1, 2, 0, 1, 99, 0, 0, 2};
   parallel::Executor ex(1);
   for (AccelKind k : {AccelKind::Bvh, AccelKind::Grid, AccelKind::None}) {
     const MeshAccel a = build_mesh_accel(m, k, ex);

@@ -17,10 +17,9 @@ using namespace candela;
 using namespace candela::trace;
 
 bool load_obj_for_test(scene::Scene& sc, const std::string& path);  // test_util.cpp
-Vec3 random_unit(std::mt19937& rng);                                 // test_util.cpp
+Vec3 random_unit(std::mt19937& rng);                                // test_util.cpp
 
 namespace {
-
 
 // Both queries: the nearest-hit walk and the any-hit walk (4-wide nodes, four triangles a test).
 bool hits(const MeshAccel& m, Vec3 o, Vec3 d) {
@@ -34,8 +33,8 @@ bool hits(const MeshAccel& m, Vec3 o, Vec3 d) {
 
 TEST(Watertight, RaysAtSharedVerticesAndEdgesNeverEscape) {
   parallel::Executor ex(1);
-  for (const scene::Mesh& mesh : {scene::make_uv_sphere(1, 24, 12), scene::make_torus(1, 0.4f, 24, 12),
-                                  scene::make_cube(2)}) {
+  for (const scene::Mesh& mesh : {scene::make_uv_sphere(1, 24, 12),
+                                  scene::make_torus(1, 0.4f, 24, 12), scene::make_cube(2)}) {
     const MeshAccel m = build_mesh_accel(mesh, AccelKind::Bvh, ex);
     // From a point inside toward every vertex and every edge midpoint, exactly.
     const Vec3 inside = mesh.name == "torus" ? Vec3{1, 0, 0} : Vec3{0, 0, 0};
@@ -47,7 +46,9 @@ TEST(Watertight, RaysAtSharedVerticesAndEdgesNeverEscape) {
         for (const Vec3 target : {a, (a + b) * 0.5f}) {
           const Vec3 d = target - inside;
           if (mesh.name == "torus" && std::fabs(target.z) > 0.3f) continue;  // other tube side
-          ASSERT_TRUE(hits(m, inside, d)) << mesh.name << " triangle " << t << " corner " << k << " target " << target.x << "," << target.y << "," << target.z;
+          ASSERT_TRUE(hits(m, inside, d))
+              << mesh.name << " triangle " << t << " corner " << k << " target " << target.x << ","
+              << target.y << "," << target.z;
           ++tested;
         }
       }
@@ -81,12 +82,15 @@ TEST(Triangle4, LanesMatchTheScalarTest) {
       hit_lanes += std::popcount(mask);
       ++rays;
     };
-    for (int i = 0; i < 2000; ++i) check({u(rng), u(rng), u(rng)}, random_unit(rng), i % 2 ? 1.5f : kInfinity);
+    for (int i = 0; i < 2000; ++i)
+      check({u(rng), u(rng), u(rng)}, random_unit(rng), i % 2 ? 1.5f : kInfinity);
     for (int lane = 0; lane < 4; ++lane)
       for (int v = 0; v < 3; ++v) {
         const Vec3 a{q.p[v][0][lane], q.p[v][1][lane], q.p[v][2][lane]};
-        const Vec3 b{q.p[(v + 1) % 3][0][lane], q.p[(v + 1) % 3][1][lane], q.p[(v + 1) % 3][2][lane]};
-        for (const Vec3 target : {a, (a + b) * 0.5f}) check({0.1f, 0.2f, 0.3f}, target - Vec3{0.1f, 0.2f, 0.3f}, kInfinity);
+        const Vec3 b{q.p[(v + 1) % 3][0][lane], q.p[(v + 1) % 3][1][lane],
+                     q.p[(v + 1) % 3][2][lane]};
+        for (const Vec3 target : {a, (a + b) * 0.5f})
+          check({0.1f, 0.2f, 0.3f}, target - Vec3{0.1f, 0.2f, 0.3f}, kInfinity);
       }
   }
   EXPECT_GT(hit_lanes, rays / 4);
@@ -137,7 +141,7 @@ TEST(Sphere, OutsideInsideAndTangent) {
   ASSERT_TRUE(tangent.has_value());
   EXPECT_NEAR(*tangent, 5.0f, 1e-3f);
   EXPECT_FALSE(intersect_sphere({1.0001f, 0, 5}, {0, 0, -1}, 1, kInfinity));
-  EXPECT_FALSE(intersect_sphere({0, 0, 5}, {0, 0, 1}, 1, kInfinity));   // pointing away
+  EXPECT_FALSE(intersect_sphere({0, 0, 5}, {0, 0, 1}, 1, kInfinity));  // pointing away
   EXPECT_FALSE(intersect_sphere({0, 0, 5}, {0, 0, -1}, 1, 3.5f));      // beyond t_max
   // A large, distant sphere keeps its accuracy (the stable quadratic).
   const auto far = intersect_sphere({0, 0, 1e6f}, {0, 0, -1}, 10, kInfinity);
@@ -161,9 +165,10 @@ TEST(Sphere, SurfacePointIsOnTheSphereWithAnErrorBound) {
 
 TEST(PlaneAndBox, HitsAndMisses) {
   EXPECT_FLOAT_EQ(*intersect_plane({0, 2, 0}, {0, -1, 0}, 1, 1, kInfinity), 2.0f);
-  EXPECT_FALSE(intersect_plane({0.6f, 2, 0}, {0, -1, 0}, 1, 1, kInfinity));  // outside the rectangle
-  EXPECT_FALSE(intersect_plane({0, 2, 0}, {1, 0, 0}, 1, 1, kInfinity));      // parallel
-  EXPECT_FALSE(intersect_plane({0, 2, 0}, {0, 1, 0}, 1, 1, kInfinity));      // away
+  EXPECT_FALSE(
+      intersect_plane({0.6f, 2, 0}, {0, -1, 0}, 1, 1, kInfinity));       // outside the rectangle
+  EXPECT_FALSE(intersect_plane({0, 2, 0}, {1, 0, 0}, 1, 1, kInfinity));  // parallel
+  EXPECT_FALSE(intersect_plane({0, 2, 0}, {0, 1, 0}, 1, 1, kInfinity));  // away
   EXPECT_FLOAT_EQ(*intersect_box({0, 0, 5}, {0, 0, -1}, {1, 1, 1}, kInfinity), 4.0f);
   EXPECT_FLOAT_EQ(*intersect_box({0, 0, 0}, {0, 0, -1}, {1, 1, 1}, kInfinity), 1.0f);  // inside
   EXPECT_FALSE(intersect_box({2, 0, 5}, {0, 0, -1}, {1, 1, 1}, kInfinity));
@@ -181,7 +186,7 @@ TEST(Triangle, BarycentricsAndBothFaces) {
   EXPECT_NEAR(h.b0, 0.5f, 1e-6f);
   EXPECT_NEAR(h.b1, 0.25f, 1e-6f);
   EXPECT_NEAR(h.b2, 0.25f, 1e-6f);
-  ASSERT_TRUE(intersect_triangle(r, {0, 0, 0}, {0, 1, 0}, {1, 0, 0}, kInfinity, h));  // back face
+  ASSERT_TRUE(intersect_triangle(r, {0, 0, 0}, {0, 1, 0}, {1, 0, 0}, kInfinity, h));   // back face
   EXPECT_FALSE(intersect_triangle(r, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0.5f, h));       // t_max
   EXPECT_FALSE(intersect_triangle(r, {0, 0, 2}, {1, 0, 2}, {0, 1, 2}, kInfinity, h));  // behind
 }

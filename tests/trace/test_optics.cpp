@@ -6,11 +6,11 @@
 
 #include <cmath>
 
+#include "core/rng.h"
 #include "parallel/parallel_for.h"
 #include "trace/optics.h"
-#include "trace/ray_offset.h"
 #include "trace/pixel_samples.h"
-#include "core/rng.h"
+#include "trace/ray_offset.h"
 #include "trace/trace_scene.h"
 
 using namespace candela;
@@ -41,14 +41,16 @@ TEST(Refraction, TotalInternalReflectionExactlyPastTheCriticalAngle) {
   const Vec3 n_inside{0, -1, 0};
   EXPECT_TRUE(refract(up(critical - 1e-4), n_inside, n).has_value());
   EXPECT_FALSE(refract(up(critical + 1e-4), n_inside, n).has_value());
-  EXPECT_LT(fresnel_dielectric(static_cast<float>(std::cos(critical - 1e-4)), n, 1).reflectance, 1.0f);
-  EXPECT_EQ(fresnel_dielectric(static_cast<float>(std::cos(critical + 1e-4)), n, 1).reflectance, 1.0f);
+  EXPECT_LT(fresnel_dielectric(static_cast<float>(std::cos(critical - 1e-4)), n, 1).reflectance,
+            1.0f);
+  EXPECT_EQ(fresnel_dielectric(static_cast<float>(std::cos(critical + 1e-4)), n, 1).reflectance,
+            1.0f);
   // Just below the critical angle the refracted ray grazes the surface.
   const Vec3 t = *refract(up(critical - 1e-4), n_inside, n);
   EXPECT_GT(t.x, 0.99f);
   // Snell: n1 sin t1 = n2 sin t2.
   const Vec3 into = *refract(normalize(Vec3{0.5f, -1, 0}), {0, 1, 0}, 1 / n);
-  EXPECT_NEAR(std::sqrt(1 - 1 / 1.25f) , n * std::fabs(into.x), 1e-5f);
+  EXPECT_NEAR(std::sqrt(1 - 1 / 1.25f), n * std::fabs(into.x), 1e-5f);
 }
 
 TEST(Refraction, GlassSlabShiftsTheRayAndKeepsItsDirection) {

@@ -39,7 +39,8 @@ double fraction_differing(const Image8& a, const Image8& b, int tol) {
   size_t n = 0;
   for (size_t i = 0; i < a.pixels.size(); i += 3) {
     int d = 0;
-    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a.pixels[i + c]) - int(b.pixels[i + c])));
+    for (int c = 0; c < 3; ++c)
+      d = std::max(d, std::abs(int(a.pixels[i + c]) - int(b.pixels[i + c])));
     n += d > tol;
   }
   return double(n) / double(a.pixels.size() / 3);
@@ -188,7 +189,8 @@ TEST(Render, RasterAndRayTracedPicturesAgree) {
   const std::string binary = CANDELA_BINARY;
   if (!std::filesystem::exists(binary)) GTEST_SKIP() << binary << " not built";
   scene::Scene sc = load("shading.json");
-  const std::string png = (std::filesystem::temp_directory_path() / "candela_trace_raster.png").string();
+  const std::string png =
+      (std::filesystem::temp_directory_path() / "candela_trace_raster.png").string();
   const std::string cmd = binary + " render " + CANDELA_EXAMPLES + "/shading.json -o " + png +
                           " --width 160 --height 90 > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
@@ -200,8 +202,9 @@ TEST(Render, RasterAndRayTracedPicturesAgree) {
   s.max_depth = 0;  // no reflection or refraction
   const Image8 traced = to_srgb8(render(sc, s, 160, 90));
   const double diff = fraction_differing(*raster, traced, 12);
-  std::printf("raster vs ray traced: %.4f of pixels differ by more than 12/255 (%.4f by more than 2)\n",
-              diff, fraction_differing(*raster, traced, 2));
+  std::printf(
+      "raster vs ray traced: %.4f of pixels differ by more than 12/255 (%.4f by more than 2)\n",
+      diff, fraction_differing(*raster, traced, 2));
   EXPECT_LT(diff, 0.03) << "fraction of pixels differing: " << diff;
   std::filesystem::remove(png);
 }

@@ -12,10 +12,10 @@
 #include <cstring>
 
 #include "cli/golden.h"
+#include "light/render_gi.h"
 #include "raster/pipeline.h"
 #include "shading/texture.h"
 #include "trace/render.h"
-#include "light/render_gi.h"
 #include "trace/surface_shading.h"
 
 using namespace candela;

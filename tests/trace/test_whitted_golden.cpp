@@ -51,7 +51,9 @@ void check_whitted_golden(const std::string& example, const std::string& golden_
 
 }  // namespace
 
-TEST(WhittedGolden, ClassicScene) { check_whitted_golden("whitted.json", "whitted"); }
+TEST(WhittedGolden, ClassicScene) {
+  check_whitted_golden("whitted.json", "whitted");
+}
 
 TEST(WhittedGolden, GlassBunny) {
   if (!std::filesystem::exists(std::string(CANDELA_SHARED_DATA) + "/meshes/stanford-bunny.obj"))

@@ -7,12 +7,18 @@ namespace candela::raster {
 
 inline bool depth_passes(DepthFunc f, float z, float stored) {
   switch (f) {
-    case DepthFunc::Less: return z < stored;
-    case DepthFunc::LessEqual: return z <= stored;
-    case DepthFunc::Greater: return z > stored;
-    case DepthFunc::GreaterEqual: return z >= stored;
-    case DepthFunc::Equal: return z == stored;
-    case DepthFunc::Always: return true;
+    case DepthFunc::Less:
+      return z < stored;
+    case DepthFunc::LessEqual:
+      return z <= stored;
+    case DepthFunc::Greater:
+      return z > stored;
+    case DepthFunc::GreaterEqual:
+      return z >= stored;
+    case DepthFunc::Equal:
+      return z == stored;
+    case DepthFunc::Always:
+      return true;
   }
   return false;
 }

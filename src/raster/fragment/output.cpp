@@ -3,9 +3,9 @@
 // consecutive framebuffer slots.
 #include "raster/fragment/output.h"
 
+#include "core/fixed.h"
 #include "raster/fragment/depth_test.h"
 #include "raster/fragment/interpolate.h"
-#include "core/fixed.h"
 #include "raster/fragment/shade.h"
 #include "shading/checker.h"
 #include "shading/texture.h"
@@ -40,7 +40,7 @@ struct PixelWriter {
   }
 
   scene::Texel sample_texture(const scene::Texture& tex, const scene::TextureRef& ref, int x,
-                             const float* var) const {
+                              const float* var) const {
     const Uv t = texture_coordinates(x, var, ref);
     return shading::sample(tex, ref, t.uv, shading::texture_lod(tex, t.dx, t.dy));
   }
@@ -114,10 +114,12 @@ struct PixelWriter {
       Vec3 n = fragment_normal(draw, var, interp.t.front_facing);
       if (draw.normal_texture) {
         const Uv t = texture_coordinates(x, var, m.normal_texture);
-        const scene::Texel texel = shading::sample(*draw.normal_texture, m.normal_texture, t.uv,
-                                                   shading::texture_lod(*draw.normal_texture, t.dx, t.dy));
+        const scene::Texel texel =
+            shading::sample(*draw.normal_texture, m.normal_texture, t.uv,
+                            shading::texture_lod(*draw.normal_texture, t.dx, t.dy));
         Vec3 dp_dx, dp_dy;
-        for (int k = 0; k < 3; ++k) interp.derivatives(x, l.position + k, var[l.position + k], dp_dx[k], dp_dy[k]);
+        for (int k = 0; k < 3; ++k)
+          interp.derivatives(x, l.position + k, var[l.position + k], dp_dx[k], dp_dy[k]);
         n = perturb_normal(n, dp_dx, dp_dy, t.dx, t.dy, {texel.r, texel.g, texel.b});
       }
       if (draw.metallic_roughness_texture || draw.occlusion_texture) {
@@ -239,8 +241,8 @@ void with_writer(const FragmentContext& ctx, const TriangleSetup& t, FragmentCou
   const DrawState& draw = ctx.draws[t.draw];
   const scene::Material& m = *draw.material;
   const bool plain = !draw.color_texture && !draw.emissive_texture && !draw.mask && !draw.blend &&
-                     draw.layout.object_position < 0 &&
-                     m.opacity == 1 && m.emissive == Color{} && !ctx.fb->aov.enabled;
+                     draw.layout.object_position < 0 && m.opacity == 1 && m.emissive == Color{} &&
+                     !ctx.fb->aov.enabled;
   if (draw.shading == scene::ShadingMode::Phong) {
     PixelWriter<true> w{ctx, draw, counters, {t}};
     visit(w);

@@ -33,7 +33,8 @@ struct FragmentContext {
 struct FragmentCounters {
   size_t covered = 0, depth_failed = 0, discarded = 0, shaded = 0;
   FragmentCounters& operator+=(const FragmentCounters& o) {
-    covered += o.covered, depth_failed += o.depth_failed, discarded += o.discarded, shaded += o.shaded;
+    covered += o.covered, depth_failed += o.depth_failed, discarded += o.discarded,
+        shaded += o.shaded;
     return *this;
   }
 };

@@ -43,16 +43,18 @@ ClipVertex intersect(const ClipVertex& in, float d_in, const ClipVertex& out, fl
            lerp(in.pos.w, out.pos.w)};
   // On the plane exactly: c = -w for w + c >= 0, c = w for w - c >= 0.
   const float on_plane = (index % 2 == 0) ? -r.pos.w : r.pos.w;
-  if (index / 2 == 0) r.pos.x = on_plane;
-  else if (index / 2 == 1) r.pos.y = on_plane;
-  else r.pos.z = on_plane;
+  if (index / 2 == 0)
+    r.pos.x = on_plane;
+  else if (index / 2 == 1)
+    r.pos.y = on_plane;
+  else
+    r.pos.z = on_plane;
   for (int k = 0; k < num_varyings; ++k) r.var[k] = lerp(in.var[k], out.var[k]);
   return r;
 }
 
 // One Sutherland-Hodgman pass: polygon `src` (n vertices) against plane `index` into `dst`.
-int clip_against_plane(const ClipVertex* src, int n, int index, int num_varyings,
-                       ClipVertex* dst) {
+int clip_against_plane(const ClipVertex* src, int n, int index, int num_varyings, ClipVertex* dst) {
   int m = 0;
   const auto emit = [&](const ClipVertex& v) {
     // A convex polygon gains at most one vertex per plane: 3 + 6 = kMaxClippedVertices.
@@ -78,8 +80,8 @@ int clip_against_plane(const ClipVertex* src, int n, int index, int num_varyings
 
 }  // namespace
 
-void clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
-                   int num_varyings, uint8_t planes, ClippedPolygon& out) {
+void clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, int num_varyings,
+                   uint8_t planes, ClippedPolygon& out) {
   assert(num_varyings >= 0 && num_varyings <= kMaxVaryings);
   out.count = 0;
   if (!is_finite(a.pos) || !is_finite(b.pos) || !is_finite(c.pos)) return;

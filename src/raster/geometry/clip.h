@@ -58,7 +58,7 @@ inline uint8_t clip_outcode(const Vec4& p) {
 // Clips triangle (a, b, c) against the planes in `planes` (a mask of ClipPlane bits; the
 // pipeline passes the union of the vertices' outcodes). Copies only the first num_varyings
 // varyings. out.count is 0 when nothing is left, else 3..9, in the input's winding order.
-void clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
-                   int num_varyings, uint8_t planes, ClippedPolygon& out);
+void clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, int num_varyings,
+                   uint8_t planes, ClippedPolygon& out);
 
 }  // namespace candela::raster

@@ -11,18 +11,26 @@ namespace {
 
 double homogeneous_distance(const Vec4& p, int i) {
   switch (i) {
-    case 0: return double{p.w} + p.x;
-    case 1: return double{p.w} - p.x;
-    case 2: return double{p.w} + p.y;
-    case 3: return double{p.w} - p.y;
-    case 4: return double{p.w} + p.z;
-    default: return double{p.w} - p.z;
+    case 0:
+      return double{p.w} + p.x;
+    case 1:
+      return double{p.w} - p.x;
+    case 2:
+      return double{p.w} + p.y;
+    case 3:
+      return double{p.w} - p.y;
+    case 4:
+      return double{p.w} + p.z;
+    default:
+      return double{p.w} - p.z;
   }
 }
 
 Vec4 lerp4(const Vec4& a, const Vec4& b, double t) {
-  return {static_cast<float>(a.x + t * (double{b.x} - a.x)), static_cast<float>(a.y + t * (double{b.y} - a.y)),
-          static_cast<float>(a.z + t * (double{b.z} - a.z)), static_cast<float>(a.w + t * (double{b.w} - a.w))};
+  return {static_cast<float>(a.x + t * (double{b.x} - a.x)),
+          static_cast<float>(a.y + t * (double{b.y} - a.y)),
+          static_cast<float>(a.z + t * (double{b.z} - a.z)),
+          static_cast<float>(a.w + t * (double{b.w} - a.w))};
 }
 
 }  // namespace
@@ -59,8 +67,10 @@ bool clip_line_homogeneous_liang_barsky(Vec4& a, Vec4& b) {
     if (da < 0 && db < 0) return false;
     if (da >= 0 && db >= 0) continue;
     const double t = da / (da - db);
-    if (da < 0) t0 = std::fmax(t0, t);
-    else t1 = std::fmin(t1, t);
+    if (da < 0)
+      t0 = std::fmax(t0, t);
+    else
+      t1 = std::fmin(t1, t);
     if (t0 > t1) return false;
   }
   const Vec4 a0 = a;

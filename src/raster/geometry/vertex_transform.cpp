@@ -30,8 +30,9 @@ void transform_vertices(const scene::Mesh& mesh, const VertexTransformInput& in,
       const Color material_color = draw.layout.object_position >= 0 ? Color{1, 1, 1} : mat.color;
       const Color base = has_colors ? material_color * mesh.colors[i] : material_color;
       // A missing or zero-length normal faces the viewer rather than shading black.
-      Vec3 n_view = has_normals ? normalize(transform_vector(in.normal_view_from_object, mesh.normals[i]))
-                                : Vec3{};
+      Vec3 n_view = has_normals
+                        ? normalize(transform_vector(in.normal_view_from_object, mesh.normals[i]))
+                        : Vec3{};
       if (!(dot(n_view, n_view) > 0.5f)) n_view = view_direction(p_view, draw.orthographic);
       const VaryingLayout& l = draw.layout;
       const auto put = [&](int at, Vec3 v) {

@@ -27,7 +27,7 @@ struct VertexTransformInput {
 
 struct TransformedVertices {
   std::vector<ClipVertex> clip;
-  std::vector<uint8_t> outcode;      // clip_outcode of clip[i].pos
+  std::vector<uint8_t> outcode;  // clip_outcode of clip[i].pos
   std::vector<Vec3> p_view;
   std::vector<WindowVertex> window;  // valid where window_ok[i]
   std::vector<uint8_t> window_ok;

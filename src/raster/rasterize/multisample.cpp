@@ -12,8 +12,10 @@ namespace {
 constexpr int kUnit = kSubpixelOne / 16;
 constexpr std::array<SampleOffset, 1> kPattern1{{{0, 0}}};
 constexpr std::array<SampleOffset, 2> kPattern2{{{4 * kUnit, -4 * kUnit}, {-4 * kUnit, 4 * kUnit}}};
-constexpr std::array<SampleOffset, 4> kPattern4{
-    {{-2 * kUnit, 6 * kUnit}, {6 * kUnit, 2 * kUnit}, {-6 * kUnit, -2 * kUnit}, {2 * kUnit, -6 * kUnit}}};
+constexpr std::array<SampleOffset, 4> kPattern4{{{-2 * kUnit, 6 * kUnit},
+                                                 {6 * kUnit, 2 * kUnit},
+                                                 {-6 * kUnit, -2 * kUnit},
+                                                 {2 * kUnit, -6 * kUnit}}};
 constexpr std::array<SampleOffset, 8> kPattern8{{{1 * kUnit, 3 * kUnit},
                                                  {-1 * kUnit, -3 * kUnit},
                                                  {5 * kUnit, -1 * kUnit},
@@ -27,15 +29,21 @@ constexpr std::array<SampleOffset, 8> kPattern8{{{1 * kUnit, 3 * kUnit},
 
 std::span<const SampleOffset> sample_pattern(int samples) {
   switch (samples) {
-    case 1: return kPattern1;
-    case 2: return kPattern2;
-    case 4: return kPattern4;
-    case 8: return kPattern8;
-    default: return {};
+    case 1:
+      return kPattern1;
+    case 2:
+      return kPattern2;
+    case 4:
+      return kPattern4;
+    case 8:
+      return kPattern8;
+    default:
+      return {};
   }
 }
 
-int scan_tile_samples(const TriangleSetup& t, int samples, int tile_x, int tile_y, SampleMask* out) {
+int scan_tile_samples(const TriangleSetup& t, int samples, int tile_x, int tile_y,
+                      SampleMask* out) {
   const auto pattern = sample_pattern(samples);
   TriangleSetup shifted = t;
   const int x0 = std::max(tile_x, t.min_x), x1 = std::min(tile_x + kTileSize - 1, t.max_x);
@@ -60,7 +68,8 @@ int scan_tile_samples(const TriangleSetup& t, int samples, int tile_x, int tile_
   int count = 0;
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x)
-      if (const uint16_t m = masks[(y - tile_y) * kTileSize + (x - tile_x)]) out[count++] = {x, y, m};
+      if (const uint16_t m = masks[(y - tile_y) * kTileSize + (x - tile_x)])
+        out[count++] = {x, y, m};
   return count;
 }
 

@@ -20,10 +20,14 @@ int64_t floor_div(int64_t n, int64_t d) {
   const int64_t q = n / d;
   return (n % d != 0 && n < 0) ? q - 1 : q;
 }
-int64_t ceil_div(int64_t n, int64_t d) { return -floor_div(-n, d); }
+int64_t ceil_div(int64_t n, int64_t d) {
+  return -floor_div(-n, d);
+}
 
 // Index of the edge joining vertices p and q (edge i runs from vertex i to vertex i + 1).
-int edge_between(int p, int q) { return (p + 1) % 3 == q ? p : q; }
+int edge_between(int p, int q) {
+  return (p + 1) % 3 == q ? p : q;
+}
 
 // Narrows [lo, hi] to the pixels of row Y (fixed point) on the inside of edge e.
 void clip_to_edge(const EdgeFunction& e, int64_t y_fixed, int64_t& lo, int64_t& hi) {

@@ -22,7 +22,9 @@ int64_t floor_div(int64_t n, int64_t d) {
   const int64_t q = n / d;
   return (n % d != 0 && n < 0) ? q - 1 : q;
 }
-int64_t ceil_div(int64_t n, int64_t d) { return -floor_div(-n, d); }
+int64_t ceil_div(int64_t n, int64_t d) {
+  return -floor_div(-n, d);
+}
 
 EdgeFunction make_edge(int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
   const int64_t dx = int64_t{x1} - x0, dy = int64_t{y1} - y0;
@@ -37,8 +39,12 @@ EdgeFunction make_edge(int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
 }
 
 // Smallest pixel index whose centre is >= lo and largest whose centre is <= hi (fixed point).
-int64_t first_center_at_or_above(int64_t lo) { return ceil_div(lo - kSubpixelHalf, kSubpixelOne); }
-int64_t last_center_at_or_below(int64_t hi) { return floor_div(hi - kSubpixelHalf, kSubpixelOne); }
+int64_t first_center_at_or_above(int64_t lo) {
+  return ceil_div(lo - kSubpixelHalf, kSubpixelOne);
+}
+int64_t last_center_at_or_below(int64_t hi) {
+  return floor_div(hi - kSubpixelHalf, kSubpixelOne);
+}
 
 }  // namespace
 
@@ -80,9 +86,12 @@ bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const Window
   // float allows.
   // Independent of `margin`, so that multisampled and single-sampled setups of one triangle
   // interpolate bit-identically.
-  out.plane_x0 = static_cast<int32_t>(std::clamp<int64_t>(first_center_at_or_above(xmin), 0, vp.width - 1));
-  out.plane_y0 = static_cast<int32_t>(std::clamp<int64_t>(first_center_at_or_above(ymin), 0, vp.height - 1));
-  const double ref_x = v0.x * kInvOne - (out.plane_x0 + 0.5), ref_y = v0.y * kInvOne - (out.plane_y0 + 0.5);
+  out.plane_x0 =
+      static_cast<int32_t>(std::clamp<int64_t>(first_center_at_or_above(xmin), 0, vp.width - 1));
+  out.plane_y0 =
+      static_cast<int32_t>(std::clamp<int64_t>(first_center_at_or_above(ymin), 0, vp.height - 1));
+  const double ref_x = v0.x * kInvOne - (out.plane_x0 + 0.5),
+               ref_y = v0.y * kInvOne - (out.plane_y0 + 0.5);
   auto plane = [&](double f0, double f1, double f2) {
     const double d1 = f1 - f0, d2 = f2 - f0;
     PlaneEq p;

@@ -35,11 +35,11 @@ struct PlaneEq {
 
 struct TriangleSetup {
   EdgeFunction edge[3];
-  int32_t x[3], y[3];                   // the snapped vertices, counter-clockwise
-  int32_t min_x, min_y, max_x, max_y;   // covered pixels lie in [min, max], inclusive
-  int32_t plane_x0, plane_y0;           // origin of the plane equations (see PlaneEq)
-  PlaneEq z;                            // window depth, linear in screen space
-  PlaneEq inv_w;                        // 1/w, linear in screen space
+  int32_t x[3], y[3];                  // the snapped vertices, counter-clockwise
+  int32_t min_x, min_y, max_x, max_y;  // covered pixels lie in [min, max], inclusive
+  int32_t plane_x0, plane_y0;          // origin of the plane equations (see PlaneEq)
+  PlaneEq z;                           // window depth, linear in screen space
+  PlaneEq inv_w;                       // 1/w, linear in screen space
   // Varying k for k < num_varyings. Not affine: the plane of varying/w (perspective-correct),
   // so a fragment computes var / inv_w. Affine: the plane of the plain varying. Fragment code:
   //   value = affine ? eval(var[k]) : eval(var[k]) / eval(inv_w).
@@ -49,10 +49,10 @@ struct TriangleSetup {
   // sub-pixel snapping that moves the rasterized triangle by up to 1/512 pixel.
   Vec3 view_normal;
   float view_d = 0;
-  uint32_t draw = 0;                    // which draw call (material, shading) it belongs to
+  uint32_t draw = 0;  // which draw call (material, shading) it belongs to
   uint8_t num_varyings = 0;
-  bool front_facing = true;             // false: a back face kept (two-sided or cull none)
-  bool affine = false;                  // equal inv_w (bit-exact) at all three vertices
+  bool front_facing = true;  // false: a back face kept (two-sided or cull none)
+  bool affine = false;       // equal inv_w (bit-exact) at all three vertices
 };
 
 // v0, v1, v2 must be counter-clockwise with non-zero area (cull.h classify_face). Edge i runs

@@ -18,8 +18,8 @@ struct BvhNode {
   Vec3 lo;
   uint32_t offset = 0;  // leaf: first primitive; interior: index of the second child
   Vec3 hi;
-  uint16_t count = 0;   // primitives in a leaf; 0 marks an interior node
-  uint8_t axis = 0;     // split axis of an interior node
+  uint16_t count = 0;  // primitives in a leaf; 0 marks an interior node
+  uint8_t axis = 0;    // split axis of an interior node
   uint8_t pad = 0;
 };
 static_assert(sizeof(BvhNode) == 32, "BVH nodes are 32 bytes");
@@ -29,7 +29,7 @@ static_assert(sizeof(BvhNode) == 32, "BVH nodes are 32 bytes");
 constexpr int kMaxBvhDepth = 64;
 
 struct Bvh {
-  std::vector<BvhNode> nodes;  // empty when there are no primitives
+  std::vector<BvhNode> nodes;   // empty when there are no primitives
   std::vector<uint32_t> order;  // order[i]: the input primitive stored at position i
 };
 

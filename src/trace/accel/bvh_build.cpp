@@ -24,8 +24,12 @@ inline float area(const Bounds3& b) {
   return 2 * (d.x * d.y + d.y * d.z + d.z * d.x);
 }
 // Boxes here are finite (the callers drop the rest), so plain comparisons replace fmin/fmax.
-inline float lo_of(float a, float b) { return b < a ? b : a; }
-inline float hi_of(float a, float b) { return b > a ? b : a; }
+inline float lo_of(float a, float b) {
+  return b < a ? b : a;
+}
+inline float hi_of(float a, float b) {
+  return b > a ? b : a;
+}
 inline Bounds3 merge(Bounds3 a, const Bounds3& b) {
   a.lo = {lo_of(a.lo.x, b.lo.x), lo_of(a.lo.y, b.lo.y), lo_of(a.lo.z, b.lo.z)};
   a.hi = {hi_of(a.hi.x, b.hi.x), hi_of(a.hi.y, b.hi.y), hi_of(a.hi.z, b.hi.z)};
@@ -113,9 +117,9 @@ struct Builder {
         acc = merge(acc, bins[b - 1].b);
         cnt += bins[b - 1].n;
         if (cnt == 0 || right_n[b] == 0) continue;
-        const float cost =
-            kTraversalCost +
-            kIntersectCost * (area(acc) * cnt + right_area[b] * right_n[b]) * inv_area;
+        const float cost = kTraversalCost + kIntersectCost *
+                                                (area(acc) * cnt + right_area[b] * right_n[b]) *
+                                                inv_area;
         if (cost < best_cost) best_cost = cost, best_axis = a, best_bin = b;
       }
     }

@@ -48,9 +48,7 @@ Grid build_grid(std::span<const Vec3> v) {
                          g.res[a] - 1);
     }
   };
-  const auto index = [&](int x, int y, int z) {
-    return (size_t(z) * g.res[1] + y) * g.res[0] + x;
-  };
+  const auto index = [&](int x, int y, int z) { return (size_t(z) * g.res[1] + y) * g.res[0] + x; };
   g.cell_start.assign(g.cells() + 1, 0);
   int lo[3], hi[3];
   for (size_t t = 0; t < n; ++t) {
@@ -66,7 +64,8 @@ Grid build_grid(std::span<const Vec3> v) {
     cell_range(t, lo, hi);
     for (int z = lo[2]; z <= hi[2]; ++z)
       for (int y = lo[1]; y <= hi[1]; ++y)
-        for (int x = lo[0]; x <= hi[0]; ++x) g.items[fill[index(x, y, z)]++] = static_cast<uint32_t>(t);
+        for (int x = lo[0]; x <= hi[0]; ++x)
+          g.items[fill[index(x, y, z)]++] = static_cast<uint32_t>(t);
   }
   return g;
 }

@@ -71,8 +71,8 @@ void walk_grid(const Grid& g, Vec3 o, Vec3 d, const float& t_max, Visit&& visit)
     const size_t idx = (size_t(cell[2]) * g.res[1] + cell[1]) * g.res[0] + cell[0];
     const uint32_t b = g.cell_start[idx], e = g.cell_start[idx + 1];
     if (e > b && visit(g.items.data() + b, e - b)) return;
-    const int a = t_next[0] < t_next[1] ? (t_next[0] < t_next[2] ? 0 : 2)
-                                        : (t_next[1] < t_next[2] ? 1 : 2);
+    const int a =
+        t_next[0] < t_next[1] ? (t_next[0] < t_next[2] ? 0 : 2) : (t_next[1] < t_next[2] ? 1 : 2);
     const float t_exit = t_next[a];
     if (t_max < t_exit * (1 - kGridStopSlack) || t_exit > t1) return;
     cell[a] += step[a];

@@ -65,11 +65,16 @@ std::optional<float> intersect_box(Vec3 o, Vec3 d, Vec3 half, float t_max) {
 
 std::optional<float> intersect_shape(const scene::AnalyticShape& s, Vec3 o, Vec3 d, float t_max) {
   switch (s.kind) {
-    case scene::AnalyticKind::Sphere: return intersect_sphere(o, d, s.size.x, t_max);
-    case scene::AnalyticKind::Plane: return intersect_plane(o, d, s.size.x, s.size.z, t_max);
-    case scene::AnalyticKind::Box: return intersect_box(o, d, s.size * 0.5f, t_max);
-    case scene::AnalyticKind::Disk: return intersect_disk(o, d, s.size.x, t_max);
-    case scene::AnalyticKind::None: break;
+    case scene::AnalyticKind::Sphere:
+      return intersect_sphere(o, d, s.size.x, t_max);
+    case scene::AnalyticKind::Plane:
+      return intersect_plane(o, d, s.size.x, s.size.z, t_max);
+    case scene::AnalyticKind::Box:
+      return intersect_box(o, d, s.size * 0.5f, t_max);
+    case scene::AnalyticKind::Disk:
+      return intersect_disk(o, d, s.size.x, t_max);
+    case scene::AnalyticKind::None:
+      break;
   }
   return std::nullopt;
 }
@@ -142,7 +147,8 @@ ShapeSurface shape_surface(const scene::AnalyticShape& s, Vec3 o, Vec3 d, float 
       out.dpdv[v] = s.size[v];
       break;
     }
-    case scene::AnalyticKind::None: break;
+    case scene::AnalyticKind::None:
+      break;
   }
   return out;
 }

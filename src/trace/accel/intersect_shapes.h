@@ -1,8 +1,8 @@
 // Exact intersection of the analytic shapes (scene::AnalyticShape) in their object space:
 // spheres about the origin (from outside and inside; a tangent ray touches once), the
-// rectangle and the disk in y = 0 and axis-aligned boxes about the origin (from outside and inside). Each
-// returns the nearest t with 0 < t < t_max. shape_surface then gives the hit point, snapped
-// back onto the surface, with its error bound and outward normal (pbrt-v3 section 3.9.4).
+// rectangle and the disk in y = 0 and axis-aligned boxes about the origin (from outside and
+// inside). Each returns the nearest t with 0 < t < t_max. shape_surface then gives the hit point,
+// snapped back onto the surface, with its error bound and outward normal (pbrt-v3 section 3.9.4).
 #pragma once
 #include <optional>
 
@@ -22,7 +22,7 @@ Bounds3 shape_bounds(const scene::AnalyticShape& s);
 struct ShapeSurface {
   Vec3 p, p_error, n;  // object space; n unit and outward
   Vec2 uv;
-  Vec3 dpdu, dpdv;     // object-space derivatives of p by uv (zero at the sphere's poles)
+  Vec3 dpdu, dpdv;  // object-space derivatives of p by uv (zero at the sphere's poles)
 };
 ShapeSurface shape_surface(const scene::AnalyticShape& s, Vec3 o, Vec3 d, float t);
 

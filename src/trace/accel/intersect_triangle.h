@@ -75,8 +75,8 @@ struct TriangleHit {
   return true;
 }
 
-[[gnu::always_inline]] inline bool intersect_triangle(const TriangleRay& r, Vec3 p0, Vec3 p1, Vec3 p2, float t_max,
-                               TriangleHit& hit) {
+[[gnu::always_inline]] inline bool intersect_triangle(const TriangleRay& r, Vec3 p0, Vec3 p1,
+                                                      Vec3 p2, float t_max, TriangleHit& hit) {
   const Vec3 a = p0 - r.o, b = p1 - r.o, c = p2 - r.o;
   return intersect_sheared(r, a[r.kx], a[r.ky], a[r.kz], b[r.kx], b[r.ky], b[r.kz], c[r.kx],
                            c[r.ky], c[r.kz], t_max, hit);

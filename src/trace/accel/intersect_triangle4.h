@@ -35,9 +35,12 @@ inline void triangle4_lane(const Triangle4& t, int lane, float out[9]) {
   const auto vy = [&](int v) { return _mm_sub_ps(_mm_load_ps(q.p[v][r.ky]), oy); };
   const auto vz = [&](int v) { return _mm_sub_ps(_mm_load_ps(q.p[v][r.kz]), oz); };
   const __m128 az = vz(0), bz = vz(1), cz = vz(2);
-  const __m128 ax = _mm_sub_ps(vx(0), _mm_mul_ps(sx, az)), ay = _mm_sub_ps(vy(0), _mm_mul_ps(sy, az));
-  const __m128 bx = _mm_sub_ps(vx(1), _mm_mul_ps(sx, bz)), by = _mm_sub_ps(vy(1), _mm_mul_ps(sy, bz));
-  const __m128 cx = _mm_sub_ps(vx(2), _mm_mul_ps(sx, cz)), cy = _mm_sub_ps(vy(2), _mm_mul_ps(sy, cz));
+  const __m128 ax = _mm_sub_ps(vx(0), _mm_mul_ps(sx, az)),
+               ay = _mm_sub_ps(vy(0), _mm_mul_ps(sy, az));
+  const __m128 bx = _mm_sub_ps(vx(1), _mm_mul_ps(sx, bz)),
+               by = _mm_sub_ps(vy(1), _mm_mul_ps(sy, bz));
+  const __m128 cx = _mm_sub_ps(vx(2), _mm_mul_ps(sx, cz)),
+               cy = _mm_sub_ps(vy(2), _mm_mul_ps(sy, cz));
   const __m128 u = _mm_sub_ps(_mm_mul_ps(cx, by), _mm_mul_ps(cy, bx));
   const __m128 v = _mm_sub_ps(_mm_mul_ps(ax, cy), _mm_mul_ps(ay, cx));
   const __m128 w = _mm_sub_ps(_mm_mul_ps(bx, ay), _mm_mul_ps(by, ax));
@@ -49,9 +52,9 @@ inline void triangle4_lane(const Triangle4& t, int lane, float out[9]) {
   const __m128 any_pos =
       _mm_or_ps(_mm_or_ps(_mm_cmpgt_ps(u, zero), _mm_cmpgt_ps(v, zero)), _mm_cmpgt_ps(w, zero));
   const __m128 det = _mm_add_ps(_mm_add_ps(u, v), w);
-  const __m128 ts = _mm_mul_ps(
-      _mm_add_ps(_mm_add_ps(_mm_mul_ps(u, az), _mm_mul_ps(v, bz)), _mm_mul_ps(w, cz)),
-      _mm_set1_ps(r.sz));
+  const __m128 ts =
+      _mm_mul_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(u, az), _mm_mul_ps(v, bz)), _mm_mul_ps(w, cz)),
+                 _mm_set1_ps(r.sz));
   const __m128 tmd = _mm_mul_ps(_mm_set1_ps(t_max), det);
   const __m128 pos = _mm_cmpgt_ps(det, zero);
   const __m128 out_pos = _mm_or_ps(_mm_cmple_ps(ts, zero), _mm_cmpge_ps(ts, tmd));
@@ -62,12 +65,12 @@ inline void triangle4_lane(const Triangle4& t, int lane, float out[9]) {
   unsigned hit = static_cast<unsigned>(_mm_movemask_ps(miss)) ^ 15u;
   hit &= ~edge;
   for (unsigned e = edge; e != 0; e &= e - 1) [[unlikely]] {
-    const int lane = __builtin_ctz(e);
-    float p[9];
-    triangle4_lane(q, lane, p);
-    TriangleHit h;
-    if (intersect_triangle(r, p, t_max, h)) hit |= 1u << lane;
-  }
+      const int lane = __builtin_ctz(e);
+      float p[9];
+      triangle4_lane(q, lane, p);
+      TriangleHit h;
+      if (intersect_triangle(r, p, t_max, h)) hit |= 1u << lane;
+    }
   return hit;
 }
 

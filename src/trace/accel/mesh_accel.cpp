@@ -2,8 +2,9 @@
 // Nearest hit walks the 32-byte nodes (bvh.h: near child first by the split axis sign, which
 // measured faster for coherent camera rays). Any hit walks the 4-wide nodes with a fixed stack:
 // the four children are slab-tested at once, leaf children are intersected on the spot, four
-// triangles at a time from their packed blocks (the walk ends at the first hit), and of several interior children the nearest is taken next and
-// the rest are stacked unsorted (an any-hit walk needs no order, only a good first guess).
+// triangles at a time from their packed blocks (the walk ends at the first hit), and of several
+// interior children the nearest is taken next and the rest are stacked unsorted (an any-hit walk
+// needs no order, only a good first guess).
 #include "trace/accel/mesh_accel.h"
 
 #include <bit>
@@ -21,7 +22,8 @@ MeshAccel build_mesh_accel(const scene::Mesh& mesh, AccelKind kind, parallel::Ex
   std::vector<uint32_t> kept;
   kept.reserve(n);
   for (size_t t = 0; t < n; ++t) {
-    const uint32_t i0 = mesh.indices[3 * t], i1 = mesh.indices[3 * t + 1], i2 = mesh.indices[3 * t + 2];
+    const uint32_t i0 = mesh.indices[3 * t], i1 = mesh.indices[3 * t + 1],
+                   i2 = mesh.indices[3 * t + 2];
     if (i0 >= nv || i1 >= nv || i2 >= nv) {
       ++m.dropped_invalid;
       continue;
@@ -58,7 +60,8 @@ MeshAccel build_mesh_accel(const scene::Mesh& mesh, AccelKind kind, parallel::Ex
     for (int k = 0; k < 3; ++k) {
       const Vec3 p = mesh.positions[mesh.indices[3 * t + k]];
       m.vertices[3 * i + k] = p;
-      m.coords[9 * i + 3 * k] = p.x, m.coords[9 * i + 3 * k + 1] = p.y, m.coords[9 * i + 3 * k + 2] = p.z;
+      m.coords[9 * i + 3 * k] = p.x, m.coords[9 * i + 3 * k + 1] = p.y,
+                           m.coords[9 * i + 3 * k + 2] = p.z;
     }
   }
   if (kind == AccelKind::Bvh) m.wide = make_wide_bvh(m.bvh, m.coords);
@@ -98,8 +101,8 @@ namespace {
 }
 
 [[gnu::always_inline]] inline bool any_in_range(const MeshAccel& m, const TriangleRay& r,
-                                                const uint32_t* ids, uint32_t first,
-                                                uint32_t count, float t_max) {
+                                                const uint32_t* ids, uint32_t first, uint32_t count,
+                                                float t_max) {
   const float* p = m.coords.data();
   for (uint32_t k = 0; k < count; ++k) {
     const uint32_t i = ids ? ids[k] : first + k;

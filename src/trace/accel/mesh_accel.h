@@ -29,7 +29,7 @@ struct MeshAccel {
   std::vector<float> coords;        // the same vertices packed, nine floats per triangle
   std::vector<uint32_t> triangles;  // original triangle index of each kept triangle
   Bvh bvh;
-  WideBvh wide;                     // bvh as 4-wide nodes, which any-hit queries walk
+  WideBvh wide;  // bvh as 4-wide nodes, which any-hit queries walk
   Grid grid;
   BvhBuildStats build;
   Bounds3 bounds;
@@ -42,7 +42,7 @@ MeshAccel build_mesh_accel(const scene::Mesh& mesh, AccelKind kind, parallel::Ex
 
 // An object-space ray prepared for both box and triangle tests.
 struct MeshRay {
-  BoxRay node;   // for the 32-byte nodes (and, widened, the 4-wide ones)
+  BoxRay node;  // for the 32-byte nodes (and, widened, the 4-wide ones)
   TriangleRay tri;
   Vec3 o, d;
 };
@@ -52,9 +52,9 @@ inline MeshRay make_mesh_ray(Vec3 o, Vec3 d) {
 }
 
 struct MeshHit {
-  TriangleHit tri;                // tri.t is the bound on input
-  uint32_t triangle = kNoHit;     // original index; ties at equal t go to the smaller one
-  uint32_t slot = kNoHit;         // its position in MeshAccel::vertices / 3
+  TriangleHit tri;             // tri.t is the bound on input
+  uint32_t triangle = kNoHit;  // original index; ties at equal t go to the smaller one
+  uint32_t slot = kNoHit;      // its position in MeshAccel::vertices / 3
 };
 
 // Lowers hit to the nearest triangle with t < hit.tri.t (or equal t and a smaller index);

@@ -43,7 +43,8 @@ struct Collapser {
     while (n < kWideBvhWidth) {
       int open = -1;
       for (int c = 0; c < n; ++c)
-        if (in[kids[c]].count == 0 && (open < 0 || half_area(in[kids[c]]) > half_area(in[kids[open]])))
+        if (in[kids[c]].count == 0 &&
+            (open < 0 || half_area(in[kids[c]]) > half_area(in[kids[open]])))
           open = c;
       if (open < 0) break;
       const uint32_t k = kids[open];
