@@ -40,6 +40,8 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(TinyGLTF REQUIRED)
 find_package(tinyexr REQUIRED)
 find_package(ZLIB REQUIRED)
+# SIMD with runtime dispatch (src/simd): Google Highway.
+find_package(hwy REQUIRED)
 
 # Each folder of src/ is one library (docs/architecture.md, "Layers"); the link graph is the
 # layering, and tests/check_includes.py fails when a file includes a header of a library its
@@ -62,6 +64,7 @@ function(candela_library name)
 endfunction()
 
 candela_library(core)
+candela_library(simd DEPS candela_core hwy::hwy)
 candela_library(parallel DEPS candela_core TBB::tbb)
 candela_library(scene DEPS candela_core)
 candela_library(shading DEPS candela_scene)

@@ -30,6 +30,7 @@ function(candela_test lib)
 endfunction()
 
 candela_test(core candela_core)
+candela_test(simd candela_simd)
 candela_test(scene candela_scene)
 candela_test(shading candela_shading)
 candela_test(color candela_color)
