@@ -33,16 +33,6 @@ BenchCamera bench_camera(const Bounds3& b) {
   return c;
 }
 
-// An orthonormal basis around unit n (Duff et al. 2017, "Building an orthonormal basis,
-// revisited").
-void basis(Vec3 n, Vec3& b1, Vec3& b2) {
-  const float sign = std::copysign(1.0f, n.z);
-  const float a = -1.0f / (sign + n.z);
-  const float b = n.x * n.y * a;
-  b1 = {1 + sign * n.x * n.x * a, sign * b, -sign * n.x};
-  b2 = {b, sign + n.y * n.y * a, -n.y};
-}
-
 }  // namespace
 
 RayBenchResult bench_primary(const trace::MeshAccel& m, parallel::Executor& ex, PrimaryHits* hits) {
@@ -96,7 +86,7 @@ RayBenchResult bench_incoherent(const trace::MeshAccel& m, const PrimaryHits& hi
         const Vec3 n = hits.n[i];
         if (n.x == 0 && n.y == 0 && n.z == 0) continue;
         Vec3 b1, b2;
-        basis(n, b1, b2);
+        orthonormal_basis(n, b1, b2);
         for (uint32_t k = 0; k < kIncoherentPerHit; ++k) {
           SampleRng rng = SampleRng::make(static_cast<uint32_t>(x), static_cast<uint32_t>(y), k, 1);
           // Cosine-weighted hemisphere by Malley's method: a uniform disc point lifted up.

@@ -13,10 +13,16 @@ struct Error {
   std::string message;
 
   // "file:line: message", "file: message" or "message", as compilers print them.
+  // Built by appends: GCC 12 at -O3 warns falsely (-Wrestrict, GCC bug 105329) on the
+  // concatenation of a temporary with a string literal here.
   std::string to_string() const {
     std::string s;
-    if (!file.empty()) s += file + (line > 0 ? ":" + std::to_string(line) : "") + ": ";
-    return s + message;
+    if (!file.empty()) {
+      s.append(file);
+      if (line > 0) s.append(":").append(std::to_string(line));
+      s.append(": ");
+    }
+    return s.append(message);
   }
 };
 

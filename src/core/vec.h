@@ -4,6 +4,7 @@
 // their space as a suffix (p_world, n_view).
 #pragma once
 #include <cmath>
+#include <numbers>
 
 namespace candela {
 
@@ -94,10 +95,21 @@ inline float max_component(Vec3 a) {
   return std::fmax(a.x, std::fmax(a.y, a.z));
 }
 
+// An orthonormal basis (t, b) completing unit n to a right-handed frame, without branches or
+// a cross product (Duff et al. 2017, "Building an orthonormal basis, revisited").
+inline void orthonormal_basis(Vec3 n, Vec3& t, Vec3& b) {
+  const float sign = std::copysign(1.0f, n.z);
+  const float a = -1.0f / (sign + n.z);
+  const float c = n.x * n.y * a;
+  t = {1 + sign * n.x * n.x * a, sign * c, -sign * n.x};
+  b = {c, sign + n.y * n.y * a, -n.y};
+}
+
 // Linear RGB radiance or reflectance; always linear inside the renderer (sRGB only at output).
 using Color = Vec3;
 
-constexpr float kPi = 3.14159265358979323846f;
+// The one definition of pi in single precision; double-precision code uses std::numbers::pi.
+constexpr float kPi = std::numbers::pi_v<float>;
 constexpr float radians(float deg) {
   return deg * (kPi / 180.0f);
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "color/encode.h"
 #include "core/fixed.h"
 #include "core/srgb.h"
 
@@ -57,21 +58,12 @@ void blend_span(Canvas& c, int y, int x_begin, int x_end, const LinearRgba& pain
 }
 
 Image8 to_image8(const Canvas& c) {
-  Image8 img;
-  img.width = c.width;
-  img.height = c.height;
-  img.channels = 4;
-  img.pixels.resize(size_t(c.width) * c.height * 4);
-  for (size_t i = 0; i < c.pixels.size(); ++i) {
-    const LinearRgba& p = c.pixels[i];
-    const float a = std::clamp(p.a, 0.0f, 1.0f);
-    const float inv = a > 0 ? 1 / a : 0;
-    img.pixels[4 * i + 0] = srgb8_from_linear(p.r * inv);
-    img.pixels[4 * i + 1] = srgb8_from_linear(p.g * inv);
-    img.pixels[4 * i + 2] = srgb8_from_linear(p.b * inv);
-    img.pixels[4 * i + 3] = static_cast<uint8_t>(std::lround(a * 255));
-  }
-  return img;
+  return color::encode_srgb8_alpha(c.width, c.height, [&](int x, int y, float& alpha) {
+    const LinearRgba& p = c.at(x, y);
+    alpha = std::clamp(p.a, 0.0f, 1.0f);
+    const float inv = alpha > 0 ? 1 / alpha : 0;  // un-premultiply
+    return Color{p.r * inv, p.g * inv, p.b * inv};
+  });
 }
 
 }  // namespace candela::draw2d

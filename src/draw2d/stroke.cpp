@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace candela::draw2d {
 namespace {
@@ -26,12 +27,12 @@ Ring disc(Vec2d c, double radius) {
   // Chord sagitta r (1 - cos(pi / n)) <= tolerance.
   const double ratio = std::clamp(1 - kFlattenTolerance / std::max(radius, 1e-9), -1.0, 1.0);
   const double step = 2 * std::acos(ratio);
-  int n = step > 0 ? static_cast<int>(std::ceil(2 * 3.14159265358979323846 / step)) : 8;
+  int n = step > 0 ? static_cast<int>(std::ceil(2 * std::numbers::pi / step)) : 8;
   n = std::clamp(n, 8, 1024);
   Ring r;
   r.reserve(size_t(n));
   for (int k = 0; k < n; ++k) {
-    const double a = 2 * 3.14159265358979323846 * k / n;
+    const double a = 2 * std::numbers::pi * k / n;
     r.push_back({c.x + radius * std::cos(a), c.y + radius * std::sin(a)});
   }
   return r;

@@ -10,8 +10,6 @@
 namespace candela::light {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
-
 Color clamp01(Color c) {
   return {std::clamp(c.x, 0.0f, 1.0f), std::clamp(c.y, 0.0f, 1.0f), std::clamp(c.z, 0.0f, 1.0f)};
 }
@@ -22,14 +20,6 @@ Vec3 mirror_of(Vec3 wo, Vec3 n) {
 }
 
 }  // namespace
-
-void orthonormal_basis(Vec3 n, Vec3& t, Vec3& b) {
-  const float sign = std::copysign(1.0f, n.z);
-  const float a = -1.0f / (sign + n.z);
-  const float c = n.x * n.y * a;
-  t = {1 + sign * n.x * n.x * a, sign * c, -sign * n.x};
-  b = {c, sign + n.y * n.y * a, -n.y};
-}
 
 Vec2 sample_concentric_disk(float u1, float u2) {
   // Shirley and Chiu 1997: squares to rings, so strata stay compact and the density is uniform.

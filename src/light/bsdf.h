@@ -57,7 +57,5 @@ std::optional<BsdfSample> bsdf_sample(const Bsdf& b, Vec3 wo, float u_lobe, floa
 // A uniform point of the unit disk by the concentric mapping (Shirley and Chiu 1997).
 Vec2 sample_concentric_disk(float u1, float u2);
 Vec3 sample_cosine_hemisphere(Vec3 n, float u1, float u2);
-// An orthonormal basis (t, b) completing unit n (Duff et al. 2017).
-void orthonormal_basis(Vec3 n, Vec3& t, Vec3& b);
 
 }  // namespace candela::light

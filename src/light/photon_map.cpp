@@ -12,7 +12,6 @@
 namespace candela::light {
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 constexpr int kGatherDeltaBounces = 4;  // delta bounces a final-gather ray may follow
 
 // Traces photons [begin, end) of one emission; caustic: store only L S+ D paths.

@@ -7,8 +7,8 @@
 #include <string>
 #include <type_traits>
 
+#include "color/encode.h"
 #include "core/fixed.h"
-#include "core/srgb.h"
 
 namespace candela::raster {
 
@@ -98,17 +98,10 @@ void resolve_samples(Framebuffer& fb) {
 }
 
 Image8 to_srgb8(const Framebuffer& fb) {
-  Image8 img{fb.width, fb.height, 3, std::vector<uint8_t>(size_t(fb.width) * fb.height * 3)};
-  for (int y = 0; y < fb.height; ++y) {
-    uint8_t* row = &img.pixels[size_t(fb.height - 1 - y) * fb.width * 3];
-    for (int x = 0; x < fb.width; ++x) {
-      const size_t i = fb.index(x, y);
-      row[3 * x + 0] = srgb8_from_linear(fb.r[i]);
-      row[3 * x + 1] = srgb8_from_linear(fb.g[i]);
-      row[3 * x + 2] = srgb8_from_linear(fb.b[i]);
-    }
-  }
-  return img;
+  return color::encode_srgb8(fb.width, fb.height, [&](int x, int y) {
+    const size_t i = fb.index(x, fb.height - 1 - y);  // the framebuffer's rows run bottom up
+    return Color{fb.r[i], fb.g[i], fb.b[i]};
+  });
 }
 
 Image8 depth_to_gray8(const Framebuffer& fb, DepthRange* range) {

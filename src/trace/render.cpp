@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <string>
 
+#include "color/encode.h"
 #include "core/fixed.h"
-#include "core/srgb.h"
 #include "core/timer.h"
 #include "trace/camera_rays.h"
 
@@ -82,17 +82,9 @@ Result<TraceStats> render_trace(const scene::Scene& scene, const TraceSettings& 
 }
 
 Image8 to_srgb8(const TraceImage& image) {
-  Image8 out;
-  out.width = image.width;
-  out.height = image.height;
-  out.channels = 3;
-  out.pixels.resize(size_t(image.width) * image.height * 3);
-  for (size_t i = 0; i < image.pixels.size(); ++i) {
-    out.pixels[3 * i] = srgb8_from_linear(image.pixels[i].x);
-    out.pixels[3 * i + 1] = srgb8_from_linear(image.pixels[i].y);
-    out.pixels[3 * i + 2] = srgb8_from_linear(image.pixels[i].z);
-  }
-  return out;
+  return color::encode_srgb8(image.width, image.height, [&](int x, int y) {
+    return image.pixels[size_t(y) * image.width + x];
+  });
 }
 
 }  // namespace candela::trace

@@ -14,7 +14,6 @@ using namespace candela::light;
 namespace {
 
 constexpr int kSamples = 20000;
-constexpr float kPi = 3.14159265358979f;
 
 Color albedo(const Bsdf& b, Vec3 wo) {
   SampleRng rng = SampleRng::make(1, 2, 3, 4);

@@ -20,8 +20,6 @@
 namespace candela::raster {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 // A window-space point in fixed point.
 struct P {
   int32_t x, y;
@@ -489,7 +487,7 @@ TEST(FillRule, PixelCentreOnASharedVertexIsCoveredOnce) {
   for (int n : {4, 6, 8, 12}) {
     std::vector<P> ring;
     for (int k = 0; k < n; ++k) {
-      const double ang = 2.0 * kPi * k / n;
+      const double ang = 2.0 * std::numbers::pi * k / n;
       ring.push_back(center(20 + static_cast<int>(std::lround(12 * std::cos(ang))),
                             20 + static_cast<int>(std::lround(12 * std::sin(ang)))));
     }
@@ -566,7 +564,8 @@ TEST(Rasterize, RandomTrianglesMatchBruteForce) {
     const double cx = u(rng) * (vp.width + 40) - 20, cy = u(rng) * (vp.height + 40) - 20;
     if (kind == 3) {
       // Sliver: two far vertices, the third within a pixel of the line between them.
-      const double len = 20 + u(rng) * 250, ang = u(rng) * 2 * kPi, off = (u(rng) - 0.5) * 2;
+      const double len = 20 + u(rng) * 250, ang = u(rng) * 2 * std::numbers::pi,
+                   off = (u(rng) - 0.5) * 2;
       const double dx = std::cos(ang), dy = std::sin(ang), t = u(rng);
       p[0] = {coord(cx), coord(cy)};
       p[1] = {coord(cx + len * dx), coord(cy + len * dy)};
@@ -596,7 +595,8 @@ TEST(Rasterize, LongThinSlivers) {
   int failures = 0, tested = 0;
   for (int n = 0; n < 600; ++n) {
     // A thin quad split along its long diagonal; nearly axis-aligned ones every third time.
-    const double ang = n % 3 == 0 ? (n % 2) * kPi / 2 + (u(rng) - 0.5) * 0.01 : u(rng) * kPi;
+    const double ang = n % 3 == 0 ? (n % 2) * std::numbers::pi / 2 + (u(rng) - 0.5) * 0.01
+                                  : u(rng) * std::numbers::pi;
     const double len = 60 + u(rng) * 200, width = 0.01 + u(rng) * (n % 2 ? 0.3 : 2.0);
     const double cx = 128 + (u(rng) - 0.5) * 60, cy = 96 + (u(rng) - 0.5) * 60;
     const double dx = std::cos(ang) * len / 2, dy = std::sin(ang) * len / 2;
@@ -651,10 +651,10 @@ TEST(Rasterize, SharedEdgeFansCoverThePolygonOnce) {
     P c = at(u(rng) * vp.width, u(rng) * vp.height);
     if (on_centres) c = center(c.x / 256, c.y / 256);
     std::vector<P> ring;
-    const double phase = u(rng) * 2 * kPi;
+    const double phase = u(rng) * 2 * std::numbers::pi;
     for (int k = 0; k < count; ++k) {
       // Evenly spaced with jitter below half a step: no gap reaches pi, so c stays inside.
-      const double ang = phase + 2 * kPi * (k + (u(rng) - 0.5) * 0.9) / count;
+      const double ang = phase + 2 * std::numbers::pi * (k + (u(rng) - 0.5) * 0.9) / count;
       const double x = c.x / 256.0 + radius * std::cos(ang),
                    y = c.y / 256.0 + radius * std::sin(ang);
       ring.push_back(on_centres
@@ -736,7 +736,7 @@ TEST(Watertight, RotatedGridCoversEveryPixelOnce) {
     // Trial 0: 45 degrees, no jitter, every vertex on a pixel centre and the edges through
     // diagonals of centres (the case where the bias decides). Then random angles with jitter.
     const bool exact = trial == 0;
-    const double ang = exact ? kPi / 4 : u(rng) * 2 * kPi;
+    const double ang = exact ? std::numbers::pi / 4 : u(rng) * 2 * std::numbers::pi;
     const double cell = exact ? 4 * std::sqrt(2.0) : 3.0 + u(rng) * 9.0;
     const double jitter = exact ? 0.0 : 0.3 * cell;
     const double cx = vp.width / 2.0 + 0.5, cy = vp.height / 2.0 + 0.5;

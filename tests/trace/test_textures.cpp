@@ -23,7 +23,6 @@ using namespace candela::trace;
 
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
 
 // n x n texels; texel (i, j) from f(i, j).
 template <class F>
