@@ -1,4 +1,5 @@
-// Sub-pixel fixed point for window coordinates: the one place the snapping rule lives.
+// Sub-pixel fixed point for window coordinates: the one place the snapping rule lives, and the
+// exact integer division the rasterizers use to turn edge functions into pixel bounds.
 // 8 fractional bits, as llvmpipe: a vertex moves by at most 1/512 pixel when snapped, and edge
 // functions over images up to kMaxImageSize pixels stay exact in 64-bit integers.
 #pragma once
@@ -22,6 +23,16 @@ inline int32_t snap_to_fixed(double v) {
 // Centre of pixel i (pixel centres at half-integers) in fixed point.
 constexpr int64_t pixel_center_fixed(int i) {
   return int64_t{i} * kSubpixelOne + kSubpixelHalf;
+}
+
+// Floor and ceiling of n / d for d > 0, correct for negative n (C++ division truncates toward
+// zero): pixel bounds from edge functions and extents in fixed point.
+constexpr int64_t floor_div(int64_t n, int64_t d) {
+  const int64_t q = n / d;
+  return (n % d != 0 && n < 0) ? q - 1 : q;
+}
+constexpr int64_t ceil_div(int64_t n, int64_t d) {
+  return -floor_div(-n, d);
 }
 
 }  // namespace candela

@@ -23,11 +23,6 @@ Result<Canvas> make_canvas(int width, int height, LinearRgba background) {
   return c;
 }
 
-void set_scissor(Canvas& c, const PixelRect& r) {
-  c.scissor = {std::clamp(r.x0, 0, c.width), std::clamp(r.y0, 0, c.height),
-               std::clamp(r.x1, 0, c.width), std::clamp(r.y1, 0, c.height)};
-}
-
 LinearRgba linear_paint(const scene::Rgba& s) {
   const float a = std::clamp(s.a, 0.0f, 1.0f);
   return {linear_from_srgb(std::clamp(s.r, 0.0f, 1.0f)) * a,

@@ -28,8 +28,6 @@ struct Canvas {
 
 // Refuses sizes below 1 or above kMaxImageSize (core/fixed.h). Cleared to `background`.
 Result<Canvas> make_canvas(int width, int height, LinearRgba background = {});
-// Sets the scissor to r intersected with the canvas.
-void set_scissor(Canvas& c, const PixelRect& r);
 
 // sRGB colour with straight alpha to the premultiplied linear paint.
 LinearRgba linear_paint(const scene::Rgba& srgb);

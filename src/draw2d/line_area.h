@@ -4,21 +4,14 @@
 // rectangle's coverage is computed exactly by signed-area accumulation (coverage_accumulate.h:
 // a convex ring, so no overlap), so the total intensity of a line is its area whatever its
 // slope, unlike Wu's method (line_wu.h). The scratch's row buffers are reused; nothing is
-// allocated per line. Thick aliased lines are the same rectangle through the scanline fill.
+// allocated per line.
 #pragma once
 #include "draw2d/canvas.h"
 #include "draw2d/coverage_fill.h"
-#include "draw2d/polygon_fill.h"
 
 namespace candela::draw2d {
 
-// The line as a polygon: a rectangle of `width` centred on a-b; empty for a zero-length line.
-Ring line_rectangle(Vec2d a, Vec2d b, double width);
-
 void draw_line_area(Canvas& c, Vec2d a, Vec2d b, double width, const LinearRgba& paint,
                     CoverageScratch& scratch);
-// Aliased thick line: the same rectangle, pixels by the top-left rule of polygon_fill.h.
-void draw_line_thick(Canvas& c, Vec2d a, Vec2d b, double width, const LinearRgba& paint,
-                     FillScratch& scratch);
 
 }  // namespace candela::draw2d

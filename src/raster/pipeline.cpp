@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <numeric>
+#include <span>
 #include <utility>
 
 #include "core/timer.h"
@@ -199,6 +200,182 @@ scene::ShadingMode shading_for(const scene::Material& m, const scene::Mesh& mesh
   return mode;
 }
 
+// What the fragment stages share for the whole frame: targets, lights, depth rule, AOV rays.
+void init_fragment_context(FragmentContext& ctx, const scene::Scene& scene,
+                           const scene::CameraMatrices& cam,
+                           std::span<const shading::ShadingLight> lights, bool painter,
+                           DepthFunc depth_func, Framebuffer& fb) {
+  ctx.fb = &fb;
+  ctx.lights = lights;
+  ctx.ambient = scene.ambient_light;
+  ctx.depth_func = painter ? DepthFunc::Always : depth_func;
+  ctx.depth_write = !painter;
+  ctx.world_from_view = inverse(cam.view_from_world).value_or(Mat4{});
+  ctx.view_ray_scale = {1.0f / cam.clip_from_view.m[0][0], 1.0f / cam.clip_from_view.m[1][1]};
+  ctx.orthographic = scene.camera.projection == scene::Projection::Orthographic;
+}
+
+// Stage 2, object culling: false when the instance's bounding sphere lies outside the frustum
+// (or it has no triangles); counts the instance's fate either way.
+bool instance_visible(const Frustum& frustum, const scene::Instance& inst, const scene::Mesh& mesh,
+                      RasterStats& stats) {
+  ++stats.instances;
+  const Sphere local = bounding_sphere(scene::mesh_bounds(mesh));
+  const Sphere world{transform_point(inst.world_from_object, local.center),
+                     local.radius * max_scale(inst.world_from_object)};
+  const Containment where = classify_sphere(frustum, world);
+  if (where == Containment::Outside || mesh.triangle_count() == 0) {
+    ++stats.instances_culled;
+    stats.triangles_submitted += mesh.triangle_count();
+    return false;
+  }
+  ++(where == Containment::Inside ? stats.instances_inside : stats.instances_intersecting);
+  return true;
+}
+
+// The draw of one instance: material, shading frequency, textures and the varying layout that
+// its shading and the wanted AOVs need.
+DrawState make_draw(const scene::Scene& scene, const scene::Instance& inst, const scene::Mesh& mesh,
+                    const RasterSettings& settings, uint32_t aovs) {
+  DrawState draw;
+  draw.material = &scene.materials[inst.material];
+  draw.shading = shading_for(*draw.material, mesh, settings);
+  const auto texture_of = [&](const scene::TextureRef& ref) -> const scene::Texture* {
+    return ref.valid() && ref.texture < scene.textures.size() ? &scene.textures[ref.texture]
+                                                              : nullptr;
+  };
+  draw.color_texture = texture_of(draw.material->color_texture);
+  draw.emissive_texture = texture_of(draw.material->emissive_texture);
+  if (draw.shading == scene::ShadingMode::Phong) {
+    draw.normal_texture = texture_of(draw.material->normal_texture);
+    draw.metallic_roughness_texture = texture_of(draw.material->metallic_roughness_texture);
+    draw.occlusion_texture = texture_of(draw.material->occlusion_texture);
+  }
+  LayoutNeeds needs;
+  needs.textured = draw.color_texture || draw.emissive_texture || draw.normal_texture ||
+                   draw.metallic_roughness_texture || draw.occlusion_texture;
+  needs.geometry = (aovs & (kAovDepth | kAovDistance | kAovNormalWorld | kAovNormalView)) != 0;
+  needs.albedo = (aovs & kAovAlbedo) != 0;
+  needs.uv = (aovs & kAovUv) != 0;
+  needs.checker = draw.material->checker_size > 0;
+  draw.layout = make_layout(draw.shading, needs);
+  draw.material_index = inst.material;
+  draw.num_varyings = draw.layout.count;
+  draw.blend = draw.material->alpha_mode == scene::AlphaMode::Blend;
+  draw.mask = draw.material->alpha_mode == scene::AlphaMode::Mask;
+  draw.orthographic = scene.camera.projection == scene::Projection::Orthographic;
+  draw.node = inst.node;
+  return draw;
+}
+
+// Stage 1 for one instance: its matrices, then every vertex transformed (and lit for Gouraud).
+void transform_instance(const scene::Mesh& mesh, const scene::Instance& inst,
+                        const scene::CameraMatrices& cam, const DrawState& draw,
+                        std::span<const shading::ShadingLight> lights, Color ambient,
+                        Viewport viewport, parallel::Executor& executor, TransformedVertices& tv) {
+  VertexTransformInput vin;
+  vin.view_from_object = cam.view_from_world * inst.world_from_object;
+  vin.clip_from_object = cam.clip_from_view * vin.view_from_object;
+  vin.normal_view_from_object = normal_matrix(vin.view_from_object);
+  vin.draw = &draw;
+  vin.lights = lights;
+  vin.ambient = ambient;
+  vin.viewport = viewport;
+  transform_vertices(mesh, vin, executor, tv);
+}
+
+// What the triangle stages of one draw read.
+struct AssemblyInput {
+  const scene::Mesh& mesh;
+  const TransformedVertices& tv;
+  const DrawState& draw;
+  std::span<const shading::ShadingLight> lights;
+  Color ambient;
+  Viewport viewport;
+};
+
+// Stages 3-5 for every triangle of a draw, in submission order: bad indices and non-finite
+// corners dropped, trivial reject by outcodes, the flat face colour, clipping of triangles that
+// cross a plane (fanned back into triangles), divide and viewport. Each window-space triangle
+// goes to emit(a, b, c), which culls, sets up and bins it.
+template <class Emit>
+void assemble_triangles(const AssemblyInput& in, RasterStats& stats, Emit&& emit) {
+  const TransformedVertices& tv = in.tv;
+  const bool flat_shaded = in.draw.shading == scene::ShadingMode::Flat;
+  const int nv = in.draw.num_varyings;
+  const size_t nvert = in.mesh.vertex_count();
+  const std::vector<uint32_t>& indices = in.mesh.indices;
+  ClippedPolygon poly;
+  WindowVertex win[kMaxClippedVertices];
+  for (size_t t = 0; t + 2 < indices.size(); t += 3) {
+    ++stats.triangles_submitted;
+    const uint32_t i0 = indices[t], i1 = indices[t + 1], i2 = indices[t + 2];
+    if (i0 >= nvert || i1 >= nvert || i2 >= nvert || !is_finite(tv.clip[i0].pos) ||
+        !is_finite(tv.clip[i1].pos) || !is_finite(tv.clip[i2].pos)) {
+      ++stats.triangles_invalid;
+      continue;
+    }
+    const uint8_t oc0 = tv.outcode[i0], oc1 = tv.outcode[i1], oc2 = tv.outcode[i2];
+    if (oc0 & oc1 & oc2) {  // all three outside one plane
+      ++stats.triangles_clip_rejected;
+      continue;
+    }
+    Color face{};
+    if (flat_shaded) {
+      // The vertex stage left each corner's base colour in var[0..2]; a face takes their mean.
+      const auto base_of = [&](uint32_t i) {
+        return Color{tv.clip[i].var[0], tv.clip[i].var[1], tv.clip[i].var[2]};
+      };
+      const Color base = (base_of(i0) + base_of(i1) + base_of(i2)) / 3.0f;
+      face = flat_face_color(in.draw, tv.p_view[i0], tv.p_view[i1], tv.p_view[i2], base, in.lights,
+                             in.ambient);
+    }
+    const auto set_face = [&](float* var) { var[0] = face.x, var[1] = face.y, var[2] = face.z; };
+    if ((oc0 | oc1 | oc2) == 0 && tv.window_ok[i0] && tv.window_ok[i1] && tv.window_ok[i2]) {
+      if (flat_shaded) {
+        win[0] = tv.window[i0], win[1] = tv.window[i1], win[2] = tv.window[i2];
+        for (int k = 0; k < 3; ++k) set_face(win[k].var);
+        emit(win[0], win[1], win[2]);
+      } else {
+        emit(tv.window[i0], tv.window[i1], tv.window[i2]);
+      }
+      continue;
+    }
+    ++stats.triangles_clipped;
+    ClipVertex cv[3] = {tv.clip[i0], tv.clip[i1], tv.clip[i2]};
+    if (flat_shaded)
+      for (ClipVertex& v : cv) set_face(v.var);
+    clip_triangle(cv[0], cv[1], cv[2], nv, oc0 | oc1 | oc2, poly);
+    if (poly.count < 3) {
+      ++stats.triangles_clip_rejected;
+      continue;
+    }
+    bool ok = true;
+    for (int k = 0; k < poly.count && ok; ++k) ok = to_window(poly.v[k], in.viewport, nv, win[k]);
+    if (!ok) {
+      ++stats.triangles_invalid;
+      continue;
+    }
+    stats.triangles_from_clipping += static_cast<size_t>(poly.count - 2);
+    for (int k = 1; k + 1 < poly.count; ++k) emit(win[0], win[k], win[k + 1]);
+  }
+}
+
+// Prints how far a long render has got, at most twice a second.
+struct Progress {
+  bool enabled = false;
+  Stopwatch clock;
+  double next = 1.0;
+  void instance(size_t index, size_t count) {
+    if (!enabled || clock.seconds() <= next) return;
+    std::fprintf(stderr, "\rraster: instance %zu / %zu", index, count);
+    next = clock.seconds() + 0.5;
+  }
+  void done() const {
+    if (enabled && clock.seconds() > 1.0) std::fprintf(stderr, "\rraster: done%30s\n", "");
+  }
+};
+
 }  // namespace
 
 Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& settings,
@@ -225,161 +402,46 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   const scene::FlattenResult flat = scene::flatten(scene);
   const Frustum frustum = frustum_planes(cam->clip_from_world);
   const Viewport viewport{fb.width, fb.height};
-  const bool ortho = scene.camera.projection == scene::Projection::Orthographic;
 
   std::vector<DrawState> draws;
-  draws.reserve(flat.instances.size());
+  draws.reserve(flat.instances.size());  // storage reserved: ctx.draws stays valid
   FrameRenderer frame(settings, fb, executor, stats, mem);
-  frame.ctx.fb = &fb;
-  frame.ctx.lights = lights;
-  frame.ctx.ambient = scene.ambient_light;
-  frame.ctx.depth_func = frame.painter() ? DepthFunc::Always : settings.depth_func;
-  frame.ctx.depth_write = !frame.painter();
-  frame.ctx.world_from_view = inverse(cam->view_from_world).value_or(Mat4{});
-  frame.ctx.view_ray_scale = {1.0f / cam->clip_from_view.m[0][0],
-                              1.0f / cam->clip_from_view.m[1][1]};
-  frame.ctx.orthographic = ortho;
+  init_fragment_context(frame.ctx, scene, *cam, lights, frame.painter(), settings.depth_func, fb);
   frame.wants_exact_depth_ = (fb.aov.enabled & (kAovDepth | kAovDistance)) != 0;
-
-  TransformedVertices& tv = mem.vertices;
-  Stopwatch progress_clock;
-  double next_progress = 1.0;
+  Progress progress;
+  progress.enabled = settings.progress;
   for (size_t inst_index = 0; inst_index < flat.instances.size(); ++inst_index) {
+    progress.instance(inst_index, flat.instances.size());
     const scene::Instance& inst = flat.instances[inst_index];
-    if (settings.progress && total.seconds() > next_progress) {
-      std::fprintf(stderr, "\rraster: instance %zu / %zu", inst_index, flat.instances.size());
-      next_progress = total.seconds() + 0.5;
-    }
     const scene::Mesh& mesh = scene.meshes[inst.mesh];
-    ++stats.instances;
-    const Sphere local = bounding_sphere(scene::mesh_bounds(mesh));
-    const Sphere world{transform_point(inst.world_from_object, local.center),
-                       local.radius * max_scale(inst.world_from_object)};
-    const Containment where = classify_sphere(frustum, world);
-    if (where == Containment::Outside || mesh.triangle_count() == 0) {
-      ++stats.instances_culled;
-      stats.triangles_submitted += mesh.triangle_count();
-      continue;
-    }
-    ++(where == Containment::Inside ? stats.instances_inside : stats.instances_intersecting);
-
-    DrawState& draw = draws.emplace_back();
-    draw.material = &scene.materials[inst.material];
-    draw.shading = shading_for(*draw.material, mesh, settings);
-    const auto texture_of = [&](const scene::TextureRef& ref) -> const scene::Texture* {
-      return ref.valid() && ref.texture < scene.textures.size() ? &scene.textures[ref.texture]
-                                                                : nullptr;
-    };
-    draw.color_texture = texture_of(draw.material->color_texture);
-    draw.emissive_texture = texture_of(draw.material->emissive_texture);
-    if (draw.shading == scene::ShadingMode::Phong) {
-      draw.normal_texture = texture_of(draw.material->normal_texture);
-      draw.metallic_roughness_texture = texture_of(draw.material->metallic_roughness_texture);
-      draw.occlusion_texture = texture_of(draw.material->occlusion_texture);
-    }
-    const uint32_t aovs = fb.aov.enabled;
-    LayoutNeeds needs;
-    needs.textured = draw.color_texture || draw.emissive_texture || draw.normal_texture ||
-                     draw.metallic_roughness_texture || draw.occlusion_texture;
-    needs.geometry = (aovs & (kAovDepth | kAovDistance | kAovNormalWorld | kAovNormalView)) != 0;
-    needs.albedo = (aovs & kAovAlbedo) != 0;
-    needs.uv = (aovs & kAovUv) != 0;
-    needs.checker = draw.material->checker_size > 0;
-    draw.layout = make_layout(draw.shading, needs);
-    draw.material_index = inst.material;
-    draw.num_varyings = draw.layout.count;
-    draw.blend = draw.material->alpha_mode == scene::AlphaMode::Blend;
-    draw.mask = draw.material->alpha_mode == scene::AlphaMode::Mask;
-    draw.orthographic = ortho;
-    draw.node = inst.node;
+    if (!instance_visible(frustum, inst, mesh, stats)) continue;
+    const DrawState& draw =
+        draws.emplace_back(make_draw(scene, inst, mesh, settings, fb.aov.enabled));
     const auto draw_index = static_cast<uint32_t>(draws.size() - 1);
-    frame.ctx.draws = draws;  // storage reserved above: pointers stay valid
+    frame.ctx.draws = draws;
 
     Stopwatch sw_vertex;
-    VertexTransformInput vin;
-    vin.view_from_object = cam->view_from_world * inst.world_from_object;
-    vin.clip_from_object = cam->clip_from_view * vin.view_from_object;
-    vin.normal_view_from_object = normal_matrix(vin.view_from_object);
-    vin.draw = &draw;
-    vin.lights = lights;
-    vin.ambient = scene.ambient_light;
-    vin.viewport = viewport;
-    transform_vertices(mesh, vin, executor, tv);
+    transform_instance(mesh, inst, *cam, draw, lights, scene.ambient_light, viewport, executor,
+                       mem.vertices);
     stats.vertices += mesh.vertex_count();
     stats.ms_vertex += sw_vertex.milliseconds();
 
     Stopwatch sw_geometry;
     const double raster_before = stats.ms_raster;
-    const bool flat_shaded = draw.shading == scene::ShadingMode::Flat;
-    const bool two_sided = draw.material->two_sided;
-    const int nv = draw.num_varyings;
-    const size_t nvert = mesh.vertex_count();
-    ClippedPolygon poly;
-    WindowVertex win[kMaxClippedVertices];
-    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-      ++stats.triangles_submitted;
-      const uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
-      if (i0 >= nvert || i1 >= nvert || i2 >= nvert || !is_finite(tv.clip[i0].pos) ||
-          !is_finite(tv.clip[i1].pos) || !is_finite(tv.clip[i2].pos)) {
-        ++stats.triangles_invalid;
-        continue;
-      }
-      const uint8_t oc0 = tv.outcode[i0], oc1 = tv.outcode[i1], oc2 = tv.outcode[i2];
-      if (oc0 & oc1 & oc2) {  // all three outside one plane
-        ++stats.triangles_clip_rejected;
-        continue;
-      }
-      Color face{};
-      if (flat_shaded) {
-        // The vertex stage left each corner's base colour in var[0..2]; a face takes their mean.
-        const auto base_of = [&](uint32_t i) {
-          return Color{tv.clip[i].var[0], tv.clip[i].var[1], tv.clip[i].var[2]};
-        };
-        const Color base = (base_of(i0) + base_of(i1) + base_of(i2)) / 3.0f;
-        face = flat_face_color(draw, tv.p_view[i0], tv.p_view[i1], tv.p_view[i2], base, lights,
-                               scene.ambient_light);
-      }
-      const auto set_face = [&](float* var) { var[0] = face.x, var[1] = face.y, var[2] = face.z; };
-      if ((oc0 | oc1 | oc2) == 0 && tv.window_ok[i0] && tv.window_ok[i1] && tv.window_ok[i2]) {
-        if (flat_shaded) {
-          win[0] = tv.window[i0], win[1] = tv.window[i1], win[2] = tv.window[i2];
-          for (int k = 0; k < 3; ++k) set_face(win[k].var);
-          frame.emit(win[0], win[1], win[2], draw_index, two_sided, nv, draw.blend);
-        } else {
-          frame.emit(tv.window[i0], tv.window[i1], tv.window[i2], draw_index, two_sided, nv,
-                     draw.blend);
-        }
-        continue;
-      }
-      ++stats.triangles_clipped;
-      ClipVertex cv[3] = {tv.clip[i0], tv.clip[i1], tv.clip[i2]};
-      if (flat_shaded)
-        for (ClipVertex& v : cv) set_face(v.var);
-      clip_triangle(cv[0], cv[1], cv[2], nv, oc0 | oc1 | oc2, poly);
-      if (poly.count < 3) {
-        ++stats.triangles_clip_rejected;
-        continue;
-      }
-      bool ok = true;
-      for (int k = 0; k < poly.count && ok; ++k) ok = to_window(poly.v[k], viewport, nv, win[k]);
-      if (!ok) {
-        ++stats.triangles_invalid;
-        continue;
-      }
-      stats.triangles_from_clipping += static_cast<size_t>(poly.count - 2);
-      for (int k = 1; k + 1 < poly.count; ++k)
-        frame.emit(win[0], win[k], win[k + 1], draw_index, two_sided, nv, draw.blend);
-    }
+    const AssemblyInput in{mesh, mem.vertices, draw, lights, scene.ambient_light, viewport};
+    assemble_triangles(
+        in, stats, [&](const WindowVertex& a, const WindowVertex& b, const WindowVertex& c) {
+          frame.emit(a, b, c, draw_index, draw.material->two_sided, draw.num_varyings, draw.blend);
+        });
     stats.ms_geometry += sw_geometry.milliseconds() - (stats.ms_raster - raster_before);
   }
-  frame.ctx.draws = draws;
   frame.finish();
   resolve_samples(fb);
   if (settings.edges == EdgeMode::Overlay) {
     const WireframeStats w = draw_wireframe(scene, *cam, fb, true, settings.edge_color);
     stats.edges_drawn = w.edges, stats.edge_pixels = w.pixels;
   }
-  if (settings.progress && total.seconds() > 1.0) std::fprintf(stderr, "\rraster: done%30s\n", "");
+  progress.done();
   stats.ms_total = total.milliseconds();
   return stats;
 }

@@ -12,17 +12,10 @@
 #include <algorithm>
 #include <utility>
 
+#include "core/fixed.h"
+
 namespace candela::raster {
 namespace {
-
-// Floor and ceil of n / d for d > 0, correct for negative n (C++ division truncates).
-int64_t floor_div(int64_t n, int64_t d) {
-  const int64_t q = n / d;
-  return (n % d != 0 && n < 0) ? q - 1 : q;
-}
-int64_t ceil_div(int64_t n, int64_t d) {
-  return -floor_div(-n, d);
-}
 
 // Index of the edge joining vertices p and q (edge i runs from vertex i to vertex i + 1).
 int edge_between(int p, int q) {

@@ -14,17 +14,10 @@
 #include <algorithm>
 #include <cassert>
 
+#include "core/fixed.h"
+
 namespace candela::raster {
 namespace {
-
-// Floor and ceil of n / d for d > 0, correct for negative n (C++ division truncates).
-int64_t floor_div(int64_t n, int64_t d) {
-  const int64_t q = n / d;
-  return (n % d != 0 && n < 0) ? q - 1 : q;
-}
-int64_t ceil_div(int64_t n, int64_t d) {
-  return -floor_div(-n, d);
-}
 
 EdgeFunction make_edge(int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
   const int64_t dx = int64_t{x1} - x0, dy = int64_t{y1} - y0;
