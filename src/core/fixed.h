@@ -15,10 +15,18 @@ constexpr int32_t kSubpixelHalf = kSubpixelOne / 2;
 // edge-function products in 48 bits.
 constexpr int kMaxImageSize = 16384;
 
-// Round to nearest (ties away from zero), the snapping rule. The caller guarantees |v| is
-// within the clipped viewport plus round-off, so the result fits comfortably in int32.
+// Round to nearest, ties to even: the snapping rule of llvmpipe (lrint in the default rounding
+// mode) and Direct3D, so a vertex exactly half-way between two sub-pixel positions lands where
+// theirs does. Written out instead of std::nearbyint so that it does not depend on the
+// floating-point environment. v * 256 and v - floor(v) are exact in double, so the only rounding
+// is the one chosen here. The caller guarantees |v| is within the clipped viewport plus
+// round-off, so the result fits comfortably in int32.
 inline int32_t snap_to_fixed(double v) {
-  return static_cast<int32_t>(std::lround(v * kSubpixelOne));
+  const double s = v * kSubpixelOne;
+  const double f = std::floor(s);
+  const double frac = s - f;
+  const bool up = frac > 0.5 || (frac == 0.5 && std::fmod(f, 2.0) != 0);
+  return static_cast<int32_t>(up ? f + 1 : f);
 }
 // Centre of pixel i (pixel centres at half-integers) in fixed point.
 constexpr int64_t pixel_center_fixed(int i) {

@@ -1,12 +1,58 @@
-// Fixed point (core/fixed.h): the exact floor/ceil division the rasterizers share.
+// Fixed point (core/fixed.h): the snapping rule (nearest, ties to even, as llvmpipe's lrint)
+// and the exact floor/ceil division the rasterizers share.
 #include <gtest/gtest.h>
 
+#include <cfenv>
+#include <cmath>
 #include <cstdint>
 #include <random>
 
 #include "core/fixed.h"
 
 using namespace candela;
+
+TEST(Snap, TiesGoToTheEvenSubpixel) {
+  // x * 256 lands exactly half-way between two integers: the even one wins, on both sides of 0.
+  constexpr double kHalf = 0.5 / kSubpixelOne;
+  EXPECT_EQ(snap_to_fixed(kHalf), 0);
+  EXPECT_EQ(snap_to_fixed(3 * kHalf), 2);
+  EXPECT_EQ(snap_to_fixed(5 * kHalf), 2);
+  EXPECT_EQ(snap_to_fixed(7 * kHalf), 4);
+  EXPECT_EQ(snap_to_fixed(-kHalf), 0);
+  EXPECT_EQ(snap_to_fixed(-3 * kHalf), -2);
+  EXPECT_EQ(snap_to_fixed(-5 * kHalf), -2);
+  // A window coordinate 1/512 pixel past pixel 100's left edge: lround would give 25601.
+  EXPECT_EQ(snap_to_fixed(100 + kHalf), 100 * kSubpixelOne);
+  EXPECT_EQ(snap_to_fixed(100 + 3 * kHalf), 100 * kSubpixelOne + 2);
+}
+
+TEST(Snap, NonTiesRoundToNearestAndGridPointsAreExact) {
+  EXPECT_EQ(snap_to_fixed(0.49 / kSubpixelOne), 0);
+  EXPECT_EQ(snap_to_fixed(0.51 / kSubpixelOne), 1);
+  EXPECT_EQ(snap_to_fixed(-0.51 / kSubpixelOne), -1);
+  EXPECT_EQ(snap_to_fixed(-0.49 / kSubpixelOne), 0);
+  for (int k = -70000; k <= 70000; k += 7) EXPECT_EQ(snap_to_fixed(k / 256.0), k);
+}
+
+TEST(Snap, AgreesWithLrintInTheDefaultRoundingMode) {
+  // llvmpipe snaps with lrint, which rounds to nearest-even in the default mode; ours must not
+  // depend on the mode but must agree with it there, on ties and everywhere else.
+  ASSERT_EQ(std::fegetround(), FE_TONEAREST);
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> grid(-8 * kMaxImageSize * 512, 8 * kMaxImageSize * 512);
+  std::uniform_real_distribution<double> any(-2.0 * kMaxImageSize, 2.0 * kMaxImageSize);
+  for (int i = 0; i < 100000; ++i) {
+    const double tie = grid(rng) / 512.0;  // every odd value is a tie
+    EXPECT_EQ(snap_to_fixed(tie), std::lrint(tie * kSubpixelOne)) << tie;
+    const double v = any(rng);
+    EXPECT_EQ(snap_to_fixed(v), std::lrint(v * kSubpixelOne)) << v;
+  }
+  // A changed rounding mode changes lrint, not the snapping rule.
+  std::fesetround(FE_UPWARD);
+  EXPECT_EQ(snap_to_fixed(0.5 / kSubpixelOne), 0);
+  EXPECT_EQ(snap_to_fixed(0.2 / kSubpixelOne), 0);
+  std::fesetround(FE_TONEAREST);
+}
 
 TEST(FixedDivision, FloorAndCeilAreExactForEverySign) {
   // The defining property, exact in 64 bits for these sizes: floor(n/d) * d <= n < (floor(n/d) + 1)
