@@ -1,16 +1,23 @@
 # The two commands of the README. Both install missing Debian packages first.
+# build/ is the tests' build (assertions armed); build-release/ is what users run (demo, bench):
+# -O3 -DNDEBUG, no -march flags (SIMD kernels pick the CPU's best ISA at run time).
 BUILD       ?= build
 BUILD_ASAN  ?= build-asan
+BUILD_RELEASE ?= build-release
 JOBS        ?= $(shell nproc)
 # CI and developers: make test WERROR=ON (warnings are errors); a user's build never is.
 WERROR      ?= OFF
 
-.PHONY: all deps build demo test sanitize bench clean
+.PHONY: all deps deps-bench build release demo test sanitize bench clean
 
 all: build
 
 deps:
 	@bash scripts/install-deps.sh
+
+# The benchmark's peers as well (Mesa's OSMesa for the llvmpipe comparison).
+deps-bench:
+	@bash scripts/install-deps.sh bench
 
 # Release with assertions: -O2 without -DNDEBUG, so every assert in the pipeline stays armed.
 $(BUILD)/build.ninja: | deps
@@ -19,8 +26,15 @@ $(BUILD)/build.ninja: | deps
 build: deps $(BUILD)/build.ninja
 	cmake --build $(BUILD) -j $(JOBS)
 
-demo: build
-	$(BUILD)/candela render -o demo.png --stats
+# Release: -O3 -DNDEBUG (CMake's Release), tests not built.
+$(BUILD_RELEASE)/build.ninja: | deps
+	cmake -S . -B $(BUILD_RELEASE) -G Ninja -DCMAKE_BUILD_TYPE=Release -DCANDELA_TESTS=OFF -DCANDELA_WERROR=$(WERROR)
+
+release: deps $(BUILD_RELEASE)/build.ninja
+	cmake --build $(BUILD_RELEASE) -j $(JOBS)
+
+demo: release
+	$(BUILD_RELEASE)/candela render -o demo.png --stats
 	@echo "wrote demo.png"
 
 test: build
@@ -34,8 +48,11 @@ sanitize: deps $(BUILD_ASAN)/build.ninja
 	cmake --build $(BUILD_ASAN) -j $(JOBS)
 	cd $(BUILD_ASAN) && ctest --output-on-failure -j $(JOBS)
 
-bench: build
-	$(BUILD)/candela bench
+# Reconfigured first, so that a build folder set up before OSMesa was installed finds it now.
+bench: deps-bench $(BUILD_RELEASE)/build.ninja
+	cmake $(BUILD_RELEASE) > /dev/null
+	cmake --build $(BUILD_RELEASE) -j $(JOBS)
+	$(BUILD_RELEASE)/candela bench --vs-llvmpipe
 
 clean:
-	rm -rf $(BUILD) $(BUILD_ASAN)
+	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_RELEASE)

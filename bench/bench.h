@@ -14,6 +14,10 @@ struct BenchOptions {
   std::string data_dir;
   std::string examples_dir;  // the Cornell boxes of the gi benchmarks
   int gi_reference_spp = 1024;
+  // The rasterizer workloads' image size, and the mesh's subdivision (each triangle into n^2).
+  int width = 1920, height = 1080, subdivide = 1;
+  bool vs_llvmpipe = false;     // every rasterizer figure beside llvmpipe's, frames alternated
+  std::string llvmpipe_runner;  // candela-llvmpipe; "" when not built
 };
 
 int run_bench(const BenchOptions& options);

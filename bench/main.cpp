@@ -1,5 +1,6 @@
 // candela-bench: the whole-frame benchmarks of every renderer (what `candela bench` runs).
-//   candela-bench [--only mesh,fill,setup,trace,radiosity] [--threads 1,2] [--data DIR]
+//   candela-bench [--only mesh,fill,setup,helmet,trace,radiosity] [--threads 1,2] [--data DIR]
+//                 [--vs-llvmpipe] [--width W --height H] [--subdivide N]
 // The shared test data and the example scenes are found without paths compiled in
 // (bench_paths.h): --data / --examples, then $CANDELA_DATA / $CANDELA_EXAMPLES, then the
 // folders beside this program, its parents and the working directory.
@@ -7,6 +8,7 @@
 
 #include "bench.h"
 #include "bench_paths.h"
+#include "llvmpipe_peer.h"
 
 int main(int argc, char** argv) {
   using namespace candela::bench;
@@ -15,8 +17,8 @@ int main(int argc, char** argv) {
       "trace-verify opt-in"};
   BenchOptions bo;
   cli.add_option("--only", bo.only,
-                 "benchmarks to run: mesh, fill, setup, trace, radiosity; opt-in: trace-verify, gi "
-                 "(or gi-path, gi-rms, gi-photon)")
+                 "benchmarks to run: mesh, fill, setup, trace, radiosity; opt-in: helmet, "
+                 "trace-verify, gi (or gi-path, gi-rms, gi-photon)")
       ->delimiter(',');
   cli.add_option("--threads", bo.threads, "thread counts")
       ->delimiter(',')
@@ -30,6 +32,16 @@ int main(int argc, char** argv) {
   cli.add_option("--examples", bo.examples_dir,
                  "folder of the example scenes; default: $CANDELA_EXAMPLES or examples/ found near "
                  "this program");
+  cli.add_option("--width", bo.width, "rasterizer workloads: image width")
+      ->check(CLI::Range(1, 16384));
+  cli.add_option("--height", bo.height, "rasterizer workloads: image height")
+      ->check(CLI::Range(1, 16384));
+  cli.add_option("--subdivide", bo.subdivide,
+                 "mesh: split every bunny triangle into N^2 (N = 5: 1.7M triangles)")
+      ->check(CLI::Range(1, 16));
+  cli.add_flag("--vs-llvmpipe", bo.vs_llvmpipe,
+               "measure mesh, fill and setup beside Mesa's llvmpipe (candela-llvmpipe), frames "
+               "alternated; LP_NUM_THREADS follows --threads");
   cli.add_option("--gi-reference-spp", bo.gi_reference_spp,
                  "gi-rms: samples per pixel of the reference")
       ->check(CLI::Range(16, 1 << 20));
@@ -44,5 +56,6 @@ int main(int argc, char** argv) {
   if (bo.examples_dir.empty())
     bo.examples_dir =
         find_folder("CANDELA_EXAMPLES", {"examples", "share/candela/examples"}, argv[0]);
+  bo.llvmpipe_runner = find_llvmpipe_runner();
   return run_bench(bo);
 }

@@ -1,200 +1,132 @@
 // `candela bench`: whole-frame rasterizer benchmarks, medians after a warm-up, at each thread
-// count. The scenes follow the definitions so the figures compare with llvmpipe's:
-//   mesh:  the Stanford bunny at 1920x1080, unit bounding sphere, camera at distance 3, 40 deg
-//          fov, tilted 15 deg about x, turning 2 deg per frame about y, one directional light,
-//          ambient 0.2 + diffuse, Gouraud, depth "less", back faces culled: ms and Mtris/s.
-//   fill:  16 full-screen layers of two vertex-coloured triangles, depth test on, drawn back to
-//          front (every fragment written) and front to back (all but one layer rejected).
-//   setup: 1,000,000 random counter-clockwise triangles of 1 to 4 pixels^2, random depth and
-//          colours, orthographic: Mtris/s.
+// count, on the workloads of raster_workloads.h (mesh, fill back to front and front to back,
+// setup; helmet on request). With --vs-llvmpipe every figure is measured beside Mesa's llvmpipe
+// on the same workload (llvmpipe_peer.h): frames alternate between the two renderers, so both
+// see the same load, and the ratio is of the medians. A check frame compares what both did:
+// fragments that passed the depth test (candela's stats against GL_SAMPLES_PASSED) and
+// triangles (submitted against GL_PRIMITIVES_GENERATED).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <random>
+#include <optional>
 
 #include "bench.h"
 #include "core/timer.h"
 #include "gi_bench.h"
-#include "io/obj.h"
+#include "llvmpipe_peer.h"
 #include "raster/frame_memory.h"
 #include "raster/pipeline.h"
+#include "raster_workloads.h"
 
 namespace candela::bench {
 namespace {
-
-constexpr int kWidth = 1920, kHeight = 1080;
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
 }
 
-// Median ms per frame; `prepare(frame)` runs untimed before each frame.
-template <class Prepare>
-double time_frames(scene::Scene& sc, const raster::RasterSettings& rs, raster::Framebuffer& fb,
-                   const BenchOptions& o, Prepare&& prepare) {
-  std::vector<double> ms;
+// One candela frame of the workload at `frame`, timed; NAN on error.
+struct CandelaRunner {
+  RasterWorkload& w;
+  raster::RasterSettings settings;
+  raster::Framebuffer fb;
   raster::FrameMemory memory;
-  for (int f = 0; f < o.warmup + o.frames; ++f) {
-    prepare(f);
+  raster::RasterStats last;
+
+  double frame(int frame) {
+    w.animate(w.scene, frame);
     Stopwatch sw;
-    const auto stats = raster::render(sc, rs, fb, &memory);
+    const auto stats = raster::render(w.scene, settings, fb, &memory);
     const double t = sw.milliseconds();
     if (!stats) {
       std::fprintf(stderr, "bench: %s\n", stats.error().to_string().c_str());
       return NAN;
     }
-    if (f >= o.warmup) ms.push_back(t);
+    last = *stats;
+    return t;
   }
-  return median(ms);
+};
+
+std::vector<std::string> peer_args(WorkloadKind kind, const BenchOptions& o) {
+  return {"--workload",  workload_name(kind),
+          "--width",     std::to_string(o.width),
+          "--height",    std::to_string(o.height),
+          "--subdivide", std::to_string(o.subdivide),
+          "--data",      o.data_dir};
 }
 
-scene::Material unlit_material() {
-  scene::Material m;
-  m.name = "unlit";
-  m.color = {1, 1, 1};
-  m.shading = scene::ShadingMode::Unlit;
-  return m;
+void print_rate(const char* who, double ms, const RasterWorkload& w) {
+  std::printf("%s %8.2f ms %8.2f %s", who, ms, w.work_per_frame / (ms * 1e3), w.rate_unit);
 }
 
-// An orthographic camera whose world units are pixels: x right, y up, looking down -z.
-scene::Camera pixel_camera() {
-  scene::Camera c;
-  c.projection = scene::Projection::Orthographic;
-  c.eye = {kWidth / 2.0f, kHeight / 2.0f, 1};
-  c.target = {kWidth / 2.0f, kHeight / 2.0f, 0};
-  c.ortho_height = kHeight;
-  c.near = 0.5f;
-  c.far = 3.0f;
-  return c;
-}
-
-int bench_mesh(const BenchOptions& o) {
-  const std::string path = o.data_dir + "/meshes/stanford-bunny.obj";
-  if (!std::filesystem::exists(path)) {
-    std::printf("mesh:  skipped, %s not found (pass --data DIR)\n", path.c_str());
+int bench_workload(WorkloadKind kind, const BenchOptions& o) {
+  WorkloadOptions wo{o.width, o.height, o.subdivide, o.data_dir};
+  auto w = make_workload(kind, wo);
+  if (!w) {
+    std::printf("%-8s skipped: %s\n", workload_name(kind), w.error().to_string().c_str());
     return 0;
   }
-  scene::Scene sc;
-  sc.materials.push_back({});
-  scene::Material m;
-  m.name = "bunny";
-  m.ka = 0.2f;
-  m.kd = 1.0f;
-  m.ks = 0;
-  m.color = {0.9f, 0.85f, 0.8f};
-  m.shading = scene::ShadingMode::Gouraud;
-  sc.materials.push_back(m);
-  auto node = io::add_obj(sc, path, 1);
-  if (!node) {
-    std::fprintf(stderr, "bench: %s\n", node.error().to_string().c_str());
+  auto fb = raster::make_framebuffer(o.width, o.height);
+  if (!fb) {
+    std::fprintf(stderr, "bench: %s\n", fb.error().to_string().c_str());
     return 1;
   }
-  Bounds3 b;
-  for (const scene::Mesh& mesh : sc.meshes) {
-    const Bounds3 mb = scene::mesh_bounds(mesh);
-    b.extend(mb.lo), b.extend(mb.hi);
-  }
-  const Sphere s = bounding_sphere(b);
-  size_t tris = 0;
-  for (const scene::Mesh& mesh : sc.meshes) tris += mesh.triangle_count();
-  // The model node: rotation * tilt * unit-sphere normalisation; the OBJ node is its child.
-  sc.nodes.push_back({"model", {}, scene::kNone, scene::kNone, {*node}});
-  const scene::NodeId model = static_cast<scene::NodeId>(sc.nodes.size() - 1);
-  sc.roots = {model};
-  const Mat4 normalise = scale({1 / s.radius, 1 / s.radius, 1 / s.radius}) * translate(-s.center);
-  sc.camera.eye = {0, 0, 3};
-  sc.camera.target = {0, 0, 0};
-  sc.camera.fov_y_deg = 40;
-  sc.camera.near = 0.1f;
-  sc.camera.far = 10;
-  sc.ambient_light = {1, 1, 1};
-  sc.lights.push_back(scene::DirectionalLight{normalize(Vec3{-0.4f, -0.6f, -1}), {1, 1, 1}, 1});
-  auto fb = raster::make_framebuffer(kWidth, kHeight);
+  const bool peer_wanted = o.vs_llvmpipe && kind != WorkloadKind::Helmet;
   for (int threads : o.threads) {
-    raster::RasterSettings rs;
-    rs.threads = threads;
-    const double ms = time_frames(sc, rs, *fb, o, [&](int frame) {
-      sc.nodes[model].local =
-          rotate_axis_angle({0, 1, 0}, 2.0f * frame) * rotate_axis_angle({1, 0, 0}, 15) * normalise;
-    });
+    CandelaRunner c{*w, {}, *fb, {}, {}};
+    c.settings.threads = threads;
+    std::vector<double> ours, theirs;
+    std::optional<LlvmpipePeer> peer;
+    if (peer_wanted) {
+      auto p = LlvmpipePeer::start(o.llvmpipe_runner, peer_args(kind, o), threads);
+      if (!p) {
+        std::fprintf(stderr, "bench: %s\n", p.error().to_string().c_str());
+        return 1;
+      }
+      peer.emplace(std::move(p).value());
+    }
+    // Frames alternate one by one: candela, llvmpipe, candela, ...
+    for (int f = 0; f < o.warmup + o.frames; ++f) {
+      const double t = c.frame(f);
+      if (std::isnan(t)) return 1;
+      if (f >= o.warmup) ours.push_back(t);
+      if (peer) {
+        auto ms = peer->frames(f, 1);
+        if (!ms) {
+          std::fprintf(stderr, "bench: %s\n", ms.error().to_string().c_str());
+          return 1;
+        }
+        if (f >= o.warmup) theirs.push_back(ms->front());
+      }
+    }
+    std::printf("%-8s %s, %d thread%s: ", workload_name(kind), w->label.c_str(), threads,
+                threads == 1 ? " " : "s");
+    const double m_ours = median(ours);
+    print_rate("candela", m_ours, *w);
+    if (!peer) {
+      std::printf("\n");
+      continue;
+    }
+    const double m_theirs = median(theirs);
+    print_rate(" | llvmpipe", m_theirs, *w);
+    std::printf(" | candela %.2fx\n", m_theirs / m_ours);
+    // The workloads match: the same fragments pass the depth test, the same triangles go in.
+    c.frame(0);
+    auto counts = peer->check(0);
+    if (!counts) {
+      std::fprintf(stderr, "bench: %s\n", counts.error().to_string().c_str());
+      return 1;
+    }
+    const double ours_passed = static_cast<double>(c.last.fragments_shaded);
+    const double theirs_passed = static_cast<double>(counts->samples_passed);
     std::printf(
-        "mesh:  bunny %zu tris 1920x1080 Gouraud, %d thread%s: %7.2f ms/frame  %6.2f Mtris/s\n",
-        tris, threads, threads == 1 ? " " : "s", ms, tris / (ms * 1e3));
-  }
-  return 0;
-}
-
-int bench_fill(const BenchOptions& o) {
-  constexpr int kLayers = 16;
-  scene::Scene sc;
-  sc.materials = {unlit_material()};
-  sc.camera = pixel_camera();
-  for (int l = 0; l < kLayers; ++l) {
-    scene::Mesh mesh;
-    const float z = -0.1f * static_cast<float>(l);  // layer 0 nearest the camera
-    mesh.positions = {{0, 0, z}, {kWidth, 0, z}, {kWidth, kHeight, z}, {0, kHeight, z}};
-    const float t = static_cast<float>(l) / kLayers;
-    mesh.colors = {{1, t, 0}, {0, 1, t}, {t, 0, 1}, {1, 1, t}};
-    mesh.indices = {0, 1, 2, 0, 2, 3};
-    sc.meshes.push_back(std::move(mesh));
-  }
-  auto fb = raster::make_framebuffer(kWidth, kHeight);
-  const double pixels = double(kLayers) * kWidth * kHeight;
-  for (int pass = 0; pass < 2; ++pass) {
-    const bool back_to_front = pass == 0;
-    sc.nodes.clear();
-    sc.roots.clear();
-    for (int l = 0; l < kLayers; ++l) {
-      const int layer = back_to_front ? kLayers - 1 - l : l;
-      sc.nodes.push_back({"layer", {}, static_cast<scene::MeshId>(layer), 0, {}});
-      sc.roots.push_back(static_cast<scene::NodeId>(sc.nodes.size() - 1));
-    }
-    for (int threads : o.threads) {
-      raster::RasterSettings rs;
-      rs.threads = threads;
-      const double ms = time_frames(sc, rs, *fb, o, [](int) {});
-      std::printf("fill:  16 layers %s, %d thread%s: %7.2f ms/frame  %7.1f Mpixels/s\n",
-                  back_to_front ? "back to front" : "front to back", threads,
-                  threads == 1 ? " " : "s", ms, pixels / (ms * 1e3));
-    }
-  }
-  return 0;
-}
-
-int bench_setup(const BenchOptions& o) {
-  constexpr size_t kTriangles = 1'000'000;
-  scene::Scene sc;
-  sc.materials = {unlit_material()};
-  sc.camera = pixel_camera();
-  scene::Mesh mesh;
-  std::mt19937 rng(12345);
-  std::uniform_real_distribution<float> u01(0, 1);
-  for (size_t i = 0; i < kTriangles; ++i) {
-    const Vec3 c{u01(rng) * (kWidth - 8) + 4, u01(rng) * (kHeight - 8) + 4, -u01(rng) * 2};
-    const float area = 1 + 3 * u01(rng);
-    // Two edge vectors at a random angle, scaled so that the triangle's area is `area`.
-    const float a0 = u01(rng) * 2 * kPi, a1 = a0 + 0.5f + u01(rng) * 2.0f;
-    const Vec3 e0{std::cos(a0), std::sin(a0), 0}, e1{std::cos(a1), std::sin(a1), 0};
-    const float k = std::sqrt(2 * area / cross(e0, e1).z);
-    const auto base = static_cast<uint32_t>(mesh.positions.size());
-    mesh.positions.push_back(c);
-    mesh.positions.push_back(c + e0 * k);
-    mesh.positions.push_back(c + e1 * k);
-    for (int v = 0; v < 3; ++v) mesh.colors.push_back({u01(rng), u01(rng), u01(rng)});
-    mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2});
-  }
-  sc.meshes.push_back(std::move(mesh));
-  sc.nodes.push_back({"triangles", {}, 0, 0, {}});
-  sc.roots = {0};
-  auto fb = raster::make_framebuffer(kWidth, kHeight);
-  for (int threads : o.threads) {
-    raster::RasterSettings rs;
-    rs.threads = threads;
-    const double ms = time_frames(sc, rs, *fb, o, [](int) {});
-    std::printf("setup: 1M triangles of 1-4 px^2, %d thread%s: %7.2f ms/frame  %6.2f Mtris/s\n",
-                threads, threads == 1 ? " " : "s", ms, kTriangles / (ms * 1e3));
+        "         check (frame 0): fragments passed candela %.0f, llvmpipe %.0f (%+.3f%%); "
+        "triangles submitted candela %zu, llvmpipe %llu; %s\n",
+        ours_passed, theirs_passed,
+        theirs_passed > 0 ? 100.0 * (ours_passed - theirs_passed) / theirs_passed : 0.0,
+        c.last.triangles_submitted, static_cast<unsigned long long>(counts->primitives_generated),
+        peer->renderer().c_str());
   }
   return 0;
 }
@@ -205,12 +137,21 @@ int run_bench(const BenchOptions& o) {
   const auto wanted = [&](const char* name) {
     return o.only.empty() || std::find(o.only.begin(), o.only.end(), name) != o.only.end();
   };
-  std::printf("candela bench: %d warm-up + %d measured frames, median reported\n", o.warmup,
-              o.frames);
+  std::printf("candela bench: %d warm-up + %d measured frames, median reported%s\n", o.warmup,
+              o.frames, o.vs_llvmpipe ? ", frames alternated with llvmpipe" : "");
+  if (o.vs_llvmpipe && o.llvmpipe_runner.empty()) {
+    std::fprintf(stderr,
+                 "bench: --vs-llvmpipe needs candela-llvmpipe beside candela-bench (built when "
+                 "Mesa's OSMesa, Debian's libosmesa6-dev, is installed)\n");
+    return 1;
+  }
   int rc = 0;
-  if (wanted("mesh")) rc |= bench_mesh(o);
-  if (wanted("fill")) rc |= bench_fill(o);
-  if (wanted("setup")) rc |= bench_setup(o);
+  if (wanted("mesh")) rc |= bench_workload(WorkloadKind::Mesh, o);
+  if (wanted("fill")) {
+    rc |= bench_workload(WorkloadKind::FillBackToFront, o);
+    rc |= bench_workload(WorkloadKind::FillFrontToBack, o);
+  }
+  if (wanted("setup")) rc |= bench_workload(WorkloadKind::Setup, o);
   if (wanted("trace"))
     rc |= run_trace_bench(
         {o.threads, o.frames, o.warmup, o.data_dir, o.examples_dir + "/whitted.json"});
@@ -218,6 +159,7 @@ int run_bench(const BenchOptions& o) {
   const auto named = [&](const char* name) {
     return std::find(o.only.begin(), o.only.end(), name) != o.only.end();
   };
+  if (named("helmet")) rc |= bench_workload(WorkloadKind::Helmet, o);  // opt-in: textured
   if (named("gi") || named("gi-path") || named("gi-rms") ||
       named("gi-photon")) {  // opt-in: minutes
     GiBenchOptions g{o.threads, o.frames, o.warmup, o.examples_dir, o.gi_reference_spp};

@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages candela builds against, only those that are missing.
 # Run as root (or with sudo available). Safe to run again: it does nothing when all are present.
+#   install-deps.sh         what the build and the tests need
+#   install-deps.sh bench   that, and the benchmark's peers (Mesa's OSMesa: llvmpipe)
 set -euo pipefail
 packages=(cmake ninja-build g++ pkg-config libtbb-dev libstb-dev libtinyobjloader-dev
           nlohmann-json3-dev libcli11-dev libpugixml-dev libgtest-dev libgmock-dev libbenchmark-dev
           libtinygltf-dev libtinyexr-dev zlib1g-dev libhwy-dev python3)
+if [ "${1:-}" = bench ]; then
+  packages+=(libosmesa6-dev)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

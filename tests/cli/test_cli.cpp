@@ -21,9 +21,9 @@ struct CliRun {
   std::string output;  // stdout and stderr together
 };
 
-CliRun run(const std::string& args) {
+CliRun run_program(const std::string& command_line) {
   CliRun r;
-  const std::string cmd = std::string(CANDELA_BINARY) + " " + args + " 2>&1";
+  const std::string cmd = command_line + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
   std::array<char, 4096> buf;
@@ -32,6 +32,10 @@ CliRun run(const std::string& args) {
   const int st = pclose(p);
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   return r;
+}
+
+CliRun run(const std::string& args) {
+  return run_program(std::string(CANDELA_BINARY) + " " + args);
 }
 
 fs::path temp(const std::string& name) {
@@ -94,6 +98,46 @@ TEST(Cli, UsageErrorsAreExitTwo) {
   EXPECT_EQ(run("render --width -3").status, 2);
   EXPECT_EQ(run("frobnicate").status, 2);
   EXPECT_EQ(run("").status, 2);
+}
+
+// candela bench runs candela-bench from the build's bench/ folder; skipped when the benchmarks
+// were not built (CANDELA_BENCH=OFF).
+bool bench_built() {
+  return fs::exists(fs::path(CANDELA_BINARY).parent_path() / "bench" / "candela-bench");
+}
+
+TEST(Cli, BenchRefusesBadRasterWorkloadOptions) {
+  if (!bench_built()) GTEST_SKIP() << "candela-bench not built";
+  EXPECT_EQ(run("bench --only mesh --width 0").status, 2);
+  EXPECT_EQ(run("bench --only fill --height 20000").status, 2);
+  EXPECT_EQ(run("bench --only mesh --subdivide 0").status, 2);
+  // A missing mesh is reported and skipped, not a crash.
+  const CliRun r = run("bench --only mesh --data /nonexistent --frames 1 --warmup 0 --threads 1");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("/nonexistent/meshes/stanford-bunny.obj"), std::string::npos) << r.output;
+}
+
+// The llvmpipe peer draws exactly the workload candela draws: on the fill layers (whole pixels,
+// no rounding question) the same fragments pass the depth test, and the same triangles go in.
+TEST(Cli, BenchBesideLlvmpipePassesTheSameFragments) {
+  const fs::path runner = fs::path(CANDELA_BINARY).parent_path() / "bench" / "candela-llvmpipe";
+  if (!bench_built() || !fs::exists(runner)) GTEST_SKIP() << "candela-llvmpipe not built (OSMesa)";
+  const CliRun r =
+      run("bench --only fill --vs-llvmpipe --width 96 --height 64 --frames 1 --warmup 0 "
+          "--threads 1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  // Back to front every layer passes (16 * 96 * 64), front to back only the nearest.
+  EXPECT_NE(r.output.find("fragments passed candela 98304, llvmpipe 98304 (+0.000%)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("fragments passed candela 6144, llvmpipe 6144 (+0.000%)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("triangles submitted candela 32, llvmpipe 32"), std::string::npos)
+      << r.output;
+  const CliRun bad = run_program(runner.string() + " --workload nonsense");
+  EXPECT_EQ(bad.status, 2) << bad.output;
+  EXPECT_NE(bad.output.find("unknown workload 'nonsense'"), std::string::npos) << bad.output;
 }
 
 TEST(Cli, UnwritableOutputIsExitOne) {
