@@ -20,6 +20,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No fused multiply-add unless written: a kernel compiled for AVX2 (which has FMA) must round as
+# its SSE4 and scalar twins do, so that pictures are identical whichever ISA the dispatcher picks.
+add_compile_options(-ffp-contract=off)
 if(CANDELA_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -70,7 +73,7 @@ candela_library(scene DEPS candela_core)
 candela_library(shading DEPS candela_scene)
 candela_library(color DEPS candela_core)
 candela_library(draw2d DEPS candela_scene candela_color)
-candela_library(raster DEPS candela_shading candela_color candela_parallel candela_draw2d)
+candela_library(raster DEPS candela_shading candela_color candela_parallel candela_draw2d candela_simd)
 candela_library(trace DEPS candela_shading candela_color candela_parallel)
 candela_library(light DEPS candela_trace candela_raster)
 candela_library(io DEPS candela_scene

@@ -1,6 +1,7 @@
 // Colour and depth targets in tile order: every 64x64 tile is one contiguous block of memory,
 // owned by one thread while it renders, with the colour channels as separate planes (structure
-// of arrays). Pixel (x, y) has y up: row 0 is the bottom row of the picture.
+// of arrays), and inside a tile every 4x4 block of pixels is 16 consecutive slots (index()).
+// Pixel (x, y) has y up: row 0 is the bottom row of the picture.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -48,9 +49,14 @@ struct Framebuffer {
   int samples = 1;
   std::vector<float> sample_r, sample_g, sample_b, sample_depth;
 
+  // Tiles row-major; within a tile its 4x4 blocks row-major; within a block its pixels
+  // row-major. So a 4x4 block's 16 pixels are 16 consecutive slots (one SIMD vector of 16
+  // floats, or two of 8), pixel (c, r) of the block at slot 4r + c.
   size_t index(int x, int y) const {
     const int tile = (y / kTileSize) * tiles_x + (x / kTileSize);
-    return size_t(tile) * kTilePixels + size_t(y % kTileSize) * kTileSize + size_t(x % kTileSize);
+    const int lx = x % kTileSize, ly = y % kTileSize;
+    const int block = (ly >> 2) * (kTileSize / 4) + (lx >> 2);
+    return size_t(tile) * kTilePixels + size_t(block * 16 + (ly & 3) * 4 + (lx & 3));
   }
   Color color(int x, int y) const {
     const size_t i = index(x, y);

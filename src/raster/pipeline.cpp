@@ -139,8 +139,7 @@ class FrameRenderer {
               const int n = scan_tile_samples(t, samples, tx, ty, pixels.data());
               draw_sample_masks(ctx, t, pixels.data(), n, tile_counters_[tile]);
             } else {
-              const int n = scan_tile(t, tx, ty, blocks);
-              draw_blocks(ctx, t, blocks, n, tile_counters_[tile]);
+              draw_tile(ctx, t, tx, ty, blocks, tile_counters_[tile]);
             }
           }
         }

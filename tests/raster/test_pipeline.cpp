@@ -9,6 +9,7 @@
 #include "raster/pipeline.h"
 #include "scene/demo.h"
 #include "scene/shapes.h"
+#include "simd/targets.h"
 
 namespace candela::raster {
 namespace {
@@ -115,6 +116,37 @@ TEST(PipelineDeterminism, OneTwoAndSevenThreadsGiveBitIdenticalPictures) {
   const Framebuffer seven = render_or_die(sc, rs, 480, 270);
   EXPECT_TRUE(same_picture(one, two));
   EXPECT_TRUE(same_picture(one, seven));
+}
+
+// Every ISA the dispatcher can pick (each forced) and every thread count: the same bits, for
+// every shading mode and for a dense mesh of small perspective triangles.
+TEST(PipelineDeterminism, EveryIsaAndThreadCountGiveBitIdenticalPictures) {
+  std::vector<scene::Scene> scenes;
+  for (auto shading : {scene::ShadingMode::Flat, scene::ShadingMode::Gouraud,
+                       scene::ShadingMode::Phong, scene::ShadingMode::Unlit}) {
+    scene::Scene sc = scene::make_demo_scene();
+    for (scene::Material& m : sc.materials) m.shading = shading;
+    scenes.push_back(std::move(sc));
+  }
+  auto dense = single_mesh_scene(scene::make_uv_sphere(1.2f, 160, 90),
+                                 rotate_euler_xyz({10, 20, 0}), scene::ShadingMode::Gouraud);
+  dense.camera.eye = {0, 0, 4};
+  scenes.push_back(std::move(dense));
+  const std::vector<simd::Target> targets = simd::available_targets();
+  ASSERT_FALSE(targets.empty());
+  for (size_t s = 0; s < scenes.size(); ++s) {
+    RasterSettings rs;
+    rs.threads = 1;
+    const Framebuffer reference = render_or_die(scenes[s], rs, 301, 187);
+    for (const simd::Target& target : targets) {
+      simd::ScopedTarget force(target);
+      for (int threads : {1, 2, 3}) {
+        rs.threads = threads;
+        EXPECT_TRUE(same_picture(reference, render_or_die(scenes[s], rs, 301, 187)))
+            << "scene " << s << ", " << target.name << ", " << threads << " threads";
+      }
+    }
+  }
 }
 
 TEST(PipelineRasterizers, TiledAndScanlineGiveIdenticalPictures) {

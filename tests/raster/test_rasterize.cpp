@@ -16,6 +16,7 @@
 #include "raster/rasterize/scan.h"
 #include "raster/rasterize/scanline.h"
 #include "raster/rasterize/triangle_setup.h"
+#include "simd/targets.h"
 
 namespace candela::raster {
 namespace {
@@ -585,6 +586,46 @@ TEST(Rasterize, RandomTrianglesMatchBruteForce) {
   EXPECT_GE(tested, 5000);
   for (int k = 0; k < 5; ++k) EXPECT_GT(kinds[k], 500) << k;
   EXPECT_GT(covered, 1000000);  // the sample really includes large triangles
+}
+
+// scan_tile on every ISA Highway compiled in against its scalar twin: the same blocks, masks and
+// order, for triangles from sub-pixel to far larger than the viewport (edges past the 32-bit
+// leaf's limit of 8192 pixels take the 64-bit leaf).
+TEST(Rasterize, VectorScanMatchesTheScalarTwinOnEveryIsa) {
+  const Viewport vp{kMaxImageSize, 256};
+  const std::vector<simd::Target> targets = simd::available_targets();
+  ASSERT_FALSE(targets.empty());
+  std::mt19937 rng(5150);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int tested = 0, wide = 0;
+  for (int n = 0; n < 3000; ++n) {
+    const double size = n % 4 == 0 ? 3 : n % 4 == 1 ? 40 : n % 4 == 2 ? 300 : 30000;
+    const double cx = u(rng) * 512, cy = u(rng) * 256;
+    P p[3];
+    for (auto& q : p) q = at(cx + (u(rng) - 0.5) * size, cy + (u(rng) - 0.5) * size);
+    TriangleSetup t;
+    if (!setup_ccw(p[0], p[1], p[2], vp, t)) continue;
+    ++tested;
+    wide += size > 10000 ? 1 : 0;
+    // The tiles around the lower-left corner of the viewport, where every triangle lies.
+    for (int ty = 0; ty < 256; ty += kTileSize)
+      for (int tx = 0; tx < 640; tx += kTileSize) {
+        BlockMask want[kMaxBlocksPerTile], got[kMaxBlocksPerTile];
+        const int n_want = scan_tile_scalar(t, tx, ty, want);
+        for (const simd::Target& target : targets) {
+          simd::ScopedTarget force(target);
+          const int n_got = scan_tile(t, tx, ty, got);
+          ASSERT_EQ(n_got, n_want) << target.name;
+          for (int k = 0; k < n_want; ++k) {
+            ASSERT_EQ(got[k].x, want[k].x) << target.name;
+            ASSERT_EQ(got[k].y, want[k].y) << target.name;
+            ASSERT_EQ(got[k].mask, want[k].mask) << target.name;
+          }
+        }
+      }
+  }
+  EXPECT_GT(tested, 2500);
+  EXPECT_GT(wide, 500);
 }
 
 TEST(Rasterize, LongThinSlivers) {

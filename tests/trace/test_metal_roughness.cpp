@@ -97,8 +97,7 @@ trace::TraceImage whitted(const scene::Scene& sc) {
 }
 
 Color raster_at(const raster::Framebuffer& fb, int x, int y) {
-  const size_t i = size_t(y) * size_t(fb.width) + size_t(x);
-  return {fb.r[i], fb.g[i], fb.b[i]};
+  return fb.color(x, y);
 }
 
 raster::Framebuffer rasterize(const scene::Scene& sc) {

@@ -4,6 +4,7 @@
 #include "raster/fragment/output.h"
 
 #include "core/fixed.h"
+#include "raster/fragment/block_kernels.h"
 #include "raster/fragment/depth_test.h"
 #include "raster/fragment/interpolate.h"
 #include "raster/fragment/shade.h"
@@ -235,18 +236,22 @@ struct PixelWriter {
   }
 };
 
+// A colour-carrying draw with nothing per pixel but depth and colour.
+bool plain_draw(const FragmentContext& ctx, const DrawState& draw) {
+  const scene::Material& m = *draw.material;
+  return draw.shading != scene::ShadingMode::Phong && !draw.color_texture &&
+         !draw.emissive_texture && !draw.mask && !draw.blend && draw.layout.object_position < 0 &&
+         m.opacity == 1 && m.emissive == Color{} && !ctx.fb->aov.enabled;
+}
+
 template <class Visit>
 void with_writer(const FragmentContext& ctx, const TriangleSetup& t, FragmentCounters& counters,
                  Visit&& visit) {
   const DrawState& draw = ctx.draws[t.draw];
-  const scene::Material& m = *draw.material;
-  const bool plain = !draw.color_texture && !draw.emissive_texture && !draw.mask && !draw.blend &&
-                     draw.layout.object_position < 0 && m.opacity == 1 && m.emissive == Color{} &&
-                     !ctx.fb->aov.enabled;
   if (draw.shading == scene::ShadingMode::Phong) {
     PixelWriter<true> w{ctx, draw, counters, {t}};
     visit(w);
-  } else if (plain) {
+  } else if (plain_draw(ctx, draw)) {
     PixelWriter<false, true> w{ctx, draw, counters, {t}};
     visit(w);
   } else {
@@ -257,8 +262,29 @@ void with_writer(const FragmentContext& ctx, const TriangleSetup& t, FragmentCou
 
 }  // namespace
 
-void draw_blocks(const FragmentContext& ctx, const TriangleSetup& t, const BlockMask* blocks,
-                 int count, FragmentCounters& counters) {
+void draw_tile(const FragmentContext& ctx, const TriangleSetup& t, int tile_x, int tile_y,
+               BlockMask* scratch, FragmentCounters& counters) {
+  Framebuffer& fb = *ctx.fb;
+  const DrawState& draw = ctx.draws[t.draw];
+  if (plain_draw(ctx, draw)) {  // scan and shade vectorised, block by block (block_kernels.h)
+    PlainTileJob job;
+    job.t = &t;
+    job.color = &t.var[draw.layout.color];
+    job.tile_x = tile_x, job.tile_y = tile_y;
+    const size_t tile = fb.index(tile_x, tile_y);
+    job.r = fb.r.data() + tile, job.g = fb.g.data() + tile, job.b = fb.b.data() + tile;
+    job.depth = fb.depth.data() + tile;
+    job.overdraw = fb.overdraw.empty() ? nullptr : fb.overdraw.data() + tile;
+    job.depth_func = ctx.depth_func;
+    job.depth_write = ctx.depth_write;
+    BlockCounters c;
+    plain_tile(job, c);
+    counters.covered += c.covered, counters.depth_failed += c.depth_failed;
+    counters.shaded += c.shaded;
+    return;
+  }
+  const int count = scan_tile(t, tile_x, tile_y, scratch);
+  const BlockMask* blocks = scratch;
   with_writer(ctx, t, counters, [&](auto& write) {
     for (int b = 0; b < count; ++b) {
       const BlockMask& bm = blocks[b];
@@ -268,7 +294,7 @@ void draw_blocks(const FragmentContext& ctx, const TriangleSetup& t, const Block
         const unsigned row = (bm.mask >> (4 * r)) & 0xfu;
         if (row == 0) continue;
         write.interp.begin_row(bm.y + r);
-        const size_t row_base = base + size_t(r) * kTileSize;
+        const size_t row_base = base + size_t(r) * 4;  // a block's rows are 4 slots apart
         for (int c = 0; c < 4; ++c)
           if (row & (1u << c)) write.pixel(bm.x + c, bm.y + r, row_base + size_t(c));
       }

@@ -39,8 +39,10 @@ struct FragmentCounters {
   }
 };
 
-void draw_blocks(const FragmentContext& ctx, const TriangleSetup& t, const BlockMask* blocks,
-                 int count, FragmentCounters& counters);
+// Triangle t over the tile at (tile_x, tile_y): its covered blocks (scan.h), then every pixel's
+// fragment. `scratch` has room for kMaxBlocksPerTile blocks.
+void draw_tile(const FragmentContext& ctx, const TriangleSetup& t, int tile_x, int tile_y,
+               BlockMask* scratch, FragmentCounters& counters);
 // Multisampled: shades once per pixel (at its centre), tests and writes depth and colour per
 // covered sample; the pixel centre's own coverage and depth drive the (non-anti-aliased) AOVs.
 void draw_sample_masks(const FragmentContext& ctx, const TriangleSetup& t, const SampleMask* pixels,

@@ -22,7 +22,10 @@ struct BlockMask {
 };
 
 // Writes the covered 4x4 blocks of tile [tile_x, tile_x + 64) x [tile_y, tile_y + 64) that lie
-// inside t's bounding box into out (room for kMaxBlocksPerTile) and returns how many.
+// inside t's bounding box into out (room for kMaxBlocksPerTile) and returns how many. Runs on
+// the best ISA the CPU has (Highway's dynamic dispatch).
 int scan_tile(const TriangleSetup& t, int tile_x, int tile_y, BlockMask* out);
+// The scalar twin, pixel by pixel: the same blocks and masks, bit for bit.
+int scan_tile_scalar(const TriangleSetup& t, int tile_x, int tile_y, BlockMask* out);
 
 }  // namespace candela::raster
