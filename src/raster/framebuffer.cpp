@@ -3,9 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <new>
 #include <string>
-#include <type_traits>
 
 #include "color/encode.h"
 #include "core/fixed.h"
@@ -66,23 +66,37 @@ Result<Framebuffer> make_framebuffer(int width, int height, bool count_overdraw,
   return fb;
 }
 
-void clear(Framebuffer& fb, Color background, float depth) {
-  std::fill(fb.r.begin(), fb.r.end(), background.x);
-  std::fill(fb.g.begin(), fb.g.end(), background.y);
-  std::fill(fb.b.begin(), fb.b.end(), background.z);
-  std::fill(fb.depth.begin(), fb.depth.end(), depth);
-  std::fill(fb.overdraw.begin(), fb.overdraw.end(), uint16_t{0});
-  std::fill(fb.sample_r.begin(), fb.sample_r.end(), background.x);
-  std::fill(fb.sample_g.begin(), fb.sample_g.end(), background.y);
-  std::fill(fb.sample_b.begin(), fb.sample_b.end(), background.z);
-  std::fill(fb.sample_depth.begin(), fb.sample_depth.end(), depth);
-  AovBuffers& a = fb.aov;
-  const auto zero = [](auto& v) {
-    std::fill(v.begin(), v.end(), typename std::decay_t<decltype(v)>::value_type{});
+namespace {
+
+// Fills slots [begin, end) of every plane (and the matching sample slots).
+void clear_slots(Framebuffer& fb, size_t begin, size_t end, Color background, float depth) {
+  const auto fill = [&](auto& v, size_t per_pixel, auto value) {
+    if (v.empty()) return;
+    std::fill(v.begin() + std::ptrdiff_t(begin * per_pixel),
+              v.begin() + std::ptrdiff_t(end * per_pixel), value);
   };
-  zero(a.depth), zero(a.distance), zero(a.mask), zero(a.object_id), zero(a.material_id);
-  for (int c = 0; c < 3; ++c) zero(a.normal_world[c]), zero(a.normal_view[c]), zero(a.albedo[c]);
-  zero(a.uv[0]), zero(a.uv[1]);
+  const auto s = static_cast<size_t>(fb.samples);
+  fill(fb.r, 1, background.x), fill(fb.g, 1, background.y), fill(fb.b, 1, background.z);
+  fill(fb.depth, 1, depth);
+  fill(fb.overdraw, 1, uint16_t{0});
+  fill(fb.sample_r, s, background.x), fill(fb.sample_g, s, background.y);
+  fill(fb.sample_b, s, background.z), fill(fb.sample_depth, s, depth);
+  AovBuffers& a = fb.aov;
+  fill(a.depth, 1, 0.0f), fill(a.distance, 1, 0.0f), fill(a.mask, 1, 0.0f);
+  fill(a.object_id, 1, 0u), fill(a.material_id, 1, 0u);
+  for (int c = 0; c < 3; ++c)
+    fill(a.normal_world[c], 1, 0.0f), fill(a.normal_view[c], 1, 0.0f), fill(a.albedo[c], 1, 0.0f);
+  fill(a.uv[0], 1, 0.0f), fill(a.uv[1], 1, 0.0f);
+}
+
+}  // namespace
+
+void clear(Framebuffer& fb, Color background, float depth) {
+  clear_slots(fb, 0, fb.r.size(), background, depth);
+}
+
+void clear_tile(Framebuffer& fb, size_t tile, Color background, float depth) {
+  clear_slots(fb, tile * kTilePixels, (tile + 1) * kTilePixels, background, depth);
 }
 
 void resolve_samples(Framebuffer& fb) {

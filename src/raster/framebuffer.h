@@ -71,6 +71,9 @@ Result<Framebuffer> make_framebuffer(int width, int height, bool count_overdraw 
 // The MSAA resolve: each pixel's colour is the mean of its samples (a box filter).
 void resolve_samples(Framebuffer& fb);
 void clear(Framebuffer& fb, Color background, float depth = 1.0f);
+// The same for one tile (index in row-major tile order): the rasterizer clears each tile when it
+// first renders into it, while the tile is in cache.
+void clear_tile(Framebuffer& fb, size_t tile, Color background, float depth = 1.0f);
 
 // Linear colour to sRGB-encoded 8-bit RGB, top row first.
 Image8 to_srgb8(const Framebuffer& fb);

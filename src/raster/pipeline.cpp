@@ -1,7 +1,10 @@
 // The rasterization pipeline: the one place that knows the stage order (see pipeline.h).
-// Geometry (transform, cull, clip, setup, bin) runs in submission order; set-up triangles are
-// flushed to the tiles in batches (as llvmpipe flushes its scene), and every tile applies its
-// triangles in submission order, so the picture does not depend on the thread count.
+// Per draw: the vertex stage, then the triangle stages (assemble.h) over fixed chunks of
+// triangles on all threads. Chunks wait, binned, until enough set-up triangles have gathered
+// (as llvmpipe flushes its scene); then every tile, on any thread, applies the triangles of
+// the waiting chunks in chunk order, which is submission order. So the picture does not depend
+// on the thread count. Sorted triangles (painter's algorithm, blending) are collected in
+// submission order and drawn at the end, back to front.
 #include "raster/pipeline.h"
 
 #include <algorithm>
@@ -13,10 +16,10 @@
 #include "core/timer.h"
 #include "parallel/parallel_for.h"
 #include "raster/draw_state.h"
+#include "raster/fragment/hierarchical_depth.h"
 #include "raster/fragment/output.h"
-#include "raster/fragment/shade.h"
 #include "raster/frame_memory.h"
-#include "raster/geometry/clip.h"
+#include "raster/geometry/assemble.h"
 #include "raster/geometry/cull.h"
 #include "raster/geometry/vertex_transform.h"
 #include "raster/rasterize/bin.h"
@@ -28,142 +31,98 @@
 namespace candela::raster {
 namespace {
 
-// Set-up triangles held before a flush to the tiles: bounds the memory of huge meshes (about
-// 9 MB of setups) while keeping every tile's list long enough to amortise the flush.
-constexpr size_t kSetupBatch = size_t{1} << 15;
+// Set-up triangles gathered before the tiles draw them: bounds the memory of huge meshes (about
+// 24 MB of setups) while keeping every tile's list long enough to amortise the flush.
+constexpr size_t kSetupBatch = size_t{1} << 16;
+constexpr size_t kMaxWaitingChunks = 64;
+// A triangle covering at least this much of a tile is tested against the tile's depth bound
+// first (hierarchical_depth.h); smaller ones go straight to their pixels.
+constexpr int kDepthBoundArea = 1024;
+
+void add_geometry_counts(RasterStats& s, const RasterStats& c) {
+  s.triangles_submitted += c.triangles_submitted;
+  s.triangles_invalid += c.triangles_invalid;
+  s.triangles_degenerate += c.triangles_degenerate;
+  s.triangles_culled += c.triangles_culled;
+  s.triangles_clipped += c.triangles_clipped;
+  s.triangles_clip_rejected += c.triangles_clip_rejected;
+  s.triangles_from_clipping += c.triangles_from_clipping;
+  s.triangles_rasterized += c.triangles_rasterized;
+  s.tile_bins += c.tile_bins;
+}
 
 class FrameRenderer {
  public:
   FrameRenderer(const RasterSettings& s, Framebuffer& fb, parallel::Executor& ex, RasterStats& st,
-                FrameMemory& memory)
-      : settings_(s),
-        fb_(fb),
-        executor_(ex),
-        stats_(st),
-        setups_(memory.setups),
-        depth_keys_(memory.depth_keys),
-        transparent_(memory.transparent),
-        transparent_keys_(memory.transparent_keys),
-        bins_(memory.bins),
-        tile_counters_(memory.tile_counters),
-        spans_(memory.spans) {
-    setups_.clear();
-    setups_.reserve(kSetupBatch);
-    depth_keys_.clear();
-    transparent_.clear();
-    transparent_keys_.clear();
-    bins_.reset(fb.tiles_x, fb.tiles_y);
-    tile_counters_.assign(bins_.tile.size(), FragmentCounters{});
+                FrameMemory& memory, Color background)
+      : settings_(s), fb_(fb), executor_(ex), stats_(st), mem_(memory), background_(background) {
+    const size_t tiles = size_t(fb.tiles_x) * size_t(fb.tiles_y);
+    mem_.tile_counters.assign(tiles, FragmentCounters{});
+    mem_.tile_depth.assign(tiles, TileDepthBound{});
+    // The scanline reference draws outside the tile loop: clear everything now. The tiled
+    // rasterizer clears each tile when it first draws into it.
+    const bool clear_now = s.rasterizer == RasterizerKind::Scanline;
+    if (clear_now) clear(fb, background);
+    mem_.tile_cleared.assign(tiles, clear_now ? 1 : 0);
+    mem_.sorted.setups.clear();
+    mem_.sorted.deferred.clear();
+    mem_.sorted.deferred_keys.clear();
   }
 
-  // Classifies, orients, sets up and bins one window-space triangle.
-  void emit(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c, uint32_t draw,
-            bool two_sided, int num_varyings, bool blend) {
-    const FaceResult face = classify_face(a, b, c, settings_.cull, settings_.front_face, two_sided);
-    if (face == FaceResult::Degenerate) {
-      ++stats_.triangles_degenerate;
-      return;
-    }
-    if (face == FaceResult::Culled) {
-      ++stats_.triangles_culled;
-      return;
-    }
-    // Setup wants counter-clockwise corners: reverse clockwise ones (same pixels, same rule).
-    const bool ccw = signed_area_fixed(a, b, c) > 0;
-    // Blended triangles wait for the opaque pass, except under the painter's algorithm, which
-    // sorts everything together anyway.
-    const bool deferred = blend && !painter();
-    std::vector<TriangleSetup>& list = deferred ? transparent_ : setups_;
-    TriangleSetup& t = list.emplace_back();
-    if (!setup_triangle(a, ccw ? b : c, ccw ? c : b, num_varyings, Viewport{fb_.width, fb_.height},
-                        t, fb_.samples > 1 ? 1 : 0)) {
-      list.pop_back();
-      return;
-    }
-    t.draw = draw;
-    if (const int at = ctx.draws[draw].layout.position; at >= 0 && wants_exact_depth_) {
-      const auto p = [&](const WindowVertex& v) {
-        return Vec3{v.var[at], v.var[at + 1], v.var[at + 2]};
-      };
-      const Vec3 n = normalize(cross(p(b) - p(a), p(c) - p(a)));
-      t.view_normal = n;
-      t.view_d = dot(n, p(a));
-    }
-    t.front_facing = face == FaceResult::Front;
-    ++stats_.triangles_rasterized;
-    if (deferred || painter()) {
-      (deferred ? transparent_keys_ : depth_keys_).push_back(a.z + b.z + c.z);
-      return;
-    }
-    stats_.tile_bins +=
-        static_cast<size_t>(bin_triangle(bins_, t, static_cast<uint32_t>(setups_.size() - 1)));
-    if (setups_.size() >= kSetupBatch) flush();
-  }
-
-  // Farthest first by the centroid's depth, ties in submission order; then binned in that order.
-  // The painter's algorithm applies it to everything, the transparent pass to blended triangles.
-  void sort_back_to_front(std::vector<TriangleSetup>& list, std::vector<float>& keys) {
-    std::vector<uint32_t> order(list.size());
-    std::iota(order.begin(), order.end(), 0u);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](uint32_t i, uint32_t j) { return keys[i] > keys[j]; });
-    setups_.clear();
-    bins_.clear();
-    for (uint32_t i : order) setups_.push_back(list[i]);
-    for (uint32_t i = 0; i < setups_.size(); ++i)
-      stats_.tile_bins += static_cast<size_t>(bin_triangle(bins_, setups_[i], i));
-    keys.clear();
-  }
-
-  void flush() {
-    if (setups_.empty()) return;
-    Stopwatch sw;
-    if (settings_.rasterizer == RasterizerKind::Scanline) {
-      FragmentCounters& c = tile_counters_[0];
-      for (const TriangleSetup& t : setups_) {
-        spans_.clear();
-        scanline_spans(t, spans_);
-        draw_spans(ctx, t, spans_, c);
-      }
-    } else {
-      const int samples = fb_.samples;
-      executor_.parallel_for(bins_.tile.size(), 1, [&](size_t begin, size_t end) {
-        BlockMask blocks[kMaxBlocksPerTile];
-        std::vector<SampleMask> pixels(samples > 1 ? kTilePixels : 0);
-        for (size_t tile = begin; tile < end; ++tile) {
-          const int tx = static_cast<int>(tile % bins_.tiles_x) * kTileSize;
-          const int ty = static_cast<int>(tile / bins_.tiles_x) * kTileSize;
-          for (uint32_t idx : bins_.tile[tile]) {
-            const TriangleSetup& t = setups_[idx];
-            if (samples > 1) {
-              const int n = scan_tile_samples(t, samples, tx, ty, pixels.data());
-              draw_sample_masks(ctx, t, pixels.data(), n, tile_counters_[tile]);
-            } else {
-              draw_tile(ctx, t, tx, ty, blocks, tile_counters_[tile]);
-            }
-          }
+  // The triangle stages of one draw, chunk by chunk on all threads.
+  void draw(const AssemblyInput& in) {
+    const size_t n = in.mesh.triangle_count();
+    const size_t chunks = (n + kChunkTriangles - 1) / kChunkTriangles;
+    for (size_t c0 = 0; c0 < chunks;) {
+      if (waiting_ == kMaxWaitingChunks) flush();
+      const size_t wave = std::min(kMaxWaitingChunks - waiting_, chunks - c0);
+      if (mem_.chunks.size() < waiting_ + wave) mem_.chunks.resize(waiting_ + wave);
+      executor_.parallel_for(wave, 1, [&](size_t begin, size_t end) {
+        for (size_t k = begin; k < end; ++k) {
+          const size_t first = (c0 + k) * kChunkTriangles;
+          assemble_chunk(in, first, std::min(n, first + kChunkTriangles),
+                         mem_.chunks[waiting_ + k]);
         }
       });
+      for (size_t k = 0; k < wave; ++k) {
+        GeometryChunk& c = mem_.chunks[waiting_ + k];
+        add_geometry_counts(stats_, c.stats);
+        waiting_setups_ += c.setups.size();
+        // Sorted later, in submission order.
+        mem_.sorted.deferred.insert(mem_.sorted.deferred.end(), c.deferred.begin(),
+                                    c.deferred.end());
+        mem_.sorted.deferred_keys.insert(mem_.sorted.deferred_keys.end(), c.deferred_keys.begin(),
+                                         c.deferred_keys.end());
+      }
+      waiting_ += wave;
+      c0 += wave;
+      if (waiting_setups_ >= kSetupBatch) flush();
     }
-    setups_.clear();
-    bins_.clear();
-    stats_.ms_raster += sw.milliseconds();
   }
 
+  // The waiting chunks, then the sorted triangles farthest first (by the sum of their corners'
+  // window depths, ties in submission order), then every tile nothing was drawn into is
+  // cleared; the counters are summed.
   void finish() {
-    if (painter()) {
-      std::vector<TriangleSetup> all;
-      all.swap(setups_);
-      sort_back_to_front(all, depth_keys_);
-    }
     flush();
-    if (!transparent_.empty()) {
-      sort_back_to_front(transparent_, transparent_keys_);
-      transparent_.clear();
-      flush();
+    GeometryChunk& sorted = mem_.sorted;
+    if (!sorted.deferred.empty()) {
+      std::vector<uint32_t> order(sorted.deferred.size());
+      std::iota(order.begin(), order.end(), 0u);
+      std::stable_sort(order.begin(), order.end(), [&](uint32_t i, uint32_t j) {
+        return sorted.deferred_keys[i] > sorted.deferred_keys[j];
+      });
+      for (uint32_t i : order) sorted.setups.push_back(sorted.deferred[i]);
+      stats_.tile_bins += bin_triangles(sorted.setups, fb_.tiles_x, fb_.tiles_y, sorted.bins);
+      const GeometryChunk* only = &sorted;
+      draw_tiles({&only, 1});
     }
+    executor_.parallel_for(mem_.tile_cleared.size(), 16, [&](size_t begin, size_t end) {
+      for (size_t tile = begin; tile < end; ++tile)
+        if (!mem_.tile_cleared[tile]) clear_tile(fb_, tile, background_);
+    });
     FragmentCounters total;
-    for (const FragmentCounters& c : tile_counters_) total += c;
+    for (const FragmentCounters& c : mem_.tile_counters) total += c;
     stats_.fragments_covered = total.covered;
     stats_.depth_failures = total.depth_failed;
     stats_.fragments_shaded = total.shaded;
@@ -171,22 +130,94 @@ class FrameRenderer {
   }
 
   bool painter() const { return settings_.hidden_surface == HiddenSurface::Painter; }
-  bool wants_exact_depth_ = false;
 
   FragmentContext ctx;
 
  private:
+  void flush() {
+    if (waiting_ == 0) return;
+    std::vector<const GeometryChunk*> chunks(waiting_);
+    for (size_t k = 0; k < waiting_; ++k) chunks[k] = &mem_.chunks[k];
+    draw_tiles(chunks);
+    waiting_ = 0;
+    waiting_setups_ = 0;
+  }
+
+  // Every tile draws the chunks' triangles, chunk after chunk.
+  void draw_tiles(std::span<const GeometryChunk* const> chunks) {
+    Stopwatch sw;
+    if (settings_.rasterizer == RasterizerKind::Scanline) {
+      FragmentCounters& c = mem_.tile_counters[0];
+      for (const GeometryChunk* chunk : chunks)
+        for (const TriangleSetup& t : chunk->setups) {
+          mem_.spans.clear();
+          scanline_spans(t, mem_.spans);
+          draw_spans(ctx, t, mem_.spans, c);
+        }
+      stats_.ms_raster += sw.milliseconds();
+      return;
+    }
+    const int samples = fb_.samples;
+    const DepthFunc f = ctx.depth_func;
+    const bool bounded =
+        samples == 1 && ctx.depth_write && (f == DepthFunc::Less || f == DepthFunc::LessEqual);
+    executor_.parallel_for(mem_.tile_counters.size(), 1, [&](size_t begin, size_t end) {
+      BlockMask blocks[kMaxBlocksPerTile];
+      std::vector<SampleMask> pixels(samples > 1 ? kTilePixels : 0);
+      for (size_t tile = begin; tile < end; ++tile) {
+        const int tx = static_cast<int>(tile % size_t(fb_.tiles_x)) * kTileSize;
+        const int ty = static_cast<int>(tile / size_t(fb_.tiles_x)) * kTileSize;
+        FragmentCounters& counters = mem_.tile_counters[tile];
+        TileDepthBound& bound = mem_.tile_depth[tile];
+        for (const GeometryChunk* chunk : chunks) {
+          for (uint32_t idx : chunk->bins.tile(tile)) {
+            if (!mem_.tile_cleared[tile]) {
+              clear_tile(fb_, tile, background_);
+              mem_.tile_cleared[tile] = 1;
+            }
+            const TriangleSetup& t = chunk->setups[idx];
+            if (samples > 1) {
+              const int n = scan_tile_samples(t, samples, tx, ty, pixels.data());
+              draw_sample_masks(ctx, t, pixels.data(), n, counters);
+              continue;
+            }
+            if (bounded && occluded(t, tx, ty, tile, bound, blocks, counters)) continue;
+            draw_tile(ctx, t, tx, ty, blocks, counters);
+            bound.stale = true;
+          }
+        }
+      }
+    });
+    stats_.ms_raster += sw.milliseconds();
+  }
+
+  // Hierarchical depth for a large triangle: true (its covered pixels counted as depth
+  // failures) when it lies behind everything the tile holds.
+  bool occluded(const TriangleSetup& t, int tx, int ty, size_t tile, TileDepthBound& bound,
+                BlockMask* blocks, FragmentCounters& counters) const {
+    const int x0 = std::max(tx, t.min_x), x1 = std::min(tx + kTileSize - 1, t.max_x);
+    const int y0 = std::max(ty, t.min_y), y1 = std::min(ty + kTileSize - 1, t.max_y);
+    if ((x1 - x0 + 1) * (y1 - y0 + 1) < kDepthBoundArea) return false;
+    if (bound.stale) {
+      bound.z_max = tile_max_depth(fb_.depth.data() + tile * kTilePixels);
+      bound.stale = false;
+    }
+    if (!behind(t, x0, y0, x1, y1, bound.z_max, ctx.depth_func)) return false;
+    const int n = scan_tile(t, tx, ty, blocks);
+    size_t covered = 0;
+    for (int k = 0; k < n; ++k) covered += static_cast<size_t>(__builtin_popcount(blocks[k].mask));
+    counters.covered += covered;
+    counters.depth_failed += covered;
+    return true;
+  }
+
   const RasterSettings& settings_;
   Framebuffer& fb_;
   parallel::Executor& executor_;
   RasterStats& stats_;
-  std::vector<TriangleSetup>& setups_;
-  std::vector<float>& depth_keys_;
-  std::vector<TriangleSetup>& transparent_;
-  std::vector<float>& transparent_keys_;
-  Bins& bins_;
-  std::vector<FragmentCounters>& tile_counters_;
-  std::vector<Span>& spans_;
+  FrameMemory& mem_;
+  Color background_;
+  size_t waiting_ = 0, waiting_setups_ = 0;
 };
 
 scene::ShadingMode shading_for(const scene::Material& m, const scene::Mesh& mesh,
@@ -283,83 +314,6 @@ void transform_instance(const scene::Mesh& mesh, const scene::Instance& inst,
   transform_vertices(mesh, vin, executor, tv);
 }
 
-// What the triangle stages of one draw read.
-struct AssemblyInput {
-  const scene::Mesh& mesh;
-  const TransformedVertices& tv;
-  const DrawState& draw;
-  std::span<const shading::ShadingLight> lights;
-  Color ambient;
-  Viewport viewport;
-};
-
-// Stages 3-5 for every triangle of a draw, in submission order: bad indices and non-finite
-// corners dropped, trivial reject by outcodes, the flat face colour, clipping of triangles that
-// cross a plane (fanned back into triangles), divide and viewport. Each window-space triangle
-// goes to emit(a, b, c), which culls, sets up and bins it.
-template <class Emit>
-void assemble_triangles(const AssemblyInput& in, RasterStats& stats, Emit&& emit) {
-  const TransformedVertices& tv = in.tv;
-  const bool flat_shaded = in.draw.shading == scene::ShadingMode::Flat;
-  const int nv = in.draw.num_varyings;
-  const size_t nvert = in.mesh.vertex_count();
-  const std::vector<uint32_t>& indices = in.mesh.indices;
-  ClippedPolygon poly;
-  WindowVertex win[kMaxClippedVertices];
-  for (size_t t = 0; t + 2 < indices.size(); t += 3) {
-    ++stats.triangles_submitted;
-    const uint32_t i0 = indices[t], i1 = indices[t + 1], i2 = indices[t + 2];
-    if (i0 >= nvert || i1 >= nvert || i2 >= nvert || !is_finite(tv.clip[i0].pos) ||
-        !is_finite(tv.clip[i1].pos) || !is_finite(tv.clip[i2].pos)) {
-      ++stats.triangles_invalid;
-      continue;
-    }
-    const uint8_t oc0 = tv.outcode[i0], oc1 = tv.outcode[i1], oc2 = tv.outcode[i2];
-    if (oc0 & oc1 & oc2) {  // all three outside one plane
-      ++stats.triangles_clip_rejected;
-      continue;
-    }
-    Color face{};
-    if (flat_shaded) {
-      // The vertex stage left each corner's base colour in var[0..2]; a face takes their mean.
-      const auto base_of = [&](uint32_t i) {
-        return Color{tv.clip[i].var[0], tv.clip[i].var[1], tv.clip[i].var[2]};
-      };
-      const Color base = (base_of(i0) + base_of(i1) + base_of(i2)) / 3.0f;
-      face = flat_face_color(in.draw, tv.p_view[i0], tv.p_view[i1], tv.p_view[i2], base, in.lights,
-                             in.ambient);
-    }
-    const auto set_face = [&](float* var) { var[0] = face.x, var[1] = face.y, var[2] = face.z; };
-    if ((oc0 | oc1 | oc2) == 0 && tv.window_ok[i0] && tv.window_ok[i1] && tv.window_ok[i2]) {
-      if (flat_shaded) {
-        win[0] = tv.window[i0], win[1] = tv.window[i1], win[2] = tv.window[i2];
-        for (int k = 0; k < 3; ++k) set_face(win[k].var);
-        emit(win[0], win[1], win[2]);
-      } else {
-        emit(tv.window[i0], tv.window[i1], tv.window[i2]);
-      }
-      continue;
-    }
-    ++stats.triangles_clipped;
-    ClipVertex cv[3] = {tv.clip[i0], tv.clip[i1], tv.clip[i2]};
-    if (flat_shaded)
-      for (ClipVertex& v : cv) set_face(v.var);
-    clip_triangle(cv[0], cv[1], cv[2], nv, oc0 | oc1 | oc2, poly);
-    if (poly.count < 3) {
-      ++stats.triangles_clip_rejected;
-      continue;
-    }
-    bool ok = true;
-    for (int k = 0; k < poly.count && ok; ++k) ok = to_window(poly.v[k], in.viewport, nv, win[k]);
-    if (!ok) {
-      ++stats.triangles_invalid;
-      continue;
-    }
-    stats.triangles_from_clipping += static_cast<size_t>(poly.count - 2);
-    for (int k = 1; k + 1 < poly.count; ++k) emit(win[0], win[k], win[k + 1]);
-  }
-}
-
 // Prints how far a long render has got, at most twice a second.
 struct Progress {
   bool enabled = false;
@@ -391,8 +345,8 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   parallel::Executor executor(settings.threads);
   const std::vector<shading::ShadingLight> lights =
       shading::prepare_lights(scene.lights, cam->view_from_world);
-  clear(fb, scene.image.background);
   if (settings.edges == EdgeMode::Wireframe) {
+    clear(fb, scene.image.background);
     const WireframeStats w = draw_wireframe(scene, *cam, fb, false, settings.edge_color);
     stats.edges_drawn = w.edges, stats.edge_pixels = w.pixels;
     stats.ms_total = total.milliseconds();
@@ -404,9 +358,9 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
 
   std::vector<DrawState> draws;
   draws.reserve(flat.instances.size());  // storage reserved: ctx.draws stays valid
-  FrameRenderer frame(settings, fb, executor, stats, mem);
+  FrameRenderer frame(settings, fb, executor, stats, mem, scene.image.background);
   init_fragment_context(frame.ctx, scene, *cam, lights, frame.painter(), settings.depth_func, fb);
-  frame.wants_exact_depth_ = (fb.aov.enabled & (kAovDepth | kAovDistance)) != 0;
+  const bool exact_depth = (fb.aov.enabled & (kAovDepth | kAovDistance)) != 0;
   Progress progress;
   progress.enabled = settings.progress;
   for (size_t inst_index = 0; inst_index < flat.instances.size(); ++inst_index) {
@@ -427,11 +381,13 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
 
     Stopwatch sw_geometry;
     const double raster_before = stats.ms_raster;
-    const AssemblyInput in{mesh, mem.vertices, draw, lights, scene.ambient_light, viewport};
-    assemble_triangles(
-        in, stats, [&](const WindowVertex& a, const WindowVertex& b, const WindowVertex& c) {
-          frame.emit(a, b, c, draw_index, draw.material->two_sided, draw.num_varyings, draw.blend);
-        });
+    AssemblyInput in{mesh, mem.vertices, draw, draw_index, lights, scene.ambient_light, viewport};
+    in.tiles_x = fb.tiles_x, in.tiles_y = fb.tiles_y;
+    in.cull = settings.cull, in.front_face = settings.front_face;
+    in.painter = frame.painter();
+    in.exact_depth = exact_depth;
+    in.margin = fb.samples > 1 ? 1 : 0;
+    frame.draw(in);
     stats.ms_geometry += sw_geometry.milliseconds() - (stats.ms_raster - raster_before);
   }
   frame.finish();

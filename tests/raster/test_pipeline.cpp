@@ -162,6 +162,31 @@ TEST(PipelineRasterizers, TiledAndScanlineGiveIdenticalPictures) {
   }
 }
 
+// A mesh of about 190k triangles: more chunks than wait at once and more set-up triangles than one
+// flush takes, so the tiles draw several batches; the picture and the counters are those of
+// the scanline reference for any thread count.
+TEST(PipelineRasterizers, ManyFlushesKeepSubmissionOrderForAnyThreadCount) {
+  auto sc = single_mesh_scene(scene::make_uv_sphere(1.2f, 480, 200), rotate_euler_xyz({10, 20, 0}),
+                              scene::ShadingMode::Gouraud);
+  sc.camera.eye = {0, 0, 4};
+  RasterSettings rs;
+  rs.cull = CullMode::None;  // back faces too: every tile sees many overlapping triangles
+  rs.rasterizer = RasterizerKind::Scanline;
+  RasterStats ref_stats;
+  const Framebuffer ref = render_or_die(sc, rs, 257, 193, &ref_stats);
+  EXPECT_GT(ref_stats.triangles_submitted, 64u * 2048u);  // more than the chunks that wait
+  EXPECT_GT(ref_stats.triangles_rasterized, 65536u);      // more than one flush takes
+  rs.rasterizer = RasterizerKind::Tiled;
+  for (int threads : {1, 2, 3}) {
+    rs.threads = threads;
+    RasterStats stats;
+    EXPECT_TRUE(same_picture(ref, render_or_die(sc, rs, 257, 193, &stats))) << threads;
+    EXPECT_EQ(stats.triangles_rasterized, ref_stats.triangles_rasterized);
+    EXPECT_EQ(stats.fragments_covered, ref_stats.fragments_covered);
+    EXPECT_EQ(stats.fragments_shaded, ref_stats.fragments_shaded);
+  }
+}
+
 // A ground plane through and behind the camera: below the horizon every pixel is ground, above
 // it none (no holes, spikes or wrap-around from vertices behind the eye).
 TEST(PipelineNearPlane, GroundPlaneThroughTheCameraHasNoHolesOrSpikes) {

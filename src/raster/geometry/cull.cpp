@@ -46,14 +46,14 @@ Containment classify_sphere(const Frustum& frustum, const Sphere& s) {
   return inside ? Containment::Inside : Containment::Intersecting;
 }
 
-int64_t signed_area_fixed(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c) {
+int64_t signed_area_fixed(const WindowPos& a, const WindowPos& b, const WindowPos& c) {
   const int64_t abx = int64_t{b.x} - a.x, aby = int64_t{b.y} - a.y;
   const int64_t acx = int64_t{c.x} - a.x, acy = int64_t{c.y} - a.y;
   return abx * acy - aby * acx;
 }
 
-FaceResult classify_face(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c,
-                         CullMode cull, FrontFace front_face, bool two_sided) {
+FaceResult classify_face(const WindowPos& a, const WindowPos& b, const WindowPos& c, CullMode cull,
+                         FrontFace front_face, bool two_sided) {
   const int64_t area = signed_area_fixed(a, b, c);
   if (area == 0) return FaceResult::Degenerate;
   const bool ccw = area > 0;

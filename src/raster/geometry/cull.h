@@ -31,10 +31,10 @@ enum class FrontFace : uint8_t { CounterClockwise, Clockwise };
 enum class FaceResult : uint8_t { Front, Back, Culled, Degenerate };
 // Twice the signed area of the snapped triangle in fixed point (positive: counter-clockwise in
 // window coordinates, y up). Exact in 64-bit integers.
-int64_t signed_area_fixed(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c);
+int64_t signed_area_fixed(const WindowPos& a, const WindowPos& b, const WindowPos& c);
 // Degenerate when the snapped area is zero. Front/Back by the winding and front_face;
 // Culled when that side is culled and the material is not two-sided.
-FaceResult classify_face(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c,
-                         CullMode cull, FrontFace front_face, bool two_sided);
+FaceResult classify_face(const WindowPos& a, const WindowPos& b, const WindowPos& c, CullMode cull,
+                         FrontFace front_face, bool two_sided);
 
 }  // namespace candela::raster

@@ -1,8 +1,9 @@
 // Stage 1, modelling and viewing transforms per vertex, plus per-vertex lighting for Gouraud.
-// In: a mesh and its instance's matrices. Out: per vertex, the clip-space position and the
-// varyings of its draw's layout (draw_state.h), the clip outcode, the view-space position, and,
-// when the vertex lies inside the view volume, its WindowVertex (divided, mapped and snapped
-// once per vertex instead of once per triangle corner).
+// In: a mesh and its instance's matrices. Out, per vertex and in arrays (structure of arrays,
+// only what the draw needs): the clip-space position, the clip outcode, the varyings of its
+// draw's layout (draw_state.h), the view-space position when flat shading needs it, and, when
+// the vertex lies inside the view volume, its window position (divided, mapped and snapped once
+// per vertex instead of once per triangle corner).
 #pragma once
 #include <span>
 #include <vector>
@@ -25,12 +26,18 @@ struct VertexTransformInput {
   Viewport viewport;
 };
 
+// Outcode bit (beside the six of clip.h) of a vertex inside the view volume whose window
+// position is unusable (not finite): its triangles go the clipper's way, which drops them.
+constexpr uint8_t kClipNoWindow = 1 << 6;
+
 struct TransformedVertices {
-  std::vector<ClipVertex> clip;
-  std::vector<uint8_t> outcode;  // clip_outcode of clip[i].pos
-  std::vector<Vec3> p_view;
-  std::vector<WindowVertex> window;  // valid where window_ok[i]
-  std::vector<uint8_t> window_ok;
+  int num_varyings = 0;
+  std::vector<Vec4> clip;
+  std::vector<uint8_t> outcode;   // clip_outcode of clip[i], or kClipNoWindow
+  std::vector<WindowPos> window;  // valid where outcode[i] == 0
+  std::vector<float> var;         // num_varyings per vertex
+  std::vector<Vec3> p_view;       // flat shading only (the face colour is lit per triangle)
+  const float* varyings(size_t i) const { return var.data() + i * size_t(num_varyings); }
 };
 
 void transform_vertices(const scene::Mesh& mesh, const VertexTransformInput& in,

@@ -23,15 +23,14 @@ namespace {
 constexpr double kMaxWindowCoord = 2.0 * kMaxImageSize;
 }  // namespace
 
-bool to_window(const ClipVertex& v, Viewport vp, int num_varyings, WindowVertex& out) {
+bool to_window(const Vec4& p, Viewport vp, WindowPos& out) {
   assert(vp.width > 0 && vp.width <= kMaxImageSize && vp.height > 0 && vp.height <= kMaxImageSize);
-  assert(num_varyings >= 0 && num_varyings <= kMaxVaryings);
-  if (!is_finite(v.pos) || !(v.pos.w > 0)) return false;
-  const double w = v.pos.w;
+  if (!is_finite(p) || !(p.w > 0)) return false;
+  const double w = p.w;
   const double inv_w = 1.0 / w;
-  const double x_win = (v.pos.x * inv_w + 1.0) * 0.5 * vp.width;
-  const double y_win = (v.pos.y * inv_w + 1.0) * 0.5 * vp.height;
-  const double z_win = (v.pos.z * inv_w + 1.0) * 0.5;
+  const double x_win = (p.x * inv_w + 1.0) * 0.5 * vp.width;
+  const double y_win = (p.y * inv_w + 1.0) * 0.5 * vp.height;
+  const double z_win = (p.z * inv_w + 1.0) * 0.5;
   const float inv_w_f = static_cast<float>(inv_w);
   const float z_f = static_cast<float>(z_win);
   if (!std::isfinite(inv_w_f) || !std::isfinite(z_f)) return false;
@@ -40,6 +39,12 @@ bool to_window(const ClipVertex& v, Viewport vp, int num_varyings, WindowVertex&
   out.y = snap_to_fixed(y_win);
   out.z = z_f;
   out.inv_w = inv_w_f;
+  return true;
+}
+
+bool to_window(const ClipVertex& v, Viewport vp, int num_varyings, WindowVertex& out) {
+  assert(num_varyings >= 0 && num_varyings <= kMaxVaryings);
+  if (!to_window(v.pos, vp, static_cast<WindowPos&>(out))) return false;
   for (int k = 0; k < num_varyings; ++k) out.var[k] = v.var[k];
   return true;
 }

@@ -41,12 +41,13 @@ int64_t last_center_at_or_below(int64_t hi) {
 
 }  // namespace
 
-bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2,
-                    int num_varyings, Viewport vp, TriangleSetup& out, int margin) {
+bool setup_triangle(const WindowPos& v0, const float* var0, const WindowPos& v1, const float* var1,
+                    const WindowPos& v2, const float* var2, int num_varyings, Viewport vp,
+                    TriangleSetup& out, int margin) {
   assert(num_varyings >= 0 && num_varyings <= kMaxVaryings);
   assert(int64_t{v1.x - v0.x} * (v2.y - v0.y) - int64_t{v2.x - v0.x} * (v1.y - v0.y) > 0 &&
          "setup_triangle needs a counter-clockwise triangle with non-zero area");
-  const WindowVertex* v[3] = {&v0, &v1, &v2};
+  const WindowPos* v[3] = {&v0, &v1, &v2};
 
   // Bounding box of the pixel centres the triangle can cover, clipped to the viewport.
   const int64_t xmin = std::min({v0.x, v1.x, v2.x}), xmax = std::max({v0.x, v1.x, v2.x});
@@ -62,8 +63,8 @@ bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const Window
   out.max_y = static_cast<int32_t>(max_y);
 
   for (int i = 0; i < 3; ++i) {
-    const WindowVertex& p = *v[i];
-    const WindowVertex& q = *v[(i + 1) % 3];
+    const WindowPos& p = *v[i];
+    const WindowPos& q = *v[(i + 1) % 3];
     out.x[i] = p.x;
     out.y[i] = p.y;
     out.edge[i] = make_edge(p.x, p.y, q.x, q.y);
@@ -101,10 +102,10 @@ bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const Window
   out.affine = v0.inv_w == v1.inv_w && v1.inv_w == v2.inv_w;
   for (int k = 0; k < num_varyings; ++k) {
     if (out.affine) {
-      out.var[k] = plane(v0.var[k], v1.var[k], v2.var[k]);
+      out.var[k] = plane(var0[k], var1[k], var2[k]);
     } else {
-      out.var[k] = plane(double{v0.var[k]} * v0.inv_w, double{v1.var[k]} * v1.inv_w,
-                         double{v2.var[k]} * v2.inv_w);
+      out.var[k] =
+          plane(double{var0[k]} * v0.inv_w, double{var1[k]} * v1.inv_w, double{var2[k]} * v2.inv_w);
     }
   }
   out.num_varyings = static_cast<uint8_t>(num_varyings);

@@ -62,8 +62,14 @@ struct TriangleSetup {
 // caller sets them. `margin` widens the box by that many pixels on every side (before the
 // clip to the viewport): multisampling passes 1, since its samples lie within half a pixel of
 // the centres.
-bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2,
-                    int num_varyings, Viewport vp, TriangleSetup& out, int margin = 0);
+// The corners' varyings come beside their positions (var0..var2, num_varyings floats each).
+bool setup_triangle(const WindowPos& v0, const float* var0, const WindowPos& v1, const float* var1,
+                    const WindowPos& v2, const float* var2, int num_varyings, Viewport vp,
+                    TriangleSetup& out, int margin = 0);
+inline bool setup_triangle(const WindowVertex& v0, const WindowVertex& v1, const WindowVertex& v2,
+                           int num_varyings, Viewport vp, TriangleSetup& out, int margin = 0) {
+  return setup_triangle(v0, v0.var, v1, v1.var, v2, v2.var, num_varyings, vp, out, margin);
+}
 
 // Whether the centre of pixel (i, j) is covered: the reference for every rasterizer.
 inline bool covers(const TriangleSetup& t, int i, int j) {
