@@ -31,10 +31,23 @@
 namespace candela::raster {
 namespace {
 
-// Set-up triangles gathered before the tiles draw them: bounds the memory of huge meshes (about
-// 24 MB of setups) while keeping every tile's list long enough to amortise the flush.
-constexpr size_t kSetupBatch = size_t{1} << 16;
+// Set-up triangles gathered before the tiles draw them: few enough (about 3 MB of setups) that
+// the tiles read them back from cache, enough to amortise the flush over the tiles.
+constexpr size_t kSetupBatch = size_t{1} << 13;
 constexpr size_t kMaxWaitingChunks = 64;
+// Chunks assembled at once per thread: the wave ends at the next flush check.
+constexpr size_t kChunksPerThread = 2;
+// How many of a tile's triangles ahead the tile loop prefetches their setups, and how many of
+// each setup's cache lines (edges, box, depth, 1/w and the first varyings: what every
+// triangle reads).
+constexpr size_t kPrefetchAhead = 4;
+constexpr size_t kPrefetchLines = 4;
+
+void prefetch_setup(const TriangleSetup& t) {
+  const char* p = reinterpret_cast<const char*>(&t);
+  for (size_t line = 0; line < kPrefetchLines; ++line) __builtin_prefetch(p + 64 * line);
+}
+
 // A triangle covering at least this much of a tile is tested against the tile's depth bound
 // first (hierarchical_depth.h); smaller ones go straight to their pixels.
 constexpr int kDepthBoundArea = 1024;
@@ -75,7 +88,8 @@ class FrameRenderer {
     const size_t chunks = (n + kChunkTriangles - 1) / kChunkTriangles;
     for (size_t c0 = 0; c0 < chunks;) {
       if (waiting_ == kMaxWaitingChunks) flush();
-      const size_t wave = std::min(kMaxWaitingChunks - waiting_, chunks - c0);
+      const size_t per_wave = kChunksPerThread * size_t(std::max(1, executor_.threads()));
+      const size_t wave = std::min({per_wave, kMaxWaitingChunks - waiting_, chunks - c0});
       if (mem_.chunks.size() < waiting_ + wave) mem_.chunks.resize(waiting_ + wave);
       executor_.parallel_for(wave, 1, [&](size_t begin, size_t end) {
         for (size_t k = begin; k < end; ++k) {
@@ -170,12 +184,20 @@ class FrameRenderer {
         FragmentCounters& counters = mem_.tile_counters[tile];
         TileDepthBound& bound = mem_.tile_depth[tile];
         for (const GeometryChunk* chunk : chunks) {
-          for (uint32_t idx : chunk->bins.tile(tile)) {
-            if (!mem_.tile_cleared[tile]) {
-              clear_tile(fb_, tile, background_);
-              mem_.tile_cleared[tile] = 1;
-            }
-            const TriangleSetup& t = chunk->setups[idx];
+          const std::span<const uint32_t> list = chunk->bins.tile(tile);
+          if (list.empty()) continue;
+          if (!mem_.tile_cleared[tile]) {
+            clear_tile(fb_, tile, background_);
+            mem_.tile_cleared[tile] = 1;
+          }
+          // The setups of one tile are far apart in memory: fetch them ahead of use.
+          const size_t listed = list.size();
+          for (size_t k = 0; k < std::min(kPrefetchAhead, listed); ++k)
+            prefetch_setup(chunk->setups[list[k]]);
+          for (size_t k = 0; k < listed; ++k) {
+            if (k + kPrefetchAhead < listed)
+              prefetch_setup(chunk->setups[list[k + kPrefetchAhead]]);
+            const TriangleSetup& t = chunk->setups[list[k]];
             if (samples > 1) {
               const int n = scan_tile_samples(t, samples, tx, ty, pixels.data());
               draw_sample_masks(ctx, t, pixels.data(), n, counters);

@@ -162,9 +162,9 @@ TEST(PipelineRasterizers, TiledAndScanlineGiveIdenticalPictures) {
   }
 }
 
-// A mesh of about 190k triangles: more chunks than wait at once and more set-up triangles than one
-// flush takes, so the tiles draw several batches; the picture and the counters are those of
-// the scanline reference for any thread count.
+// A mesh of about 190k triangles: more chunks than ever wait at once and many more set-up
+// triangles than one flush takes, so the tiles draw many batches; the picture and the counters
+// are those of the scanline reference for any thread count.
 TEST(PipelineRasterizers, ManyFlushesKeepSubmissionOrderForAnyThreadCount) {
   auto sc = single_mesh_scene(scene::make_uv_sphere(1.2f, 480, 200), rotate_euler_xyz({10, 20, 0}),
                               scene::ShadingMode::Gouraud);
