@@ -75,8 +75,7 @@ candela_library(trace DEPS candela_shading candela_color candela_parallel)
 candela_library(light DEPS candela_trace candela_raster)
 candela_library(io DEPS candela_scene
                 PRIVATE_DEPS nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader PkgConfig::STB
-                             pugixml::pugixml TinyGLTF::TinyGLTF tinyexr::tinyexr ZLIB::ZLIB
-                             candela_shading)
+                             pugixml::pugixml TinyGLTF::TinyGLTF tinyexr::tinyexr ZLIB::ZLIB)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/candela/*.cpp)
 add_executable(candela ${app_srcs})

@@ -39,3 +39,19 @@ bench: build
 
 clean:
 	rm -rf $(BUILD) $(BUILD_ASAN)
+
+# Developer and CI checks: formatting (.clang-format), and the build configurations other than
+# the test and sanitizer builds (GCC and Clang, Release by default; CONFIGS="gcc-debug ...").
+.PHONY: dev-deps format format-check build-matrix
+dev-deps:
+	@bash scripts/install-deps.sh dev
+
+format: dev-deps
+	@bash scripts/check-format.sh --fix
+
+format-check: dev-deps
+	@bash scripts/check-format.sh
+
+CONFIGS ?= gcc-release clang-release
+build-matrix: dev-deps
+	bash scripts/build-matrix.sh $(CONFIGS)

@@ -80,9 +80,9 @@ int bench_mesh(const BenchOptions& o) {
   sc.materials.push_back({});
   scene::Material m;
   m.name = "bunny";
-  m.ka = 0.2f;
-  m.kd = 1.0f;
-  m.ks = 0;
+  m.phong()->ka = 0.2f;
+  m.phong()->kd = 1.0f;
+  m.phong()->ks = 0;
   m.color = {0.9f, 0.85f, 0.8f};
   m.shading = scene::ShadingMode::Gouraud;
   sc.materials.push_back(m);

@@ -1,10 +1,18 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages candela builds against, only those that are missing.
 # Run as root (or with sudo available). Safe to run again: it does nothing when all are present.
+# Usage: install-deps.sh [group ...]; the base group is always installed. Groups:
+#   dev   clang and clang-format (the Clang builds and the format check of CI)
 set -euo pipefail
 packages=(cmake ninja-build g++ pkg-config libtbb-dev libstb-dev libtinyobjloader-dev
           nlohmann-json3-dev libcli11-dev libpugixml-dev libgtest-dev libgmock-dev libbenchmark-dev
           libtinygltf-dev libtinyexr-dev zlib1g-dev libhwy-dev python3)
+for group in "$@"; do
+  case "$group" in
+    dev) packages+=(clang clang-format) ;;
+    *) echo "install-deps: unknown group $group" >&2; exit 2 ;;
+  esac
+done
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

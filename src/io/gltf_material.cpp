@@ -1,18 +1,14 @@
 // glTF metal-roughness materials (glTF 2.0 section 3.9, KHR_texture_transform,
 // KHR_materials_transmission, KHR_materials_ior, KHR_materials_emissive_strength,
-// KHR_materials_unlit) in, scene Materials and Textures out. The mapping onto Phong:
+// KHR_materials_unlit) in, scene Materials (a MetalRoughnessModel each, as the file states it:
+// how it is shaded is the renderers' business, shading/metal_roughness.h) and Textures out:
 // - color = baseColorFactor.rgb, color_texture = baseColorTexture (decoded sRGB -> linear),
-//   opacity = baseColorFactor.a; kd = 1 and ka = 1 for every material (the Phong model has no
-//   environment light, so a metal keeps its base colour as diffuse instead of going black).
-// - Specular: shading::metal_roughness_specular (shading/metal_roughness.h, the one rule both
-//   renderers also apply per fragment / hit) of baseColor, metallicFactor and roughnessFactor
-//   gives specular_color, ks, shininess (Blinn-Phong) and reflectivity; metallic and roughness
-//   are kept as the factors. metallicRoughnessTexture (linear: B = metallic, G = roughness,
-//   times the factors) -> metallic_roughness_texture; occlusionTexture (linear, R, strength)
-//   -> occlusion_texture and occlusion_strength (ao = 1 + strength (R - 1), ambient term only).
+//   opacity = baseColorFactor.a; metallic, roughness = the factors; metallicRoughnessTexture
+//   (linear: B = metallic, G = roughness, times the factors) -> metallic_roughness_texture;
+//   occlusionTexture (linear, R, strength) -> occlusion_texture and occlusion_strength.
 // - emissive = emissiveFactor (* KHR_materials_emissive_strength), emissive_texture (sRGB);
 //   normal_texture = normalTexture (linear); alphaMode / alphaCutoff / doubleSided -> alpha_mode,
-//   alpha_cutoff, two_sided; transmissionFactor -> transparency, ior -> ior; unlit -> Unlit.
+//   alpha_cutoff, two_sided; transmissionFactor -> transmission, ior -> ior; unlit -> Unlit.
 // - Samplers: wrapS/T (REPEAT, MIRRORED_REPEAT, CLAMP_TO_EDGE); minFilter NEAREST or LINEAR (no
 //   mipmaps) -> Nearest or Bilinear, a mipmap filter or none -> Trilinear.
 // - KHR_texture_transform converted to our v-up uv (v_ours = 1 - v_gltf): rotation' = -rotation,
@@ -24,7 +20,6 @@
 #include <cmath>
 
 #include "io/texture_file.h"
-#include "shading/metal_roughness.h"
 
 namespace candela::io::gltf_detail {
 namespace {
@@ -132,23 +127,15 @@ scene::Material convert_material(MaterialContext& ctx, const tinygltf::Material&
   m.color = base;
   m.color_texture = texture_ref(ctx, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
                                 pbr.baseColorTexture.extensions, true);
-  m.metallic = factor(pbr.metallicFactor, 1, 0, 1);
-  m.roughness = factor(pbr.roughnessFactor, 1, 0, 1);
-  m.ka = 1;
-  m.kd = 1;
-  const shading::SpecularTerms spec =
-      shading::metal_roughness_specular(base, m.metallic, m.roughness);
-  m.specular_color = spec.specular_color;
-  m.ks = spec.ks;
-  m.shininess = spec.shininess;
-  m.reflectivity = spec.reflectivity;
-  m.metallic_roughness_texture =
+  scene::MetalRoughnessModel mr;
+  mr.metallic = factor(pbr.metallicFactor, 1, 0, 1);
+  mr.roughness = factor(pbr.roughnessFactor, 1, 0, 1);
+  mr.metallic_roughness_texture =
       texture_ref(ctx, pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
                   pbr.metallicRoughnessTexture.extensions, false);
-  m.occlusion_texture = texture_ref(ctx, g.occlusionTexture.index, g.occlusionTexture.texCoord,
-                                    g.occlusionTexture.extensions, false);
-  m.occlusion_strength = factor(g.occlusionTexture.strength, 1, 0, 1);
-  m.blinn = true;
+  mr.occlusion_texture = texture_ref(ctx, g.occlusionTexture.index, g.occlusionTexture.texCoord,
+                                     g.occlusionTexture.extensions, false);
+  mr.occlusion_strength = factor(g.occlusionTexture.strength, 1, 0, 1);
   if (g.emissiveFactor.size() == 3)
     m.emissive = {factor(g.emissiveFactor[0], 0, 0, 1), factor(g.emissiveFactor[1], 0, 0, 1),
                   factor(g.emissiveFactor[2], 0, 0, 1)};
@@ -169,12 +156,13 @@ scene::Material convert_material(MaterialContext& ctx, const tinygltf::Material&
   m.alpha_cutoff = factor(g.alphaCutoff, 0.5f, 0, 1);
   m.two_sided = g.doubleSided;
   if (const tinygltf::Value* t = extension(g.extensions, "KHR_materials_transmission"))
-    m.transparency = std::clamp(number(t->Get("transmissionFactor"), 0), 0.0f, 1.0f);
+    mr.transmission = std::clamp(number(t->Get("transmissionFactor"), 0), 0.0f, 1.0f);
   if (const tinygltf::Value* i = extension(g.extensions, "KHR_materials_ior")) {
     const float ior = number(i->Get("ior"), 1.5f);
-    m.ior = ior >= 1 ? ior : 1.5f;
+    mr.ior = ior >= 1 ? ior : 1.5f;
   }
   if (extension(g.extensions, "KHR_materials_unlit")) m.shading = scene::ShadingMode::Unlit;
+  m.model = mr;
   return m;
 }
 

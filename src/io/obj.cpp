@@ -163,6 +163,7 @@ float finite_or(double v, float fallback) {
 
 scene::Material to_material(const tinyobj::material_t& t) {
   scene::Material m;
+  scene::PhongModel& p = m.model.emplace<scene::PhongModel>();
   m.name = t.name.empty() ? "obj_material" : t.name;
   m.color = {std::max(0.0f, finite_or(t.diffuse[0], 0.8f)),
              std::max(0.0f, finite_or(t.diffuse[1], 0.8f)),
@@ -170,19 +171,19 @@ scene::Material to_material(const tinyobj::material_t& t) {
   const Vec3 ks{std::max(0.0f, finite_or(t.specular[0], 0)),
                 std::max(0.0f, finite_or(t.specular[1], 0)),
                 std::max(0.0f, finite_or(t.specular[2], 0))};
-  m.ks = std::max({ks.x, ks.y, ks.z});
-  m.specular_color = m.ks > 0 ? ks / m.ks : Color{1, 1, 1};
+  p.ks = std::max({ks.x, ks.y, ks.z});
+  p.specular_color = p.ks > 0 ? ks / p.ks : Color{1, 1, 1};
   const float ka = std::max(
       {finite_or(t.ambient[0], 0), finite_or(t.ambient[1], 0), finite_or(t.ambient[2], 0)});
-  m.ka = ka > 0 ? ka : 1.0f;
-  m.kd = 1;
-  m.shininess = std::clamp(finite_or(t.shininess, 32), 0.0f, 1e4f);
-  m.transparency = std::clamp(1.0f - finite_or(t.dissolve, 1), 0.0f, 1.0f);
+  p.ka = ka > 0 ? ka : 1.0f;
+  p.kd = 1;
+  p.shininess = std::clamp(finite_or(t.shininess, 32), 0.0f, 1e4f);
+  p.transparency = std::clamp(1.0f - finite_or(t.dissolve, 1), 0.0f, 1.0f);
   const float ior = finite_or(t.ior, 1.5f);
-  m.ior = ior > 0 ? ior : 1.5f;
+  p.ior = ior > 0 ? ior : 1.5f;
   if (t.illum == 0) m.shading = scene::ShadingMode::Unlit;
-  if (t.illum == 1) m.ks = 0;
-  if (t.illum >= 3 && t.illum <= 7) m.reflectivity = std::min(m.ks, 1.0f);
+  if (t.illum == 1) p.ks = 0;
+  if (t.illum >= 3 && t.illum <= 7) p.reflectivity = std::min(p.ks, 1.0f);
   return m;
 }
 

@@ -377,23 +377,24 @@ Result<scene::Material> parse_material(Context& c, const Json& j, const std::str
                 "checker_color", "emissive", "bsdf"});
   scene::Material m;
   m.name = name;
+  scene::PhongModel& p = m.model.emplace<scene::PhongModel>();
   CANDELA_CHECK(read_key(*o, path, "color", m.color, color));
-  CANDELA_CHECK(read_key(*o, path, "specular", m.specular_color, color));
-  CANDELA_CHECK(read_key(*o, path, "ka", m.ka, nonneg));
-  CANDELA_CHECK(read_key(*o, path, "kd", m.kd, nonneg));
-  CANDELA_CHECK(read_key(*o, path, "ks", m.ks, nonneg));
-  CANDELA_CHECK(read_key(*o, path, "shininess", m.shininess, nonneg));
-  CANDELA_CHECK(read_key(*o, path, "blinn", m.blinn, boolean));
+  CANDELA_CHECK(read_key(*o, path, "specular", p.specular_color, color));
+  CANDELA_CHECK(read_key(*o, path, "ka", p.ka, nonneg));
+  CANDELA_CHECK(read_key(*o, path, "kd", p.kd, nonneg));
+  CANDELA_CHECK(read_key(*o, path, "ks", p.ks, nonneg));
+  CANDELA_CHECK(read_key(*o, path, "shininess", p.shininess, nonneg));
+  CANDELA_CHECK(read_key(*o, path, "blinn", p.blinn, boolean));
   CANDELA_CHECK(read_key(*o, path, "shading", m.shading, shading_mode));
   CANDELA_CHECK(read_key(*o, path, "two_sided", m.two_sided, boolean));
-  CANDELA_CHECK(read_key(*o, path, "reflectivity", m.reflectivity, unit));
-  CANDELA_CHECK(read_key(*o, path, "transparency", m.transparency, unit));
-  CANDELA_CHECK(read_key(*o, path, "ior", m.ior, positive));
-  CANDELA_CHECK(read_key(*o, path, "absorption", m.absorption, color));
+  CANDELA_CHECK(read_key(*o, path, "reflectivity", p.reflectivity, unit));
+  CANDELA_CHECK(read_key(*o, path, "transparency", p.transparency, unit));
+  CANDELA_CHECK(read_key(*o, path, "ior", p.ior, positive));
+  CANDELA_CHECK(read_key(*o, path, "absorption", p.absorption, color));
   CANDELA_CHECK(read_key(*o, path, "checker_size", m.checker_size, nonneg));
   CANDELA_CHECK(read_key(*o, path, "checker_color", m.checker_color, color));
   CANDELA_CHECK(read_key(*o, path, "emissive", m.emissive, color));
-  CANDELA_CHECK(read_key(*o, path, "bsdf", m.bsdf, bsdf_kind));
+  CANDELA_CHECK(read_key(*o, path, "bsdf", p.bsdf, bsdf_kind));
   return m;
 }
 

@@ -16,7 +16,6 @@
 
 #include "core/fixed.h"
 #include "core/srgb.h"
-#include "shading/texture.h"
 
 namespace candela::io {
 namespace {
@@ -65,7 +64,7 @@ Result<scene::Texture> decode(const uint8_t* data, size_t size, const std::strin
   scene::Texture tex;
   tex.name = name;
   tex.levels.push_back(std::move(level));
-  shading::build_mipmaps(tex);
+  scene::build_mipmaps(tex);
   return tex;
 }
 

@@ -45,11 +45,11 @@ Vec3 sample_cosine_hemisphere(Vec3 n, float u1, float u2) {
   return normalize(t * x + b * y + n * z);
 }
 
-Bsdf make_bsdf(const scene::Material& m, Color base, Vec3 ng, Vec3 ns, Vec3 wo) {
+Bsdf make_bsdf(const scene::PhongModel& m, Color base, Vec3 ng, Vec3 ns, Vec3 wo) {
   return make_bsdf(m, shading::specular_terms(m), base, ng, ns, wo);
 }
 
-Bsdf make_bsdf(const scene::Material& m, const shading::SpecularTerms& st, Color base, Vec3 ng,
+Bsdf make_bsdf(const scene::PhongModel& m, const shading::SpecularTerms& st, Color base, Vec3 ng,
                Vec3 ns, Vec3 wo) {
   Bsdf b;
   const bool front = dot(ng, wo) >= 0;

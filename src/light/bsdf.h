@@ -31,10 +31,10 @@ struct Bsdf {
 
 // base: the material's colour at the point (shade_surface); ng and ns the surface's unit normals
 // (same orientation, outward); wo the unit direction back toward the viewer.
-Bsdf make_bsdf(const scene::Material& m, Color base, Vec3 ng, Vec3 ns, Vec3 wo);
+Bsdf make_bsdf(const scene::PhongModel& m, Color base, Vec3 ng, Vec3 ns, Vec3 wo);
 // The same with per-hit specular terms (SurfaceShading::spec: a metal-roughness texel) in place
 // of the material's specular_color, ks, shininess and reflectivity.
-Bsdf make_bsdf(const scene::Material& m, const shading::SpecularTerms& spec, Color base, Vec3 ng,
+Bsdf make_bsdf(const scene::PhongModel& m, const shading::SpecularTerms& spec, Color base, Vec3 ng,
                Vec3 ns, Vec3 wo);
 
 // f(wo, wi) of the non-delta lobes (0 for transmission and for the delta lobes).

@@ -64,7 +64,6 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray r
     const trace::SceneHit& hit = h.hit;
     const trace::SurfacePoint sp = trace::surface_point(s, h.segment, hit);
     const trace::SurfaceShading sh = trace::shade_surface(s, sp, ray.d, cone.at(h.distance));
-    const scene::Material& m = s.scene->materials[sp.material];
     const Vec3 wo = -normalize(ray.d);
     if (const uint32_t a = g.lights.area_of_instance[hit.instance]; a != trace::kNoHit) {
       const Color le = area_emission(g.lights.area[a], sp.ng, wo);
@@ -76,7 +75,7 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray r
       }
     }
     if (depth >= settings.max_depth) break;
-    const Bsdf b = make_bsdf(m, sh.spec, sh.base, sp.ng, sh.ns, wo);
+    const Bsdf b = make_bsdf(s.phong[sp.material], sh.spec, sh.base, sp.ng, sh.ns, wo);
     if (b.black()) break;
     if (settings.nee && b.has_smooth()) L += beta * direct_light(g, sp, b, wo, rng, counts, true);
     const float ul = rng.next(), u1 = rng.next(), u2 = rng.next();

@@ -35,9 +35,8 @@ void trace_photons(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, 
         break;  // photons: level 0
       const trace::SurfacePoint sp = trace::surface_point(*g.trace, h.segment, h.hit);
       const trace::SurfaceShading sh = trace::shade_surface(*g.trace, sp, ray.d, 0);
-      const scene::Material& m = g.trace->scene->materials[sp.material];
       const Vec3 wo = -normalize(ray.d);
-      const Bsdf b = make_bsdf(m, sh.spec, sh.base, sp.ng, sh.ns, wo);
+      const Bsdf b = make_bsdf(g.trace->phong[sp.material], sh.spec, sh.base, sp.ng, sh.ns, wo);
       if (b.black()) break;
       if (b.has_smooth()) {
         if (!caustic || (bounce > 0 && specular_only)) out.push_back({sp.p, wo, power});
@@ -124,11 +123,10 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
     }
     const trace::SurfacePoint sp = trace::surface_point(s, h.segment, h.hit);
     const trace::SurfaceShading sh = trace::shade_surface(s, sp, ray.d, cone.at(h.distance));
-    const scene::Material& m = s.scene->materials[sp.material];
     const Vec3 wo = -normalize(ray.d);
     if (const uint32_t a = g.lights.area_of_instance[h.hit.instance]; a != trace::kNoHit)
       L += beta * area_emission(g.lights.area[a], sp.ng, wo);
-    const Bsdf b = make_bsdf(m, sh.spec, sh.base, sp.ng, sh.ns, wo);
+    const Bsdf b = make_bsdf(s.phong[sp.material], sh.spec, sh.base, sp.ng, sh.ns, wo);
     cone = trace::continue_cone(cone, h.distance);  // used only if a delta lobe continues the path
     if (b.black()) break;
     if (b.has_smooth()) {
@@ -155,9 +153,8 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
               break;  // after a diffuse bounce: level 0
             const trace::SurfacePoint gp = trace::surface_point(s, gh.segment, gh.hit);
             const trace::SurfaceShading gsh = trace::shade_surface(s, gp, gr.d, 0);
-            const scene::Material& gm = s.scene->materials[gp.material];
             const Vec3 gwo = -normalize(gr.d);
-            const Bsdf gb = make_bsdf(gm, gsh.spec, gsh.base, gp.ng, gsh.ns, gwo);
+            const Bsdf gb = make_bsdf(s.phong[gp.material], gsh.spec, gsh.base, gp.ng, gsh.ns, gwo);
             if (gb.black()) break;
             if (gb.has_smooth()) {
               here += w * photon_estimate(maps.global, ps, maps.radius, gb, gp.p, gwo) *

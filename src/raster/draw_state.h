@@ -52,6 +52,7 @@ inline VaryingLayout make_layout(scene::ShadingMode mode, LayoutNeeds needs) {
 
 struct DrawState {
   const scene::Material* material = nullptr;
+  scene::PhongModel phong;  // the terms the material is shaded with (shading::phong_model)
   scene::ShadingMode shading = scene::ShadingMode::Phong;
   VaryingLayout layout;
   int num_varyings = 3;
@@ -61,7 +62,9 @@ struct DrawState {
   const scene::Texture* color_texture = nullptr;
   const scene::Texture* emissive_texture = nullptr;
   const scene::Texture* normal_texture = nullptr;  // Phong only: needs the per-pixel normal
-  // Phong only (per-pixel lighting): per-fragment specular terms and ambient occlusion.
+  // Phong only (per-pixel lighting): per-fragment specular terms and ambient occlusion of a
+  // metal-roughness material (`metal_roughness`, else null).
+  const scene::MetalRoughnessModel* metal_roughness = nullptr;
   const scene::Texture* metallic_roughness_texture = nullptr;
   const scene::Texture* occlusion_texture = nullptr;
   uint32_t node = 0;

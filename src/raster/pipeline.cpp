@@ -265,6 +265,8 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
 
     DrawState& draw = draws.emplace_back();
     draw.material = &scene.materials[inst.material];
+    draw.phong = shading::phong_model(*draw.material);
+    draw.metal_roughness = draw.material->metal_roughness();
     draw.shading = shading_for(*draw.material, mesh, settings);
     const auto texture_of = [&](const scene::TextureRef& ref) -> const scene::Texture* {
       return ref.valid() && ref.texture < scene.textures.size() ? &scene.textures[ref.texture]
@@ -274,8 +276,11 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
     draw.emissive_texture = texture_of(draw.material->emissive_texture);
     if (draw.shading == scene::ShadingMode::Phong) {
       draw.normal_texture = texture_of(draw.material->normal_texture);
-      draw.metallic_roughness_texture = texture_of(draw.material->metallic_roughness_texture);
-      draw.occlusion_texture = texture_of(draw.material->occlusion_texture);
+      if (draw.metal_roughness) {
+        draw.metallic_roughness_texture =
+            texture_of(draw.metal_roughness->metallic_roughness_texture);
+        draw.occlusion_texture = texture_of(draw.metal_roughness->occlusion_texture);
+      }
     }
     const uint32_t aovs = fb.aov.enabled;
     LayoutNeeds needs;

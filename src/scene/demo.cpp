@@ -36,10 +36,11 @@ Material phong(std::string name, Color color, float ks, float shininess,
   Material m;
   m.name = std::move(name);
   m.color = color;
-  m.ka = 1;
-  m.kd = 1;
-  m.ks = ks;
-  m.shininess = shininess;
+  PhongModel& p = *m.phong();
+  p.ka = 1;
+  p.kd = 1;
+  p.ks = ks;
+  p.shininess = shininess;
   m.shading = mode;
   return m;
 }
@@ -69,7 +70,7 @@ Scene make_demo_scene() {
       add_material(s, phong("red_flat", {0.8f, 0.15f, 0.12f}, 0, 32, ShadingMode::Flat));
   const MaterialId blue = add_material(s, phong("blue_phong", {0.15f, 0.35f, 0.85f}, 0.6f, 64));
   Material gold_m = phong("gold_phong", {0.85f, 0.65f, 0.2f}, 0.8f, 96);
-  gold_m.specular_color = {1, 0.9f, 0.6f};
+  gold_m.phong()->specular_color = {1, 0.9f, 0.6f};
   const MaterialId gold = add_material(s, gold_m);
   const MaterialId green =
       add_material(s, phong("green_gouraud", {0.2f, 0.7f, 0.3f}, 0.3f, 24, ShadingMode::Gouraud));

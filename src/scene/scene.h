@@ -59,47 +59,70 @@ enum class ShadingMode : uint8_t { Flat, Gouraud, Phong, Unlit };
 // -> dielectric, reflectivity -> mirror, ks -> normalized Phong gloss, the rest Lambertian.
 enum class BsdfKind : uint8_t { Auto, Diffuse, Glossy, Mirror, Dielectric };
 
-// The Phong reflection model's coefficients, shared by the rasterizer and the ray tracer:
-// I = ka*Ia*C + sum_lights (kd*max(0,N.L)*C + ks*max(0,R.V or N.H)^shininess*S) * light.
-struct Material {
-  std::string name = "default";
-  Color color{0.8f, 0.8f, 0.8f};  // diffuse (and ambient) reflectance, linear
-  Color specular_color{1, 1, 1};
-  float ka = 1.0f;  // ambient coefficient, times the scene's ambient light
+// The lecture notes' Phong reflection model with Whitted's recursive terms: the surface model of
+// scene files and OBJ/MTL. With C the material's colour (times texture and vertex colour):
+// I = ka*Ia*C + sum_lights (kd*max(0,N.L)*C + ks*max(0,R.V or N.H)^shininess*S) * light,
+// plus reflectivity x the mirrored ray and transparency x the refracted one (Whitted).
+struct PhongModel {
+  Color specular_color{1, 1, 1};  // S
+  float ka = 1.0f;                // ambient coefficient, times the scene's ambient light
   float kd = 1.0f;
   float ks = 0.0f;
   float shininess = 32.0f;
   bool blinn = true;  // Blinn-Phong half vector instead of the reflected ray
-  ShadingMode shading = ShadingMode::Phong;
-  bool two_sided = false;  // never culled; back faces lit with the flipped normal
-  // Used by the ray tracer (recursive reflection and refraction).
   float reflectivity = 0.0f;
   float transparency = 0.0f;
   float ior = 1.5f;
   Color absorption{0, 0, 0};  // Beer-Lambert coefficient per unit length inside the medium
+  // Global illumination: the scattering model (Auto derives it from the fields above).
+  BsdfKind bsdf = BsdfKind::Auto;
+};
+
+// glTF 2.0's metallic-roughness model as the file states it (pbrMetallicRoughness with the
+// material's colour as baseColorFactor, occlusionTexture, KHR_materials_transmission and
+// KHR_materials_ior). Loading keeps it as it is; how it is shaded is each renderer's business
+// (shading/metal_roughness.h maps it onto Phong terms).
+struct MetalRoughnessModel {
+  float metallic = 1.0f, roughness = 1.0f;
+  // Linear; B = metallic, G = roughness, times the factors above.
+  TextureRef metallic_roughness_texture;
+  // Linear, R channel: the ambient term times 1 + strength * (R - 1).
+  TextureRef occlusion_texture;
+  float occlusion_strength = 1.0f;
+  float transmission = 0.0f;
+  float ior = 1.5f;
+};
+
+// The closed set of surface models.
+using SurfaceModel = std::variant<PhongModel, MetalRoughnessModel>;
+
+// What every surface model shares: colour and its texture, normal map, emission, transparency
+// by alpha, shading frequency, sidedness, and the procedural checker.
+struct Material {
+  std::string name = "default";
+  Color color{0.8f, 0.8f, 0.8f};  // diffuse reflectance / glTF base colour, linear
+  ShadingMode shading = ShadingMode::Phong;
+  bool two_sided = false;  // never culled; back faces lit with the flipped normal
   // A 3D checker in object space (cells of checker_size, 0: off) alternating color and
   // checker_color (shading/checker.h, used by every renderer).
   float checker_size = 0.0f;
   Color checker_color{0.1f, 0.1f, 0.1f};
-  // Textures and transparency (glTF metal-roughness mapped onto the model above, OBJ map_Kd).
   TextureRef color_texture;   // multiplies color; its alpha multiplies opacity
   TextureRef normal_texture;  // tangent-space normal map
   TextureRef emissive_texture;
-  Color emissive{0, 0, 0};  // added after lighting
-  float opacity = 1.0f;     // alpha, times the texture's and the vertex colour's
+  // Added after lighting; in global illumination it makes any surface an area light emitting
+  // that radiance from its front side (both sides when two_sided).
+  Color emissive{0, 0, 0};
+  float opacity = 1.0f;  // alpha, times the texture's and the vertex colour's
   AlphaMode alpha_mode = AlphaMode::Opaque;
-  float alpha_cutoff = 0.5f;                // Mask: fragments with alpha below are discarded
-  float metallic = 0.0f, roughness = 1.0f;  // the glTF factors ks..reflectivity came from
-  // glTF metallicRoughnessTexture (linear; B = metallic, G = roughness, times the factors
-  // above): where set, both renderers re-derive specular_color, ks, shininess and reflectivity
-  // per fragment / hit by shading::metal_roughness_specular instead of using the fields.
-  TextureRef metallic_roughness_texture;
-  // glTF occlusionTexture (linear, R channel): the ambient term times 1 + strength * (R - 1).
-  TextureRef occlusion_texture;
-  float occlusion_strength = 1.0f;
-  // Global illumination: the scattering model; emissive (above) makes any surface an area light
-  // emitting that radiance from its front side (both sides when two_sided).
-  BsdfKind bsdf = BsdfKind::Auto;
+  float alpha_cutoff = 0.5f;  // Mask: fragments with alpha below are discarded
+  SurfaceModel model;
+
+  PhongModel* phong() { return std::get_if<PhongModel>(&model); }
+  const PhongModel* phong() const { return std::get_if<PhongModel>(&model); }
+  const MetalRoughnessModel* metal_roughness() const {
+    return std::get_if<MetalRoughnessModel>(&model);
+  }
 };
 
 // Light sources. Intensity is linear radiance-like units times colour. Point and spot lights fall

@@ -27,6 +27,16 @@ struct Texture {
   std::vector<MipLevel> levels;  // levels[0] is the full image; box-filtered down to 1x1
 };
 
+// Whether a level's size and texel count agree (a level that does not is never sampled).
+inline bool level_ok(const MipLevel& l) {
+  return l.width > 0 && l.height > 0 &&
+         l.texels.size() == static_cast<size_t>(l.width) * static_cast<size_t>(l.height);
+}
+
+// Builds levels[1..] from levels[0] by 2x2 box filtering (odd sizes: the last row/column is
+// averaged in), down to 1x1: the mip chain is part of the texture, built once when it is made.
+void build_mipmaps(Texture& tex);
+
 enum class Wrap : uint8_t { Repeat, MirroredRepeat, Clamp };
 enum class Filter : uint8_t { Nearest, Bilinear, Trilinear };
 

@@ -21,4 +21,19 @@ SpecularTerms metal_roughness_specular(Color base, float metallic, float roughne
   return t;
 }
 
+scene::PhongModel phong_model(const scene::Material& m) {
+  if (const scene::PhongModel* p = m.phong()) return *p;
+  const scene::MetalRoughnessModel& mr = *m.metal_roughness();
+  const SpecularTerms spec = metal_roughness_specular(m.color, mr.metallic, mr.roughness);
+  scene::PhongModel p;
+  p.ka = 1, p.kd = 1, p.blinn = true;
+  p.specular_color = spec.specular_color;
+  p.ks = spec.ks;
+  p.shininess = spec.shininess;
+  p.reflectivity = spec.reflectivity;
+  p.transparency = mr.transmission;
+  p.ior = mr.ior;
+  return p;
+}
+
 }  // namespace candela::shading

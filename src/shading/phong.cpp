@@ -85,13 +85,13 @@ namespace {
 
 }  // namespace
 
-Color phong(const scene::Material& m, Color base, Vec3 p, Vec3 n, Vec3 v,
+Color phong(const scene::PhongModel& m, Color base, Vec3 p, Vec3 n, Vec3 v,
             std::span<const ShadingLight> lights, Color ambient) {
   return phong_lit(m.ka, m.kd, m.specular_color, m.ks, m.shininess, m.blinn, base, p, n, v, lights,
                    ambient);
 }
 
-Color phong(const scene::Material& m, const SpecularTerms& spec, float occlusion, Color base,
+Color phong(const scene::PhongModel& m, const SpecularTerms& spec, float occlusion, Color base,
             Vec3 p, Vec3 n, Vec3 v, std::span<const ShadingLight> lights, Color ambient) {
   return phong_lit(m.ka * occlusion, m.kd, spec.specular_color, spec.ks, spec.shininess, m.blinn,
                    base, p, n, v, lights, ambient);

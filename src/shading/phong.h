@@ -34,12 +34,12 @@ std::vector<ShadingLight> prepare_lights(std::span<const scene::Light> lights,
 // Radiance leaving point p with unit normal n toward the unit direction v (toward the eye) for
 // a surface of base colour `base`. Normals facing away from v are used as given: callers of
 // two-sided materials flip them first.
-Color phong(const scene::Material& m, Color base, Vec3 p, Vec3 n, Vec3 v,
+Color phong(const scene::PhongModel& m, Color base, Vec3 p, Vec3 n, Vec3 v,
             std::span<const ShadingLight> lights, Color ambient);
 
 // The same with per-point specular terms (a metal-roughness texel) in place of the material's
 // and the ambient term times `occlusion` (glTF: occlusion darkens indirect light only).
-Color phong(const scene::Material& m, const SpecularTerms& spec, float occlusion, Color base,
+Color phong(const scene::PhongModel& m, const SpecularTerms& spec, float occlusion, Color base,
             Vec3 p, Vec3 n, Vec3 v, std::span<const ShadingLight> lights, Color ambient);
 
 }  // namespace candela::shading

@@ -47,11 +47,6 @@ scene::Texel mix(const scene::Texel& a, const scene::Texel& b, float t) {
           a.a + (b.a - a.a) * t};
 }
 
-bool level_ok(const scene::MipLevel& l) {
-  return l.width > 0 && l.height > 0 &&
-         l.texels.size() == static_cast<size_t>(l.width) * static_cast<size_t>(l.height);
-}
-
 scene::Texel sample_nearest(const scene::MipLevel& l, const scene::TextureRef& ref, Vec2 uv) {
   const int64_t i = wrap_index(floor_index(double(uv.x) * l.width), l.width, ref.wrap_s);
   const int64_t j = wrap_index(floor_index(double(uv.y) * l.height), l.height, ref.wrap_t);
@@ -92,7 +87,7 @@ float texture_lod(const scene::Texture& tex, Vec2 duv_dx, Vec2 duv_dy) {
 }
 
 scene::Texel sample(const scene::Texture& tex, const scene::TextureRef& ref, Vec2 uv, float lod) {
-  if (tex.levels.empty() || !level_ok(tex.levels[0])) return kMagenta;
+  if (tex.levels.empty() || !scene::level_ok(tex.levels[0])) return kMagenta;
   if (!std::isfinite(uv.x)) uv.x = 0;
   if (!std::isfinite(uv.y)) uv.y = 0;
   switch (ref.filter) {
@@ -105,7 +100,7 @@ scene::Texel sample(const scene::Texture& tex, const scene::TextureRef& ref, Vec
   }
   // Levels past a malformed one are not used.
   size_t usable = 1;
-  while (usable < tex.levels.size() && level_ok(tex.levels[usable])) ++usable;
+  while (usable < tex.levels.size() && scene::level_ok(tex.levels[usable])) ++usable;
   const float top = static_cast<float>(usable - 1);
   const float lambda = std::isfinite(lod) ? std::clamp(lod, 0.0f, top) : (lod > 0 ? top : 0.0f);
   const size_t l0 = static_cast<size_t>(std::floor(lambda));
@@ -113,39 +108,6 @@ scene::Texel sample(const scene::Texture& tex, const scene::TextureRef& ref, Vec
   const scene::Texel a = sample_bilinear(tex.levels[l0], ref, uv);
   if (f <= 0 || l0 + 1 >= usable) return a;
   return mix(a, sample_bilinear(tex.levels[l0 + 1], ref, uv), f);
-}
-
-void build_mipmaps(scene::Texture& tex) {
-  if (tex.levels.empty()) return;
-  tex.levels.resize(1);
-  if (!level_ok(tex.levels[0])) return;
-  while (tex.levels.back().width > 1 || tex.levels.back().height > 1) {
-    const scene::MipLevel& src = tex.levels.back();
-    scene::MipLevel dst;
-    dst.width = std::max(1, src.width / 2);
-    dst.height = std::max(1, src.height / 2);
-    dst.texels.resize(static_cast<size_t>(dst.width) * static_cast<size_t>(dst.height));
-    for (int j = 0; j < dst.height; ++j) {
-      // Source rows of this output row: 2j and 2j+1 (one row when the source has one), plus the
-      // odd last row on the last output row.
-      const int y0 = src.height == 1 ? 0 : 2 * j;
-      const int y1 = src.height == 1 ? 0 : (j == dst.height - 1 ? src.height - 1 : 2 * j + 1);
-      for (int i = 0; i < dst.width; ++i) {
-        const int x0 = src.width == 1 ? 0 : 2 * i;
-        const int x1 = src.width == 1 ? 0 : (i == dst.width - 1 ? src.width - 1 : 2 * i + 1);
-        scene::Texel sum{0, 0, 0, 0};
-        for (int y = y0; y <= y1; ++y)
-          for (int x = x0; x <= x1; ++x) {
-            const scene::Texel& t = texel(src, x, y);
-            sum.r += t.r, sum.g += t.g, sum.b += t.b, sum.a += t.a;
-          }
-        const float n = static_cast<float>((y1 - y0 + 1) * (x1 - x0 + 1));
-        dst.texels[static_cast<size_t>(j) * static_cast<size_t>(dst.width) +
-                   static_cast<size_t>(i)] = {sum.r / n, sum.g / n, sum.b / n, sum.a / n};
-      }
-    }
-    tex.levels.push_back(std::move(dst));
-  }
 }
 
 }  // namespace candela::shading

@@ -20,8 +20,4 @@ float texture_lod(const scene::Texture& tex, Vec2 duv_dx, Vec2 duv_dy);
 // filter is Trilinear. A texture with no levels samples as magenta (the missing-texture colour).
 scene::Texel sample(const scene::Texture& tex, const scene::TextureRef& ref, Vec2 uv, float lod);
 
-// Builds levels[1..] from levels[0] by 2x2 box filtering (odd sizes: the last row/column is
-// averaged in), down to 1x1.
-void build_mipmaps(scene::Texture& tex);
-
 }  // namespace candela::shading

@@ -63,7 +63,7 @@ SurfaceShading shade_textured(const TraceScene& s, const SurfacePoint& sp, Vec3 
                               float cone_width) {
   const scene::Scene& sc = *s.scene;
   const scene::Material& m = sc.materials[sp.material];
-  SurfaceShading out = untextured_shading(m, sp);
+  SurfaceShading out = untextured_shading(m, s.phong[sp.material], sp);
   const float cos = dot(normalize(dir), sp.ng);
   if (const scene::Texture* tex = texture_of(sc, m.color_texture)) {
     const scene::Texel t = lookup(*tex, m.color_texture, sp, cos, cone_width, &out.lod);
@@ -73,14 +73,19 @@ SurfaceShading shade_textured(const TraceScene& s, const SurfacePoint& sp, Vec3 
   if (m.shading != scene::ShadingMode::Flat && m.shading != scene::ShadingMode::Unlit)
     if (const scene::Texture* tex = texture_of(sc, m.normal_texture))
       out.ns = normal_mapped(*tex, m.normal_texture, sp, cos, cone_width);
-  if (const scene::Texture* tex = texture_of(sc, m.metallic_roughness_texture)) {
-    // glTF: B = metallic, G = roughness, times the factors; F0 from the textured base colour.
-    const scene::Texel t = lookup(*tex, m.metallic_roughness_texture, sp, cos, cone_width, nullptr);
-    out.spec = shading::metal_roughness_specular(out.base, m.metallic * t.b, m.roughness * t.g);
+  if (const scene::MetalRoughnessModel* mr = m.metal_roughness()) {
+    if (const scene::Texture* tex = texture_of(sc, mr->metallic_roughness_texture)) {
+      // glTF: B = metallic, G = roughness, times the factors; F0 from the textured base colour.
+      const scene::Texel t =
+          lookup(*tex, mr->metallic_roughness_texture, sp, cos, cone_width, nullptr);
+      out.spec =
+          shading::metal_roughness_specular(out.base, mr->metallic * t.b, mr->roughness * t.g);
+    }
+    if (const scene::Texture* tex = texture_of(sc, mr->occlusion_texture))
+      out.occlusion = shading::occlusion_factor(
+          lookup(*tex, mr->occlusion_texture, sp, cos, cone_width, nullptr).r,
+          mr->occlusion_strength);
   }
-  if (const scene::Texture* tex = texture_of(sc, m.occlusion_texture))
-    out.occlusion = shading::occlusion_factor(
-        lookup(*tex, m.occlusion_texture, sp, cos, cone_width, nullptr).r, m.occlusion_strength);
   if (const scene::Texture* tex = texture_of(sc, m.emissive_texture)) {
     const scene::Texel e = lookup(*tex, m.emissive_texture, sp, cos, cone_width, nullptr);
     out.emission = m.emissive * Color{e.r, e.g, e.b};

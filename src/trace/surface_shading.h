@@ -38,14 +38,16 @@ struct SurfaceShading {
   float occlusion = 1;  // the occlusion texture's ambient factor (Whitted's ambient term only)
 };
 
-// The material without its textures (what the textured case starts from).
-inline SurfaceShading untextured_shading(const scene::Material& m, const SurfacePoint& sp) {
+// The material without its textures (what the textured case starts from); phong: its terms
+// (TraceScene::phong).
+inline SurfaceShading untextured_shading(const scene::Material& m, const scene::PhongModel& phong,
+                                         const SurfacePoint& sp) {
   SurfaceShading out;
   out.base = shading::checker_color(m, sp.p_object) * sp.vertex_color;
   out.alpha = m.opacity;
   out.ns = sp.ns;
   out.emission = m.emissive;
-  out.spec = shading::specular_terms(m);
+  out.spec = shading::specular_terms(phong);
   return out;
 }
 
@@ -57,7 +59,7 @@ SurfaceShading shade_textured(const TraceScene& s, const SurfacePoint& sp, Vec3 
 inline SurfaceShading shade_surface(const TraceScene& s, const SurfacePoint& sp, Vec3 dir,
                                     float cone_width) {
   if (sp.textured) return shade_textured(s, sp, dir, cone_width);
-  return untextured_shading(s.scene->materials[sp.material], sp);
+  return untextured_shading(s.scene->materials[sp.material], s.phong[sp.material], sp);
 }
 
 // Alpha at sp for an alpha-tested shadow query (colour texture at level 0; opacity alone

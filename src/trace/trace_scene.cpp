@@ -52,14 +52,17 @@ Vec3 transform_point_error(const Mat4& m, Vec3 p, Vec3 e) {
 
 Result<TraceScene> build_trace_scene(const scene::Scene& sc, AccelKind accel, bool tessellate,
                                      parallel::Executor& executor) {
-  for (const scene::Material& m : sc.materials)
-    if (!(m.ior > 0) || !std::isfinite(m.ior))
+  TraceScene s;
+  s.scene = &sc;
+  for (const scene::Material& m : sc.materials) {
+    s.phong.push_back(shading::phong_model(m));
+    const float ior = s.phong.back().ior;
+    if (!(ior > 0) || !std::isfinite(ior))
       return Error{"", 0,
                    "material \"" + m.name +
                        "\": the index of refraction must be greater than 0 (got " +
-                       std::to_string(m.ior) + ")"};
-  TraceScene s;
-  s.scene = &sc;
+                       std::to_string(ior) + ")"};
+  }
   s.accel = accel;
   s.lights = shading::prepare_lights(sc.lights, Mat4::identity());
   const scene::FlattenResult flat = scene::flatten(sc);
@@ -87,9 +90,10 @@ Result<TraceScene> build_trace_scene(const scene::Scene& sc, AccelKind accel, bo
       const auto has = [&](const scene::TextureRef& r) {
         return r.valid() && r.texture < sc.textures.size();
       };
+      const scene::MetalRoughnessModel* mr = mat.metal_roughness();
       ti.textured = has(mat.color_texture) || has(mat.normal_texture) ||
-                    has(mat.emissive_texture) || has(mat.metallic_roughness_texture) ||
-                    has(mat.occlusion_texture);
+                    has(mat.emissive_texture) ||
+                    (mr && (has(mr->metallic_roughness_texture) || has(mr->occlusion_texture)));
       ti.alpha_tested = mat.alpha_mode != scene::AlphaMode::Opaque &&
                         (has(mat.color_texture) || !(mat.opacity >= mat.alpha_cutoff));
     }

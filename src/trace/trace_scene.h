@@ -47,6 +47,8 @@ struct TraceScene {
   std::vector<TraceInstance> instances;
   Bvh top;                                    // over instances; leaves index top.order
   std::vector<shading::ShadingLight> lights;  // world space
+  // Per material, the Phong terms it is shaded with (shading::phong_model).
+  std::vector<scene::PhongModel> phong;
   SceneBuildStats stats;
 };
 

@@ -55,13 +55,14 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
   const SurfacePoint sp = surface_point(s, h.segment, hit);
   const SurfaceShading sh = shade_surface(s, sp, ray.d, cone.at(h.distance));
   const scene::Material& m = s.scene->materials[sp.material];
+  const scene::PhongModel& ph = s.phong[sp.material];
   const bool front = dot(sp.ng, ray.d) < 0;
   const Vec3 ng = front ? sp.ng : -sp.ng;  // both normals on the side the ray comes from
   Vec3 ns = front ? sh.ns : -sh.ns;
   if (m.shading == scene::ShadingMode::Flat) ns = ng;
   const Vec3 v = -ray.d;
   const Color base = sh.base;
-  const float kt = m.transparency, kr = sh.spec.reflectivity;
+  const float kt = ph.transparency, kr = sh.spec.reflectivity;
   // Blend: the surface takes alpha of the result, the ray continuing behind it the rest.
   const bool blend =
       m.alpha_mode == scene::AlphaMode::Blend && sh.alpha < 1 && layer < kMaxAlphaLayers;
@@ -78,9 +79,9 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
     const Color ambient = s.scene->ambient_light;
     if (kt < 1)
       result =
-          shading::phong(m, sh.spec, sh.occlusion, base, sp.p, ns, v, lights, ambient) * (1 - kt);
+          shading::phong(ph, sh.spec, sh.occlusion, base, sp.p, ns, v, lights, ambient) * (1 - kt);
     if (kt > 0 && sh.spec.ks > 0) {  // glass keeps its highlights
-      scene::Material spec = m;
+      scene::PhongModel spec = ph;
       spec.ka = 0, spec.kd = 0;
       result += shading::phong(spec, sh.spec, 1, base, sp.p, ns, v, lights, ambient) * kt;
     }
@@ -103,7 +104,7 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
   };
   if (kr > 0) result += trace(mirror(), kr, counts.reflection);
   if (kt > 0) {
-    const float n_i = front ? 1.0f : m.ior, n_t = front ? m.ior : 1.0f;
+    const float n_i = front ? 1.0f : ph.ior, n_t = front ? ph.ior : 1.0f;
     const std::optional<Vec3> refracted = refract(ray.d, ns, n_i / n_t);
     const Fresnel f = refracted ? fresnel_dielectric(dot(v, ns), n_i, n_t) : Fresnel{1, 0};
     result += trace(mirror(), kt * f.reflectance, counts.reflection);
@@ -111,7 +112,7 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
       result += trace(*refracted, kt * f.transmittance, counts.refraction);
   }
   if (!front && kt > 0) {  // the ray travelled inside this medium for distance t
-    const Color& a = m.absorption;
+    const Color& a = ph.absorption;
     if (a.x > 0 || a.y > 0 || a.z > 0)
       result =
           result * Color{std::exp(-a.x * hit.t), std::exp(-a.y * hit.t), std::exp(-a.z * hit.t)};

@@ -193,13 +193,13 @@ TEST(Obj, MtlMapping) {
   const scene::Material& m = s.materials[1];
   EXPECT_EQ(m.name, "shiny");
   EXPECT_FLOAT_EQ(m.color.y, 0.25f);
-  EXPECT_FLOAT_EQ(m.ks, 0.8f);
-  EXPECT_FLOAT_EQ(m.specular_color.y, 0.5f);
-  EXPECT_FLOAT_EQ(m.ka, 0.2f);
-  EXPECT_FLOAT_EQ(m.shininess, 77);
-  EXPECT_FLOAT_EQ(m.transparency, 0.25f);
-  EXPECT_FLOAT_EQ(m.ior, 1.33f);
-  EXPECT_FLOAT_EQ(m.reflectivity, 0.8f);
+  EXPECT_FLOAT_EQ(m.phong()->ks, 0.8f);
+  EXPECT_FLOAT_EQ(m.phong()->specular_color.y, 0.5f);
+  EXPECT_FLOAT_EQ(m.phong()->ka, 0.2f);
+  EXPECT_FLOAT_EQ(m.phong()->shininess, 77);
+  EXPECT_FLOAT_EQ(m.phong()->transparency, 0.25f);
+  EXPECT_FLOAT_EQ(m.phong()->ior, 1.33f);
+  EXPECT_FLOAT_EQ(m.phong()->reflectivity, 0.8f);
   ASSERT_EQ(s.nodes[*node].children.size(), 1u);
   EXPECT_EQ(s.nodes[s.nodes[*node].children[0]].material, 1u);
 

@@ -81,10 +81,10 @@ TEST(SceneFile, FullScene) {
   const scene::Material& red = s.materials[1];
   EXPECT_EQ(red.name, "red");
   EXPECT_EQ(red.shading, scene::ShadingMode::Flat);
-  EXPECT_FALSE(red.blinn);
+  EXPECT_FALSE(red.phong()->blinn);
   EXPECT_TRUE(red.two_sided);
-  EXPECT_FLOAT_EQ(red.ks, 0.5f);
-  EXPECT_FLOAT_EQ(red.ior, 1.3f);
+  EXPECT_FLOAT_EQ(red.phong()->ks, 0.5f);
+  EXPECT_FLOAT_EQ(red.phong()->ior, 1.3f);
   EXPECT_EQ(s.materials[2].shading, scene::ShadingMode::Unlit);
   // The two identical cubes share a mesh: cube, sphere, torus, plane, cylinder, cone.
   EXPECT_EQ(s.meshes.size(), 6u);
@@ -153,11 +153,11 @@ TEST(SceneFile, DemoFileIsTheBuiltInDemo) {
     const scene::Material &a = f.materials[i], &b = d.materials[i];
     EXPECT_EQ(a.name, b.name);
     EXPECT_EQ(a.color, b.color);
-    EXPECT_EQ(a.specular_color, b.specular_color);
-    EXPECT_EQ(a.ka, b.ka);
-    EXPECT_EQ(a.kd, b.kd);
-    EXPECT_EQ(a.ks, b.ks);
-    EXPECT_EQ(a.shininess, b.shininess);
+    EXPECT_EQ(a.phong()->specular_color, b.phong()->specular_color);
+    EXPECT_EQ(a.phong()->ka, b.phong()->ka);
+    EXPECT_EQ(a.phong()->kd, b.phong()->kd);
+    EXPECT_EQ(a.phong()->ks, b.phong()->ks);
+    EXPECT_EQ(a.phong()->shininess, b.phong()->shininess);
     EXPECT_EQ(a.shading, b.shading);
   }
   const auto fi = scene::flatten(f).instances, di = scene::flatten(d).instances;
@@ -176,7 +176,7 @@ TEST(SceneFile, DemoFileIsTheBuiltInDemo) {
   for (const scene::Material& m : d.materials) {
     flat |= m.shading == scene::ShadingMode::Flat;
     gouraud |= m.shading == scene::ShadingMode::Gouraud;
-    phong_specular |= m.shading == scene::ShadingMode::Phong && m.ks > 0.5f;
+    phong_specular |= m.shading == scene::ShadingMode::Phong && m.phong()->ks > 0.5f;
   }
   EXPECT_TRUE(flat && gouraud && phong_specular);
 }

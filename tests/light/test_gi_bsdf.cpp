@@ -40,10 +40,10 @@ Color albedo_uniform(const Bsdf& b, Vec3 wo) {
 
 scene::Material material(scene::BsdfKind kind) {
   scene::Material m;
-  m.bsdf = kind;
   m.color = {0.5f, 0.7f, 0.9f};
-  m.ks = 0.3f;
-  m.shininess = 20;
+  m.phong()->bsdf = kind;
+  m.phong()->ks = 0.3f;
+  m.phong()->shininess = 20;
   return m;
 }
 
@@ -56,7 +56,7 @@ const Vec3 kWos[] = {normalize(Vec3{0, 0, 1}), normalize(Vec3{0.5f, 0, 1}),
 TEST(GiBsdf, LambertAlbedoIsRho) {
   const scene::Material m = material(scene::BsdfKind::Diffuse);
   for (Vec3 wo : kWos) {
-    const Bsdf b = make_bsdf(m, m.color, kN, kN, wo);
+    const Bsdf b = make_bsdf(*m.phong(), m.color, kN, kN, wo);
     const Color a = albedo(b, wo);
     EXPECT_NEAR(a.x, 0.5f, 0.005f);
     EXPECT_NEAR(a.y, 0.7f, 0.007f);
@@ -69,10 +69,10 @@ TEST(GiBsdf, LambertAlbedoIsRho) {
 TEST(GiBsdf, GlossyConservesEnergyAndMatchesEval) {
   for (float n : {1.0f, 20.0f, 200.0f}) {
     scene::Material m = material(scene::BsdfKind::Glossy);
-    m.shininess = n;
-    m.ks = 0.6f;  // color + ks > 1: the lobes are scaled down to sum to 1
+    m.phong()->shininess = n;
+    m.phong()->ks = 0.6f;  // color + ks > 1: the lobes are scaled down to sum to 1
     for (Vec3 wo : kWos) {
-      const Bsdf b = make_bsdf(m, m.color, kN, kN, wo);
+      const Bsdf b = make_bsdf(*m.phong(), m.color, kN, kN, wo);
       const Color a = albedo(b, wo);
       EXPECT_LE(a.x, 1.0f + 1e-3f);
       EXPECT_LE(a.z, 1.0f + 1e-3f);
@@ -87,13 +87,13 @@ TEST(GiBsdf, GlossyConservesEnergyAndMatchesEval) {
 TEST(GiBsdf, MirrorAndDielectricReturnTheirTint) {
   const scene::Material mirror = material(scene::BsdfKind::Mirror);
   scene::Material glass = material(scene::BsdfKind::Dielectric);
-  glass.ior = 1.5f;
+  glass.phong()->ior = 1.5f;
   for (Vec3 wo : kWos) {
-    const Color a = albedo(make_bsdf(mirror, mirror.color, kN, kN, wo), wo);
+    const Color a = albedo(make_bsdf(*mirror.phong(), mirror.color, kN, kN, wo), wo);
     EXPECT_NEAR(a.x, 1.0f, 1e-4f);  // specular colour white
     // From outside and from inside (total internal reflection at grazing angles).
     for (Vec3 w : {wo, -wo}) {
-      const Bsdf b = make_bsdf(glass, glass.color, kN, kN, w);
+      const Bsdf b = make_bsdf(*glass.phong(), glass.color, kN, kN, w);
       const Color g = albedo(b, w);
       EXPECT_NEAR(g.x, 1.0f, 1e-4f);
     }
@@ -103,11 +103,11 @@ TEST(GiBsdf, MirrorAndDielectricReturnTheirTint) {
 TEST(GiBsdf, AutoMixtureStaysBelowOne) {
   scene::Material m;  // Phong defaults plus reflection and transparency
   m.color = {1, 1, 1};
-  m.ks = 1;
-  m.reflectivity = 0.3f;
-  m.transparency = 0.3f;
+  m.phong()->ks = 1;
+  m.phong()->reflectivity = 0.3f;
+  m.phong()->transparency = 0.3f;
   for (Vec3 wo : kWos) {
-    const Color a = albedo(make_bsdf(m, m.color, kN, kN, wo), wo);
+    const Color a = albedo(make_bsdf(*m.phong(), m.color, kN, kN, wo), wo);
     EXPECT_LE(a.x, 1.0f + 2e-3f);
     EXPECT_GT(a.x, 0.75f);  // the normalized Phong lobe loses what falls below the horizon
   }

@@ -22,7 +22,7 @@ scene::Scene receding_checkerboard(scene::Filter filter) {
       level.texels.push_back({v, v, v, 1});
     }
   checker.levels.push_back(level);
-  shading::build_mipmaps(checker);
+  scene::build_mipmaps(checker);
   sc.textures = {checker};
   scene::Material m;
   m.shading = scene::ShadingMode::Unlit;

@@ -97,7 +97,7 @@ TEST(Texture, LodFromDerivatives) {
 TEST(Texture, TrilinearSelectsTheLevel) {
   // Each level a constant: level k has value k.
   scene::Texture t = index_texture(8, 8);
-  build_mipmaps(t);
+  scene::build_mipmaps(t);
   ASSERT_EQ(t.levels.size(), 4u);
   for (size_t k = 0; k < t.levels.size(); ++k)
     for (scene::Texel& c : t.levels[k].texels) c = {float(k), 0, 0, 1};
@@ -121,7 +121,7 @@ TEST(Texture, BoxFilterOfACheckerIsGrey) {
       l.texels.push_back({v, v, v, 1});
     }
   t.levels.push_back(l);
-  build_mipmaps(t);
+  scene::build_mipmaps(t);
   ASSERT_EQ(t.levels.size(), 3u);
   EXPECT_EQ(t.levels[1].width, 2);
   EXPECT_EQ(t.levels[2].width, 1);
@@ -133,12 +133,12 @@ TEST(Texture, BoxFilterOfACheckerIsGrey) {
 
 TEST(Texture, OddSizesAverageTheLastRowAndColumnIn) {
   scene::Texture t = index_texture(3, 1);  // r = 0, 1, 2
-  build_mipmaps(t);
+  scene::build_mipmaps(t);
   ASSERT_EQ(t.levels.size(), 2u);
   EXPECT_EQ(t.levels[1].width, 1);
   EXPECT_NEAR(t.levels[1].texels[0].r, 1.0f, 1e-6f);  // (0 + 1 + 2) / 3
   scene::Texture u = index_texture(5, 3);
-  build_mipmaps(u);
+  scene::build_mipmaps(u);
   ASSERT_EQ(u.levels.size(), 3u);  // 5x3 -> 2x1 -> 1x1
   EXPECT_EQ(u.levels[1].width, 2);
   EXPECT_EQ(u.levels[1].height, 1);

@@ -245,7 +245,7 @@ TEST(TraceScene, IndexOfRefractionAtOrBelowZeroIsAnError) {
   scene::Scene sc;
   sc.materials.push_back({});
   sc.materials[0].name = "glass";
-  sc.materials[0].ior = 0;
+  sc.materials[0].phong()->ior = 0;
   parallel::Executor ex(1);
   auto ts = build_trace_scene(sc, AccelKind::Bvh, false, ex);
   ASSERT_FALSE(ts.ok());

@@ -67,23 +67,26 @@ scene::Scene ortho_scene(Vec3 light) {
   return sc;
 }
 
-// The glTF loader's material for these factors (the mapping it applies at load).
+// A glTF material with these factors and no textures.
 scene::Material from_factors(float metallic, float roughness) {
   scene::Material m;
   m.color = kBase;
-  m.metallic = metallic;
-  m.roughness = roughness;
-  const shading::SpecularTerms t = shading::metal_roughness_specular(kBase, metallic, roughness);
-  m.specular_color = t.specular_color, m.ks = t.ks, m.shininess = t.shininess;
-  m.reflectivity = t.reflectivity;
+  scene::MetalRoughnessModel mr;
+  mr.metallic = metallic;
+  mr.roughness = roughness;
+  m.model = mr;
   return m;
+}
+
+scene::MetalRoughnessModel& metal_roughness(scene::Material& m) {
+  return std::get<scene::MetalRoughnessModel>(m.model);
 }
 
 // Factors 1, 1 times the texture: left texel B = 1 (metallic), G = 0 (roughness); right B = 0,
 // G = 1.
 scene::Material textured(scene::Scene& sc) {
   scene::Material m = from_factors(1, 1);
-  m.metallic_roughness_texture = two_halves(sc, {0, 0, 1, 1}, {0, 1, 0, 1});
+  metal_roughness(m).metallic_roughness_texture = two_halves(sc, {0, 0, 1, 1}, {0, 1, 0, 1});
   return m;
 }
 
@@ -166,8 +169,9 @@ TEST(MetalRoughnessTexture, RasterHighlightOnTheMetallicHalfOnly) {
   add(sc, quad(1, 0), textured(sc));
   const raster::Framebuffer fb = rasterize(sc);
   scene::Scene diffuse = ortho_scene({0, 0, -1});
-  scene::Material plain = from_factors(0, 1);
-  plain.ks = 0;
+  scene::Material plain;  // the metal-roughness mapping's diffuse part alone: ka = kd = 1
+  plain.color = kBase;
+  plain.phong()->ks = 0;
   add(diffuse, quad(1, 0), plain);
   const raster::Framebuffer dfb = rasterize(diffuse);
   // Metal: specular_color * ks = F0 = base on top of the diffuse colour.
@@ -187,16 +191,16 @@ TEST(MetalRoughnessTexture, RasterHighlightOnTheMetallicHalfOnly) {
 TEST(OcclusionTexture, QuarterOcclusionQuartersTheAmbientTermInBothRenderers) {
   scene::Scene sc = ortho_scene({});  // no lights: ambient only
   sc.ambient_light = {0.2f, 0.4f, 0.8f};
-  scene::Material m;
+  scene::Material m = from_factors(0, 1);
   m.color = {0.5f, 0.5f, 1.0f};
-  m.occlusion_texture = two_halves(sc, {0.25f, 0, 0, 1}, {0.25f, 0, 0, 1});
-  m.occlusion_strength = 1;
+  metal_roughness(m).occlusion_texture = two_halves(sc, {0.25f, 0, 0, 1}, {0.25f, 0, 0, 1});
+  metal_roughness(m).occlusion_strength = 1;
   add(sc, quad(1, 0), m);
   const Color expected = sc.ambient_light * m.color * 0.25f;
   expect_near(raster_at(rasterize(sc), kMid, kMid), expected, 1e-6f);
   expect_near(whitted(sc).at(kMid, kMid), expected, 1e-6f);
   // Strength 0 leaves the ambient term whole.
-  sc.materials.back().occlusion_strength = 0;
+  metal_roughness(sc.materials.back()).occlusion_strength = 0;
   expect_near(raster_at(rasterize(sc), kMid, kMid), sc.ambient_light * m.color, 1e-6f);
   expect_near(whitted(sc).at(kMid, kMid), sc.ambient_light * m.color, 1e-6f);
 }

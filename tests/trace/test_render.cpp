@@ -138,7 +138,7 @@ TEST(Render, HugeAndTinySceneScalesGiveThePicture) {
       if (auto* p = std::get_if<scene::PointLight>(&l)) p->position = p->position * k;
     // Absorption is per world-space length; the checker lives in object space, which the
     // scaled root nodes do not change.
-    for (scene::Material& m : sc.materials) m.absorption = m.absorption * (1 / k);
+    for (scene::Material& m : sc.materials) m.phong()->absorption = m.phong()->absorption * (1 / k);
     for (scene::NodeId r : sc.roots) sc.nodes[r].local = scale({k, k, k}) * sc.nodes[r].local;
     const TraceImage img = render(sc, s, 96, 54);
     for (const Color& c : img.pixels) ASSERT_TRUE(is_finite(c));

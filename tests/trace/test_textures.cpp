@@ -23,7 +23,6 @@ using namespace candela::trace;
 
 namespace {
 
-
 // n x n texels; texel (i, j) from f(i, j).
 template <class F>
 scene::Texture make_texture(int n, F f) {
@@ -33,7 +32,7 @@ scene::Texture make_texture(int n, F f) {
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) l.texels.push_back(f(i, j));
   t.levels.push_back(std::move(l));
-  shading::build_mipmaps(t);
+  scene::build_mipmaps(t);
   return t;
 }
 
@@ -96,7 +95,7 @@ TEST(TraceTexture, WhittedMatchesTheRasterizerOnATexturedQuad) {
   scene::Material m;
   m.color = {1, 1, 1};
   m.color_texture.texture = 0;
-  m.ks = 0.3f;
+  m.phong()->ks = 0.3f;
   sc.materials = {m};
   sc.meshes = {quad(1.2f)};
   add_instance(sc, 0, 0);
@@ -196,7 +195,7 @@ TEST(TraceTexture, ShadowOfAMaskQuadHasItsHoles) {
   sc.lights.push_back(scene::DirectionalLight{{0, 0, -1}, {1, 1, 1}, 1});
   scene::Material floor;
   floor.color = {0.5f, 0.5f, 0.5f};
-  floor.ka = 0;
+  floor.phong()->ka = 0;
   sc.materials.push_back(floor);
   sc.meshes.push_back(quad(1, -1));
   add_instance(sc, 1, 1);
@@ -297,7 +296,7 @@ TEST(TraceTexture, PathTracerSkipsMaskHolesAndPassesBlendHalfTheTime) {
   scene::Scene sc = mask_scene();
   sc.environment = Color{1, 1, 1};
   sc.materials[0].color = {0, 0, 0};
-  sc.materials[0].bsdf = scene::BsdfKind::Diffuse;
+  sc.materials[0].phong()->bsdf = scene::BsdfKind::Diffuse;
   light::GiSettings g;
   g.spp = 4;
   g.threads = 2;
@@ -336,7 +335,7 @@ scene::Scene normal_map_scene(Vec3 rgb, bool with_map) {
   }));
   scene::Material m;
   m.color = {0.7f, 0.6f, 0.5f};
-  m.ks = 0.5f;
+  m.phong()->ks = 0.5f;
   if (with_map) m.normal_texture.texture = 0;
   sc.materials = {m};
   sc.meshes = {quad()};

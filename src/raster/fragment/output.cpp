@@ -123,17 +123,18 @@ struct PixelWriter {
         n = perturb_normal(n, dp_dx, dp_dy, t.dx, t.dy, {texel.r, texel.g, texel.b});
       }
       if (draw.metallic_roughness_texture || draw.occlusion_texture) {
-        shading::SpecularTerms spec = shading::specular_terms(m);
+        const scene::MetalRoughnessModel& mr = *draw.metal_roughness;
+        shading::SpecularTerms spec = shading::specular_terms(draw.phong);
         float ao = 1;
         if (draw.metallic_roughness_texture) {  // B = metallic, G = roughness, times the factors
           const scene::Texel t = sample_texture(*draw.metallic_roughness_texture,
-                                                m.metallic_roughness_texture, x, var);
-          spec = shading::metal_roughness_specular(base, m.metallic * t.b, m.roughness * t.g);
+                                                mr.metallic_roughness_texture, x, var);
+          spec = shading::metal_roughness_specular(base, mr.metallic * t.b, mr.roughness * t.g);
         }
         if (draw.occlusion_texture)
           ao = shading::occlusion_factor(
-              sample_texture(*draw.occlusion_texture, m.occlusion_texture, x, var).r,
-              m.occlusion_strength);
+              sample_texture(*draw.occlusion_texture, mr.occlusion_texture, x, var).r,
+              mr.occlusion_strength);
         c = shade_phong_fragment(draw, var, base, n, spec, ao, ctx.lights, ctx.ambient);
       } else {
         c = shade_phong_fragment(draw, var, base, n, ctx.lights, ctx.ambient);

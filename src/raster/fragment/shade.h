@@ -44,8 +44,7 @@ inline Color shade_phong_fragment(const DrawState& d, const float* var, Color ba
                                   std::span<const shading::ShadingLight> lights, Color ambient) {
   const VaryingLayout& l = d.layout;
   const Vec3 p{var[l.position], var[l.position + 1], var[l.position + 2]};
-  return shading::phong(*d.material, base, p, n, view_direction(p, d.orthographic), lights,
-                        ambient);
+  return shading::phong(d.phong, base, p, n, view_direction(p, d.orthographic), lights, ambient);
 }
 
 // The same with per-fragment specular terms and ambient occlusion (metal-roughness and
@@ -55,7 +54,7 @@ inline Color shade_phong_fragment(const DrawState& d, const float* var, Color ba
                                   std::span<const shading::ShadingLight> lights, Color ambient) {
   const VaryingLayout& l = d.layout;
   const Vec3 p{var[l.position], var[l.position + 1], var[l.position + 2]};
-  return shading::phong(*d.material, spec, occlusion, base, p, n, view_direction(p, d.orthographic),
+  return shading::phong(d.phong, spec, occlusion, base, p, n, view_direction(p, d.orthographic),
                         lights, ambient);
 }
 
