@@ -65,7 +65,7 @@ Result<uint32_t> parse_aov_list(const std::vector<std::string>& names) {
   return bits;
 }
 
-Result<bool> write_aovs(const raster::Framebuffer& fb, const std::string& path) {
+Status write_aovs(const raster::Framebuffer& fb, const std::string& path) {
   const raster::AovBuffers& a = fb.aov;
   const auto u32_rows = [&](const std::vector<uint32_t>& v) {
     return raster::rows_top_first(fb, v);
@@ -96,7 +96,7 @@ Result<bool> write_aovs(const raster::Framebuffer& fb, const std::string& path) 
   }
   const size_t h = size_t(fb.height), w = size_t(fb.width);
   const auto npy = [&](const std::string& name, const std::vector<float>& values,
-                       size_t channels) -> Result<bool> {
+                       size_t channels) -> Status {
     std::vector<size_t> shape{h, w};
     if (channels > 1) shape.push_back(channels);
     return io::write_npy(path + "_" + name + ".npy", values, shape);
@@ -121,8 +121,8 @@ Result<bool> write_aovs(const raster::Framebuffer& fb, const std::string& path) 
       return r;
   if (!a.uv[0].empty())
     if (auto r = npy("uv", interleave(fb, {&a.uv[0], &a.uv[1]}), 2); !r) return r;
-  const auto ids = [&](const std::string& name, const std::vector<uint32_t>& v) -> Result<bool> {
-    if (v.empty()) return true;
+  const auto ids = [&](const std::string& name, const std::vector<uint32_t>& v) -> Status {
+    if (v.empty()) return {};
     const std::vector<uint32_t> rows = u32_rows(v);
     if (auto r = io::write_npy(path + "_" + name + ".npy", rows, {h, w}); !r) return r;
     return io::write_png16(path + "_" + name + ".png", fb.width, fb.height, to_u16(rows));
@@ -138,7 +138,7 @@ Result<bool> write_aovs(const raster::Framebuffer& fb, const std::string& path) 
     if (auto r = io::write_png16(path + "_mask.png", fb.width, fb.height, m); !r) return r;
     if (auto r = npy("mask", rows, 1); !r) return r;
   }
-  return true;
+  return {};
 }
 
 }  // namespace candela::app

@@ -13,6 +13,6 @@ namespace candela::app {
 
 // "depth,distance,normal,normal_view,id,material_id,mask,albedo,uv" (or "all") to AovBits.
 Result<uint32_t> parse_aov_list(const std::vector<std::string>& names);
-Result<bool> write_aovs(const raster::Framebuffer& fb, const std::string& path);
+Status write_aovs(const raster::Framebuffer& fb, const std::string& path);
 
 }  // namespace candela::app

@@ -180,8 +180,8 @@ bool ends_with(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-Result<bool> write_gi_image(const light::GiAccumulator& acc, const TraceOptions& o,
-                            const std::string& path) {
+Status write_gi_image(const light::GiAccumulator& acc, const TraceOptions& o,
+                      const std::string& path) {
   trace::TraceImage img;
   acc.to_image(img);
   if (ends_with(path, ".exr") || !o.hdr_path.empty()) {
@@ -190,7 +190,7 @@ Result<bool> write_gi_image(const light::GiAccumulator& acc, const TraceOptions&
       ch[0].values.push_back(c.x), ch[1].values.push_back(c.y), ch[2].values.push_back(c.z);
     const std::string exr = ends_with(path, ".exr") ? path : o.hdr_path;
     if (auto w = io::write_exr(exr, img.width, img.height, ch); !w) return w.error();
-    if (ends_with(path, ".exr")) return true;
+    if (ends_with(path, ".exr")) return {};
   }
   color::ToneCurve curve = color::ToneCurve::Clamp;
   color::Dither dither = color::Dither::Round;

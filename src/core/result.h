@@ -1,6 +1,9 @@
 // Result<T>: a value, or an Error that names the file, the line (0 when there is none) and what is
-// wrong. Parsing and I/O return it; the CLI prints the error and exits 1.
+// wrong. Parsing and I/O return it; the CLI prints the error and exits 1. Status (Result<void>)
+// is success or an Error, for operations that produce nothing but may fail (writing a file,
+// checking a value); a default-constructed Status is success (`return {};`).
 #pragma once
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
@@ -40,5 +43,20 @@ class Result {
  private:
   std::variant<T, Error> v_;
 };
+
+template <>
+class Result<void> {
+ public:
+  Result() = default;
+  Result(Error error) : error_(std::move(error)) {}
+
+  bool ok() const { return !error_; }
+  explicit operator bool() const { return ok(); }
+  const Error& error() const { return *error_; }
+
+ private:
+  std::optional<Error> error_;
+};
+using Status = Result<void>;
 
 }  // namespace candela

@@ -13,13 +13,13 @@
 namespace candela::io {
 namespace {
 
-Result<bool> check_size(const std::string& path, int w, int h) {
+Status check_size(const std::string& path, int w, int h) {
   if (w < 1 || h < 1 || w > kMaxEnvironmentWidth || h > kMaxEnvironmentHeight)
     return Error{path, 0,
                  "environment map is " + std::to_string(w) + "x" + std::to_string(h) +
                      " (at most " + std::to_string(kMaxEnvironmentWidth) + "x" +
                      std::to_string(kMaxEnvironmentHeight) + ")"};
-  return true;
+  return {};
 }
 
 Result<scene::EnvironmentMap> load_hdr(const std::string& path) {
@@ -89,8 +89,7 @@ Result<scene::EnvironmentMap> load_environment_map(const std::string& path) {
   }
 }
 
-Result<bool> write_hdr(const std::string& path, int width, int height,
-                       const std::vector<Color>& texels) {
+Status write_hdr(const std::string& path, int width, int height, const std::vector<Color>& texels) {
   if (width < 1 || height < 1 || texels.size() != size_t(width) * size_t(height))
     return Error{
         path, 0,
@@ -100,7 +99,7 @@ Result<bool> write_hdr(const std::string& path, int width, int height,
     rgb[3 * i] = texels[i].x, rgb[3 * i + 1] = texels[i].y, rgb[3 * i + 2] = texels[i].z;
   if (!stbi_write_hdr(path.c_str(), width, height, 3, rgb.data()))
     return Error{path, 0, "cannot write .hdr"};
-  return true;
+  return {};
 }
 
 }  // namespace candela::io

@@ -18,7 +18,6 @@ constexpr int kMaxEnvironmentHeight = 8192;
 Result<scene::EnvironmentMap> load_environment_map(const std::string& path);
 
 // texels: width * height, top row first.
-Result<bool> write_hdr(const std::string& path, int width, int height,
-                       const std::vector<Color>& texels);
+Status write_hdr(const std::string& path, int width, int height, const std::vector<Color>& texels);
 
 }  // namespace candela::io

@@ -14,8 +14,8 @@
 
 namespace candela::io {
 
-Result<bool> write_exr(const std::string& path, int width, int height,
-                       const std::vector<ExrChannel>& channels) {
+Status write_exr(const std::string& path, int width, int height,
+                 const std::vector<ExrChannel>& channels) {
   if (width <= 0 || height <= 0 || width > kMaxImageSize || height > kMaxImageSize)
     return Error{path, 0,
                  "cannot write a " + std::to_string(width) + "x" + std::to_string(height) + " EXR"};
@@ -65,7 +65,7 @@ Result<bool> write_exr(const std::string& path, int width, int height,
     if (err) FreeEXRErrorMessage(err);
     return Error{path, 0, "cannot write EXR: " + msg};
   }
-  return true;
+  return {};
 }
 
 }  // namespace candela::io

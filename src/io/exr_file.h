@@ -20,20 +20,20 @@ struct ExrChannel {
 
 // Writes one single-part scanline EXR, 32-bit float channels, ZIP compression. Channels are
 // stored sorted by name (as OpenEXR requires); names must be unique, 1..255 bytes.
-Result<bool> write_exr(const std::string& path, int width, int height,
-                       const std::vector<ExrChannel>& channels);
+Status write_exr(const std::string& path, int width, int height,
+                 const std::vector<ExrChannel>& channels);
 
 // NumPy .npy format 1.0, little-endian, C order, with the given shape (e.g. {height, width, 3});
 // the product of the shape must equal the number of values.
-Result<bool> write_npy(const std::string& path, const std::vector<float>& values,
-                       const std::vector<size_t>& shape);
-Result<bool> write_npy(const std::string& path, const std::vector<uint32_t>& values,
-                       const std::vector<size_t>& shape);
-Result<bool> write_npy(const std::string& path, const std::vector<uint16_t>& values,
-                       const std::vector<size_t>& shape);
+Status write_npy(const std::string& path, const std::vector<float>& values,
+                 const std::vector<size_t>& shape);
+Status write_npy(const std::string& path, const std::vector<uint32_t>& values,
+                 const std::vector<size_t>& shape);
+Status write_npy(const std::string& path, const std::vector<uint16_t>& values,
+                 const std::vector<size_t>& shape);
 
 // 16-bit greyscale PNG (colour type 0, bit depth 16; zlib, with CRCs) of width * height values.
-Result<bool> write_png16(const std::string& path, int width, int height,
-                         const std::vector<uint16_t>& values);
+Status write_png16(const std::string& path, int width, int height,
+                   const std::vector<uint16_t>& values);
 
 }  // namespace candela::io

@@ -1,19 +1,10 @@
-// glTF 2.0 files in (glTF 2.0 spec; .gltf with external or base64 buffers, .glb), the scene
-// model out: the file's default scene (or, without scenes, every node that is no one's child)
-// under one node named after the file. Order of work:
-// 1. The JSON's types are checked against the schema (gltf_schema.cpp: tinygltf would skip a
-//    wrongly typed property and draw the default). extensionsRequired is read next: one we do
-//    not implement (KHR_draco_mesh_compression, EXT_meshopt_compression, ...) refuses the file
-//    naming it; each unsupported extension in extensionsUsed gives one warning.
-// 2. libtinygltf parses (it is a shared library built against the system stb_image and
-//    nlohmann json, so no TINYGLTF_IMPLEMENTATION here) with our file-system callbacks, which
-//    refuse any URI resolving outside the file's folder unless allow_outside_paths, and our
-//    image callback, which keeps the encoded bytes so that io/texture_file decodes them as sRGB
-//    or linear by use. Buffer sizes must match byteLength (tinygltf checks).
-// 3. Materials (gltf_material.cpp), primitives (gltf_mesh.cpp, one scene Mesh per primitive,
+// glTF 2.0 files in, the scene model out: the file's default scene (or, without scenes, every
+// node that is no one's child) under one node named after the file. The model comes parsed and
+// checked from gltf_model.cpp; here:
+// 1. Materials (gltf_material.cpp), primitives (gltf_mesh.cpp, one scene Mesh per primitive,
 //    converted once per glTF mesh and shared by the nodes that instance it), nodes (matrix, or
 //    T * R * S; a node with one primitive draws it, with several gets one child per primitive).
-// 4. Cameras and KHR_lights_punctual placed by their node's world matrix (first path from the
+// 2. Cameras and KHR_lights_punctual placed by their node's world matrix (first path from the
 //    roots; cycles are cut): a camera looks down its node's -z with +y up; a light shines down
 //    -z. Perspective yfov -> fov_y, znear/zfar -> near/far (no zfar: twice the distance to the
 //    far side of the scene's bounds); orthographic ymag -> ortho_height = 2 ymag; aspectRatio
@@ -26,108 +17,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <nlohmann/json.hpp>
-#include <set>
-#include <sstream>
 
 #include "core/fixed.h"
 #include "io/gltf_material.h"
 #include "io/gltf_mesh.h"
-#include "io/gltf_schema.h"
+#include "io/gltf_model.h"
 
 namespace candela::io {
 namespace {
 
 namespace fs = std::filesystem;
 using namespace gltf_detail;
-
-constexpr uint64_t kMaxFileSize = uint64_t{2} << 30;
-const std::set<std::string> kSupported = {
-    "KHR_lights_punctual",  "KHR_texture_transform",           "KHR_materials_transmission",
-    "KHR_materials_ior",    "KHR_materials_emissive_strength", "KHR_materials_unlit",
-    "KHR_mesh_quantization"};
-
-// ---- file access ---------------------------------------------------------------------------
-
-struct FsGuard {
-  fs::path root;  // the glTF file's folder, canonical
-  bool allow_outside = false;
-  std::vector<std::string> refused;
-};
-
-bool inside(const FsGuard& g, const std::string& p) {
-  if (g.allow_outside) return true;
-  std::error_code ec;
-  const fs::path c = fs::weakly_canonical(fs::absolute(p, ec), ec);
-  if (ec) return false;
-  auto r = g.root.begin(), i = c.begin();
-  for (; r != g.root.end(); ++r, ++i)
-    if (i == c.end() || *i != *r) return false;
-  return true;
-}
-
-bool file_exists(const std::string& path, void* user) {
-  auto* g = static_cast<FsGuard*>(user);
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) return false;
-  if (!inside(*g, path)) {
-    g->refused.push_back(path);
-    return false;
-  }
-  return true;
-}
-
-std::string expand_path(const std::string& path, void*) {
-  return path;
-}  // no shell expansion
-
-bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& path,
-                     void* user) {
-  auto* g = static_cast<FsGuard*>(user);
-  if (!inside(*g, path)) {
-    g->refused.push_back(path);
-    if (err) *err += "refused: outside the glTF file's folder";
-    return false;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    if (err) *err += "cannot open";
-    return false;
-  }
-  out->assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return !in.bad();
-}
-
-bool write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&,
-                      void*) {
-  if (err) *err += "writing is not supported";
-  return false;
-}
-
-// Keeps the encoded image; texture_file decodes it (sRGB or linear depending on its use).
-bool keep_encoded_image(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
-                        const unsigned char* bytes, int size, void*) {
-  if (size > 0) image->image.assign(bytes, bytes + size);
-  image->as_is = true;
-  return true;
-}
-
-// The JSON text of a .gltf, or of a .glb's first chunk; empty when it cannot be found.
-std::string json_text(const std::vector<unsigned char>& bytes, bool binary) {
-  if (!binary) return std::string(bytes.begin(), bytes.end());
-  if (bytes.size() < 20) return {};
-  uint32_t len = 0, type = 0;
-  std::memcpy(&len, bytes.data() + 12, 4);
-  std::memcpy(&type, bytes.data() + 16, 4);
-  if (type != 0x4E4F534Au || len > bytes.size() - 20) return {};
-  return std::string(bytes.begin() + 20, bytes.begin() + 20 + len);
-}
-
-// ---- scene graph ---------------------------------------------------------------------------
 
 Mat4 node_matrix(const tinygltf::Node& n, bool& bad) {
   Mat4 m;
@@ -166,81 +67,6 @@ struct Added {
   std::vector<scene::NodeId> node_of;  // glTF node -> scene node
   std::vector<int> roots;              // glTF root nodes
 };
-
-struct Loaded {
-  tinygltf::Model model;
-};
-
-Result<Loaded> parse(const std::string& path, const LoadOptions& options, LoadStats& stats) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
-    return Error{path, 0, "cannot open glTF file (missing or not a file)"};
-  const auto size = fs::file_size(path, ec);
-  if (ec || size > kMaxFileSize)
-    return Error{path, 0, "cannot read glTF file (unreadable or over 2 GiB)"};
-  std::ifstream in(path, std::ios::binary);
-  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
-                                   std::istreambuf_iterator<char>());
-  if (!in && !in.eof()) return Error{path, 0, "cannot read glTF file"};
-  const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
-
-  // 1. Extensions, from the JSON itself (a Draco file may not even parse without Draco).
-  const nlohmann::json j = nlohmann::json::parse(json_text(bytes, binary), nullptr, false);
-  if (j.is_object()) {
-    if (auto bad = check_gltf_schema(j)) return Error{path, 0, *bad};
-    std::vector<std::string> unsupported;
-    if (auto it = j.find("extensionsRequired"); it != j.end() && it->is_array())
-      for (const auto& e : *it)
-        if (e.is_string() && !kSupported.count(e.get<std::string>()))
-          unsupported.push_back(e.get<std::string>());
-    if (!unsupported.empty()) {
-      std::string names;
-      for (const auto& u : unsupported) names += (names.empty() ? "" : ", ") + u;
-      return Error{path, 0,
-                   "requires unsupported glTF extension" +
-                       std::string(unsupported.size() > 1 ? "s " : " ") + names};
-    }
-    if (auto it = j.find("extensionsUsed"); it != j.end() && it->is_array())
-      for (const auto& e : *it)
-        if (e.is_string() && !kSupported.count(e.get<std::string>()))
-          stats.warnings.push_back(path + ": glTF extension " + e.get<std::string>() +
-                                   " is not supported and is ignored");
-  }
-
-  // 2. tinygltf.
-  FsGuard guard;
-  const fs::path folder = fs::path(path).parent_path();
-  guard.root = fs::weakly_canonical(fs::absolute(folder.empty() ? fs::path(".") : folder, ec), ec);
-  guard.allow_outside = options.allow_outside_paths;
-  tinygltf::TinyGLTF loader;
-  loader.SetFsCallbacks({&file_exists, &expand_path, &read_whole_file, &write_whole_file, &guard});
-  loader.SetImageLoader(&keep_encoded_image, nullptr);
-  Loaded out;
-  std::string err, warn;
-  const std::string base = folder.string();
-  const bool ok = binary
-                      ? loader.LoadBinaryFromMemory(&out.model, &err, &warn, bytes.data(),
-                                                    static_cast<unsigned int>(bytes.size()), base)
-                      : loader.LoadASCIIFromString(&out.model, &err, &warn,
-                                                   reinterpret_cast<const char*>(bytes.data()),
-                                                   static_cast<unsigned int>(bytes.size()), base);
-  for (const std::string& r : guard.refused)
-    stats.warnings.push_back(path + ": refused " + r +
-                             ": outside the file's folder (allow_outside_paths)");
-  std::istringstream w(warn);
-  for (std::string line; std::getline(w, line);)
-    if (!line.empty()) stats.warnings.push_back(path + ": " + line);
-  if (!ok) {
-    std::string msg = err.empty() ? std::string("cannot parse glTF file") : err;
-    while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();
-    std::replace(msg.begin(), msg.end(), '\n', ';');
-    if (!guard.refused.empty())
-      msg = "URI " + guard.refused.front() + " points outside the file's folder (refused; " + msg +
-            ")";
-    return Error{path, 0, msg};
-  }
-  return out;
-}
 
 Result<Added> build(scene::Scene& scene, const tinygltf::Model& model, const std::string& path,
                     scene::MaterialId material_override, LoadStats& stats) {
@@ -377,9 +203,13 @@ std::vector<std::optional<Mat4>> world_matrices(const scene::Scene& scene, const
   return world;
 }
 
-Result<bool> place_camera(scene::Scene& scene, const tinygltf::Model& model,
-                          const std::vector<std::optional<Mat4>>& world, const std::string& path,
-                          const LoadOptions& options, LoadStats& stats) {
+// The camera chosen by options.camera (by name or index; "": the first a node uses), placed by
+// its node; nullopt when the file has none (or its node's transform is degenerate). Sets the
+// image height from the camera's aspect ratio.
+Result<std::optional<scene::Camera>> place_camera(scene::Scene& scene, const tinygltf::Model& model,
+                                                  const std::vector<std::optional<Mat4>>& world,
+                                                  const std::string& path,
+                                                  const LoadOptions& options, LoadStats& stats) {
   int wanted = -1;
   if (!options.camera.empty()) {
     const bool numeric = std::all_of(options.camera.begin(), options.camera.end(),
@@ -410,7 +240,7 @@ Result<bool> place_camera(scene::Scene& scene, const tinygltf::Model& model,
   if (node < 0) {
     if (wanted >= 0)
       return Error{path, 0, "camera " + options.camera + " is not used by any node of the scene"};
-    return false;
+    return std::optional<scene::Camera>{};
   }
   const tinygltf::Camera& gc = model.cameras[size_t(model.nodes[size_t(node)].camera)];
   const Mat4& w = *world[size_t(node)];
@@ -421,7 +251,7 @@ Result<bool> place_camera(scene::Scene& scene, const tinygltf::Model& model,
   if (!is_finite(cam.eye) || length(forward) == 0 || length(cross(forward, up)) == 0) {
     stats.warnings.push_back(path + ": camera node " + std::to_string(node) +
                              " has a degenerate transform; using a default camera");
-    return false;
+    return std::optional<scene::Camera>{};
   }
   cam.target = cam.eye + forward;
   cam.up = normalize(up);
@@ -431,10 +261,14 @@ Result<bool> place_camera(scene::Scene& scene, const tinygltf::Model& model,
           std::clamp(int(std::lround(scene.image.width / aspect)), 1, kMaxImageSize);
   };
   // Far plane without zfar: beyond the far side of the scene's bounding sphere.
-  scene::Scene framed = scene;
-  scene::frame_scene_default(framed, 1);
-  const float reach =
-      length(framed.camera.target - cam.eye) + length(framed.camera.eye - framed.camera.target);
+  // (Framed in place, camera and lights put back: a copy of the scene would double its memory.)
+  const scene::Camera file_camera = scene.camera;
+  const std::vector<scene::Light> file_lights = scene.lights;
+  scene::frame_scene_default(scene, 1);
+  const scene::Camera framed = scene.camera;
+  scene.camera = file_camera;
+  scene.lights = file_lights;
+  const float reach = length(framed.target - cam.eye) + length(framed.eye - framed.target);
   if (gc.type == "orthographic") {
     const auto& o = gc.orthographic;
     cam.projection = scene::Projection::Orthographic;
@@ -453,8 +287,7 @@ Result<bool> place_camera(scene::Scene& scene, const tinygltf::Model& model,
     set_aspect(p.aspectRatio);
   }
   if (!(cam.far > cam.near)) cam.far = cam.near * 1000;
-  scene.camera = cam;
-  return true;
+  return std::optional<scene::Camera>{cam};
 }
 
 void place_lights(scene::Scene& scene, const tinygltf::Model& model,
@@ -490,9 +323,9 @@ void place_lights(scene::Scene& scene, const tinygltf::Model& model,
 Result<scene::NodeId> add_impl(scene::Scene& scene, const std::string& path,
                                scene::MaterialId material_override, const LoadOptions& options,
                                LoadStats& stats) {
-  auto loaded = parse(path, options, stats);
+  auto loaded = load_gltf_model(path, options, stats);
   if (!loaded) return loaded.error();
-  auto added = build(scene, loaded->model, path, material_override, stats);
+  auto added = build(scene, *loaded, path, material_override, stats);
   if (!added) return added.error();
   return added->root;
 }
@@ -515,24 +348,23 @@ Result<scene::Scene> load_gltf(const std::string& path, const LoadOptions& optio
   LoadStats local;
   LoadStats& s = stats ? *stats : local;
   try {
-    auto loaded = parse(path, options, s);
+    auto loaded = load_gltf_model(path, options, s);
     if (!loaded) return loaded.error();
     scene::Scene scene;
     scene.materials.push_back(scene::Material{});
-    auto added = build(scene, loaded->model, path, scene::kNone, s);
+    auto added = build(scene, *loaded, path, scene::kNone, s);
     if (!added) return added.error();
     scene.roots = {added->root};
     const auto world = world_matrices(scene, *added);
-    place_lights(scene, loaded->model, world);
-    auto camera = place_camera(scene, loaded->model, world, path, options, s);
+    place_lights(scene, *loaded, world);
+    auto camera = place_camera(scene, *loaded, world, path, options, s);
     if (!camera) return camera.error();
     const float aspect = float(scene.image.width) / float(scene.image.height);
     if (!*camera) {
       scene::frame_scene_default(scene, aspect);
-    } else if (scene.lights.empty()) {
-      const scene::Camera keep = scene.camera;
-      scene::frame_scene_default(scene, aspect);  // for its default light
-      scene.camera = keep;
+    } else {
+      if (scene.lights.empty()) scene::frame_scene_default(scene, aspect);  // for its light
+      scene.camera = **camera;
     }
     return scene;
   } catch (const std::exception& e) {

@@ -59,12 +59,12 @@ Result<std::optional<scene::Mesh>> convert_primitive(const tinygltf::Model& mode
   }
   if (!finite) ++counts.non_finite;
   const auto same_count = [&](const std::vector<float>& v, size_t comps,
-                              const char* name) -> Result<bool> {
+                              const char* name) -> Status {
     if (v.size() / comps != n)
       return Error{"", 0,
                    what + ": " + name + " has " + std::to_string(v.size() / comps) +
                        " elements but POSITION has " + std::to_string(n)};
-    return true;
+    return {};
   };
 
   bool normals_ok = false;

@@ -12,7 +12,7 @@
 
 namespace candela::io {
 
-Result<bool> write_png(const std::string& path, const Image8& image) {
+Status write_png(const std::string& path, const Image8& image) {
   if (image.width <= 0 || image.height <= 0 || image.width > kMaxImageSize ||
       image.height > kMaxImageSize)
     return Error{path, 0,
@@ -26,7 +26,7 @@ Result<bool> write_png(const std::string& path, const Image8& image) {
   const int ok = stbi_write_png(path.c_str(), image.width, image.height, image.channels,
                                 image.pixels.data(), static_cast<int>(stride));
   if (!ok) return Error{path, 0, "cannot write PNG (unwritable folder or disk full?)"};
-  return true;
+  return {};
 }
 
 Result<Image8> read_png(const std::string& path, int channels) {

@@ -13,6 +13,6 @@ namespace candela::io {
 Result<Image8> read_png(const std::string& path, int channels = 0);
 
 // Writes an 8-bit PNG. Errors name the file (unwritable folder, bad size).
-Result<bool> write_png(const std::string& path, const Image8& image);
+Status write_png(const std::string& path, const Image8& image);
 
 }  // namespace candela::io

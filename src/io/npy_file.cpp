@@ -15,8 +15,8 @@ namespace {
 static_assert(std::endian::native == std::endian::little, "the .npy writer assumes little-endian");
 
 template <class T>
-Result<bool> write(const std::string& path, const std::vector<T>& values,
-                   const std::vector<size_t>& shape, const char* descr) {
+Status write(const std::string& path, const std::vector<T>& values,
+             const std::vector<size_t>& shape, const char* descr) {
   size_t count = 1;
   std::string dims;
   for (size_t d : shape) {
@@ -47,21 +47,21 @@ Result<bool> write(const std::string& path, const std::vector<T>& values,
               std::fwrite(values.data(), sizeof(T), values.size(), f.get()) == values.size());
   if (std::fclose(f.release()) != 0) ok = false;
   if (!ok) return Error{path, 0, "cannot write .npy (disk full?)"};
-  return true;
+  return {};
 }
 
 }  // namespace
 
-Result<bool> write_npy(const std::string& path, const std::vector<float>& values,
-                       const std::vector<size_t>& shape) {
+Status write_npy(const std::string& path, const std::vector<float>& values,
+                 const std::vector<size_t>& shape) {
   return write(path, values, shape, "<f4");
 }
-Result<bool> write_npy(const std::string& path, const std::vector<uint32_t>& values,
-                       const std::vector<size_t>& shape) {
+Status write_npy(const std::string& path, const std::vector<uint32_t>& values,
+                 const std::vector<size_t>& shape) {
   return write(path, values, shape, "<u4");
 }
-Result<bool> write_npy(const std::string& path, const std::vector<uint16_t>& values,
-                       const std::vector<size_t>& shape) {
+Status write_npy(const std::string& path, const std::vector<uint16_t>& values,
+                 const std::vector<size_t>& shape) {
   return write(path, values, shape, "<u2");
 }
 

@@ -29,8 +29,8 @@ void chunk(std::vector<unsigned char>& out, const char* type,
 
 }  // namespace
 
-Result<bool> write_png16(const std::string& path, int width, int height,
-                         const std::vector<uint16_t>& values) {
+Status write_png16(const std::string& path, int width, int height,
+                   const std::vector<uint16_t>& values) {
   if (width <= 0 || height <= 0 || width > kMaxImageSize || height > kMaxImageSize)
     return Error{
         path, 0,
@@ -66,7 +66,7 @@ Result<bool> write_png16(const std::string& path, int width, int height,
   bool ok = std::fwrite(png.data(), 1, png.size(), f.get()) == png.size();
   if (std::fclose(f.release()) != 0) ok = false;
   if (!ok) return Error{path, 0, "cannot write PNG (disk full?)"};
-  return true;
+  return {};
 }
 
 }  // namespace candela::io

@@ -6,7 +6,7 @@
 
 namespace candela::io {
 
-Result<bool> save_radiosity(const std::string& path, const std::vector<scene::Mesh>& surfaces) {
+Status save_radiosity(const std::string& path, const std::vector<scene::Mesh>& surfaces) {
   std::ofstream f(path);
   if (!f) return Error{path, 0, "cannot open for writing"};
   f.precision(std::numeric_limits<float>::max_digits10);
@@ -25,7 +25,7 @@ Result<bool> save_radiosity(const std::string& path, const std::vector<scene::Me
   }
   f.flush();
   if (!f) return Error{path, 0, "write failed"};
-  return true;
+  return {};
 }
 
 Result<std::vector<scene::Mesh>> load_radiosity(const std::string& path) {

@@ -17,7 +17,7 @@
 
 namespace candela::io {
 
-Result<bool> save_radiosity(const std::string& path, const std::vector<scene::Mesh>& surfaces);
+Status save_radiosity(const std::string& path, const std::vector<scene::Mesh>& surfaces);
 // Errors: unreadable file, wrong header or version, truncated data, out-of-range indices.
 Result<std::vector<scene::Mesh>> load_radiosity(const std::string& path);
 

@@ -32,7 +32,6 @@ constexpr double cross(Vec2d a, Vec2d b) {
 struct Affine2 {
   double a = 1, b = 0, c = 0, d = 1, e = 0, f = 0;
   Vec2d apply(Vec2d p) const { return {a * p.x + c * p.y + e, b * p.x + d * p.y + f}; }
-  Vec2d apply_vector(Vec2d v) const { return {a * v.x + c * v.y, b * v.x + d * v.y}; }
   double determinant() const { return a * d - b * c; }
 };
 // (l * r) applies r first, then l.
