@@ -17,7 +17,11 @@ Target current_target() {
   return all.empty() ? Target{HWY_STATIC_TARGET, hwy::TargetName(HWY_STATIC_TARGET)} : all.front();
 }
 
-ScopedTarget::ScopedTarget(const Target& target) { hwy::SetSupportedTargetsForTest(target.bits); }
-ScopedTarget::~ScopedTarget() { hwy::SetSupportedTargetsForTest(0); }
+ScopedTarget::ScopedTarget(const Target& target) {
+  hwy::SetSupportedTargetsForTest(target.bits);
+}
+ScopedTarget::~ScopedTarget() {
+  hwy::SetSupportedTargetsForTest(0);
+}
 
 }  // namespace candela::simd
