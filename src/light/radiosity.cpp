@@ -128,8 +128,8 @@ Result<RadiositySolution> solve_radiosity(const scene::Scene& scene, const Radio
   return sol;
 }
 
-Result<bool> draw_radiosity(const RadiositySolution& sol, const scene::Scene& view, int width,
-                            int height, int threads, trace::TraceImage& image, double* ms) {
+Status draw_radiosity(const RadiositySolution& sol, const scene::Scene& view, int width, int height,
+                      int threads, trace::TraceImage& image, double* ms) {
   Stopwatch sw;
   scene::Scene s;
   s.camera = view.camera;
@@ -164,7 +164,7 @@ Result<bool> draw_radiosity(const RadiositySolution& sol, const scene::Scene& vi
     for (int x = 0; x < width; ++x)
       image.pixels[size_t(row) * width + x] = fb->color(x, height - 1 - row);
   if (ms) *ms = sw.milliseconds();
-  return true;
+  return {};
 }
 
 }  // namespace candela::light

@@ -69,8 +69,7 @@ Result<RadiositySolution> solve_radiosity(const scene::Scene& scene,
 
 // Draws the solution from scene's camera (its background for empty pixels) at width x height
 // into image (linear radiance). Errors: a bad camera or size.
-Result<bool> draw_radiosity(const RadiositySolution& solution, const scene::Scene& scene, int width,
-                            int height, int threads, trace::TraceImage& image,
-                            double* ms = nullptr);
+Status draw_radiosity(const RadiositySolution& solution, const scene::Scene& scene, int width,
+                      int height, int threads, trace::TraceImage& image, double* ms = nullptr);
 
 }  // namespace candela::light

@@ -75,7 +75,7 @@ Mat4 opencv_view_from_world(const OpenCvCamera& cv) {
 
 namespace {
 
-Result<bool> check_opencv(const OpenCvCamera& cv) {
+Status check_opencv(const OpenCvCamera& cv) {
   const auto finite_pos = [](float v) { return std::isfinite(v) && v > 0; };
   if (!finite_pos(cv.fx) || !finite_pos(cv.fy) || !std::isfinite(cv.cx) || !std::isfinite(cv.cy) ||
       !std::isfinite(cv.skew))
@@ -89,12 +89,12 @@ Result<bool> check_opencv(const OpenCvCamera& cv) {
   if (e.m[3][0] != 0 || e.m[3][1] != 0 || e.m[3][2] != 0 || e.m[3][3] != 1)
     return Error{"", 0, "camera: OpenCV extrinsics' last row must be (0, 0, 0, 1)"};
   if (!inverse(e)) return Error{"", 0, "camera: OpenCV extrinsics are singular"};
-  return true;
+  return {};
 }
 
 }  // namespace
 
-Result<bool> set_opencv(Camera& camera, const OpenCvCamera& cv) {
+Status set_opencv(Camera& camera, const OpenCvCamera& cv) {
   auto ok = check_opencv(cv);
   if (!ok) return ok;
   const Mat4 world_from_camera = *inverse(cv.camera_from_world);
@@ -104,7 +104,7 @@ Result<bool> set_opencv(Camera& camera, const OpenCvCamera& cv) {
   camera.target = transform_point(world_from_camera, {0, 0, 1});           // OpenCV looks down +z
   camera.up = normalize(transform_vector(world_from_camera, {0, -1, 0}));  // and y is down
   camera.fov_y_deg = 2 * std::atan(static_cast<float>(cv.height) / (2 * cv.fy)) * 180.0f / kPi;
-  return true;
+  return {};
 }
 
 Result<CameraMatrices> camera_matrices(const Camera& c, float aspect) {

@@ -28,7 +28,7 @@ Mat4 opencv_view_from_world(const OpenCvCamera& cam);
 // one unit ahead; fov_y from fy and the image height), for code that reads those fields.
 // Errors: non-positive or non-finite intrinsics, image size out of range, extrinsics that are
 // not finite or whose last row is not (0, 0, 0, 1), or whose rotation part is singular.
-Result<bool> set_opencv(Camera& camera, const OpenCvCamera& cv);
+Status set_opencv(Camera& camera, const OpenCvCamera& cv);
 
 struct CameraMatrices {
   Mat4 view_from_world;
