@@ -92,8 +92,8 @@ Result<Added> build(scene::Scene& scene, const tinygltf::Model& model, const std
       if (!mesh) return Error{path, 0, mesh.error().message};
       if (!mesh->has_value()) continue;
       scene::Mesh m = std::move(**mesh);
-      m.name = (gm.name.empty() ? "mesh" + std::to_string(mi) : gm.name) +
-               (gm.primitives.size() > 1 ? "/" + std::to_string(pi) : "");
+      m.name = gm.name.empty() ? std::string("mesh").append(std::to_string(mi)) : gm.name;
+      if (gm.primitives.size() > 1) m.name.append("/").append(std::to_string(pi));
       stats.meshes_loaded += 1;
       stats.triangles_loaded += m.triangle_count();
       scene.meshes.push_back(std::move(m));
