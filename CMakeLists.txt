@@ -73,7 +73,7 @@ candela_library(draw2d DEPS candela_scene candela_color)
 candela_library(raster DEPS candela_shading candela_color candela_parallel candela_draw2d)
 candela_library(trace DEPS candela_shading candela_color candela_parallel)
 candela_library(light DEPS candela_trace candela_raster)
-candela_library(io DEPS candela_scene
+candela_library(io DEPS candela_scene candela_color
                 PRIVATE_DEPS nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader PkgConfig::STB
                              pugixml::pugixml TinyGLTF::TinyGLTF tinyexr::tinyexr ZLIB::ZLIB)
 

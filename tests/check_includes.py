@@ -32,6 +32,9 @@ def main():
     problems, checked = [], 0
     folders = sorted(deps, key=len, reverse=True)
     for top in ('src', 'apps', 'tests', 'bench'):
+        if not any(f == top or f.startswith(top + '/') for f in folders):
+            print(f'{top}/: not configured in this build (e.g. CANDELA_BENCH=OFF), not checked')
+            continue
         for dirpath, _, names in os.walk(os.path.join(root, top)):
             for n in names:
                 if not n.endswith(('.h', '.cpp')):

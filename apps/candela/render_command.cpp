@@ -117,6 +117,15 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
   render->add_flag_callback(
       "--edges", [&o] { o.raster.edges = raster::EdgeMode::Overlay; },
       "draw the visible triangle edges over the shaded surfaces");
+  render
+      ->add_option("--line-clip", o.raster.line_clip,
+                   "clipper of the --wireframe/--edges lines: liang-barsky (default) or "
+                   "cohen-sutherland")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, raster::LineClip>{
+              {"liang-barsky", raster::LineClip::LiangBarsky},
+              {"cohen-sutherland", raster::LineClip::CohenSutherland}},
+          CLI::ignore_case));
   render->add_option("--depth", o.depth_path, "also write the depth buffer as a grey PNG");
   render
       ->add_option("--aov", o.aovs,

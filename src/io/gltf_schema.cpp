@@ -28,7 +28,6 @@ struct Prop {
   bool required = false;
 };
 
-constexpr Type kAny{};
 constexpr Type kUint{Base::Uint};
 constexpr Type kNumber{Base::Number};
 constexpr Type kBool{Base::Bool};

@@ -4,6 +4,7 @@
 #include <cfloat>
 #include <cmath>
 
+#include "color/color_space.h"
 #include "io/scene_json.h"
 
 namespace candela::io::scene_json {
@@ -82,8 +83,37 @@ Result<Vec3> nonzero_vec3(const Json& v, const std::string& path) {
   return d;
 }
 
+// [r, g, b] linear; or one of {"hsv": [h, s, v]}, {"hsl": [h, s, l]} (hue in degrees, the
+// rest in [0, 1], on the linear values), {"xyY": [x, y, Y]} (CIE 1931 chromaticity and
+// luminance) and {"XYZ": [X, Y, Z]}, converted to linear sRGB (color/color_space.h).
 Result<Color> color(const Json& v, const std::string& path) {
-  CANDELA_TRY(const Color c, vec3(v, path));
+  Color c;
+  if (v.is_object()) {
+    if (v.size() != 1)
+      return fail(path, "expected [r, g, b] or one of {\"hsv\"|\"hsl\"|\"xyY\"|\"XYZ\": [...]}");
+    const std::string key = v.begin().key(), at = join(path, key);
+    CANDELA_TRY(const Vec3 t, vec3(v.begin().value(), at));
+    const auto unit = [&](float x) { return x >= 0 && x <= 1; };
+    if (key == "hsv" || key == "hsl") {
+      if (!(t.x >= 0 && t.x < 360) || !unit(t.y) || !unit(t.z))
+        return fail(at, "expected hue in [0, 360) and the others in [0, 1]");
+      c = key == "hsv" ? color::rgb_from_hsv({t.x, t.y, t.z})
+                       : color::rgb_from_hsl({t.x, t.y, t.z});
+    } else if (key == "xyY") {
+      if (!(t.y > 0) || t.x < 0 || t.z < 0 || t.x + t.y > 1)
+        return fail(at, "expected a chromaticity x, y >= 0 with y > 0 and x + y <= 1, and Y >= 0");
+      c = color::linear_srgb_from_xyz(color::xyz_from_xyy(t));
+    } else if (key == "XYZ") {
+      if (t.x < 0 || t.y < 0 || t.z < 0) return fail(at, "tristimulus values must not be negative");
+      c = color::linear_srgb_from_xyz(t);
+    } else {
+      return fail(path, "unknown colour form \"" + key + "\" (expected hsv, hsl, xyY or XYZ)");
+    }
+    // Outside the sRGB gamut a component comes out negative: clip it, as a display would.
+    c = {std::max(c.x, 0.0f), std::max(c.y, 0.0f), std::max(c.z, 0.0f)};
+    return c;
+  }
+  CANDELA_TRY(c, vec3(v, path));
   if (c.x < 0 || c.y < 0 || c.z < 0) return fail(path, "colour components must not be negative");
   return c;
 }

@@ -1,5 +1,7 @@
 // SVG paint and presentation properties (SVG 1.1 11, the subset of docs/svg.md): colour syntax
-// (#rgb, #rrggbb, rgb() with numbers or percentages, a table of named colours) and the cascade:
+// (#rgb, #rrggbb, rgb() with numbers or percentages, hsl() as CSS Color 3 defines it (hue in
+// degrees, saturation and lightness in percent, on the encoded sRGB values; color/color_space.h),
+// a table of named colours) and the cascade:
 // presentation attributes first, then the style attribute's declarations override them (CSS);
 // opacity multiplies down the tree (group opacity approximated), the others inherit.
 #include <algorithm>
@@ -7,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "color/color_space.h"
 #include "io/svg_detail.h"
 
 namespace candela::io::svg_detail {
@@ -58,6 +61,25 @@ std::optional<Rgba> parse_color(std::string s) {
     }
     if (!sc.done()) return std::nullopt;
     return Rgba{c[0], c[1], c[2], 1};
+  }
+  if (s.rfind("hsl(", 0) == 0 && s.back() == ')') {
+    Scanner sc{s.c_str() + 4, s.c_str() + s.size() - 1};
+    double h, sat, light;
+    if (!sc.number(h)) return std::nullopt;
+    sc.skip_sep();
+    for (double* v : {&sat, &light}) {
+      if (!sc.number(*v)) return std::nullopt;
+      sc.skip_ws();
+      if (!(sc.p < sc.end && *sc.p == '%')) return std::nullopt;  // CSS: percentages only
+      ++sc.p;
+      sc.skip_sep();
+    }
+    if (!sc.done() || !std::isfinite(h)) return std::nullopt;
+    h = std::fmod(std::fmod(h, 360.0) + 360.0, 360.0);  // any angle, as CSS wraps it
+    const Color c = color::rgb_from_hsl({static_cast<float>(h),
+                                         static_cast<float>(std::clamp(sat, 0.0, 100.0) / 100),
+                                         static_cast<float>(std::clamp(light, 0.0, 100.0) / 100)});
+    return Rgba{c.x, c.y, c.z, 1};
   }
   static const std::map<std::string, unsigned> kNames = {
       {"black", 0x000000},      {"silver", 0xc0c0c0},      {"gray", 0x808080},

@@ -1,6 +1,6 @@
 // 3D lines for wireframes: a segment in homogeneous clip space in, depth-carrying pixels out.
-// The segment is clipped against the view volume -w <= x, y, z <= w with Liang-Barsky in
-// homogeneous coordinates (geometry/clip_line.h), divided by w and
+// The segment is clipped against the view volume -w <= x, y, z <= w in homogeneous coordinates
+// (geometry/clip_line.h: Liang-Barsky, or Cohen-Sutherland when asked), divided by w and
 // mapped to window coordinates exactly as geometry/viewport.cpp maps triangle vertices
 // (x right, y up, pixel centres at half-integers, z_win = (z/w + 1) / 2), then rasterized by the
 // sub-pixel DDA of draw2d/line_subpixel.h with z interpolated linearly in screen space (window
@@ -16,8 +16,8 @@
 namespace candela::raster {
 
 template <class Plot>
-bool draw_clip_space_line(Vec4 a, Vec4 b, int width, int height, Plot&& plot) {
-  if (!clip_line_homogeneous_liang_barsky(a, b)) return false;
+bool draw_clip_space_line(Vec4 a, Vec4 b, int width, int height, LineClip clip, Plot&& plot) {
+  if (!clip_line_homogeneous(clip, a, b)) return false;
   if (!(a.w > 0) || !(b.w > 0)) return false;  // only on the eye point itself
   auto window = [&](const Vec4& p, double& z) {
     const double inv_w = 1.0 / p.w;

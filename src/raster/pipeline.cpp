@@ -217,7 +217,8 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
       shading::prepare_lights(scene.lights, cam->view_from_world);
   clear(fb, scene.image.background);
   if (settings.edges == EdgeMode::Wireframe) {
-    const WireframeStats w = draw_wireframe(scene, *cam, fb, false, settings.edge_color);
+    const WireframeStats w =
+        draw_wireframe(scene, *cam, fb, false, settings.edge_color, settings.line_clip);
     stats.edges_drawn = w.edges, stats.edge_pixels = w.pixels;
     stats.ms_total = total.milliseconds();
     return stats;
@@ -381,7 +382,8 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   frame.finish();
   resolve_samples(fb);
   if (settings.edges == EdgeMode::Overlay) {
-    const WireframeStats w = draw_wireframe(scene, *cam, fb, true, settings.edge_color);
+    const WireframeStats w =
+        draw_wireframe(scene, *cam, fb, true, settings.edge_color, settings.line_clip);
     stats.edges_drawn = w.edges, stats.edge_pixels = w.pixels;
   }
   if (settings.progress && total.seconds() > 1.0) std::fprintf(stderr, "\rraster: done%30s\n", "");

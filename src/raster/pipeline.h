@@ -12,6 +12,7 @@
 
 #include "core/result.h"
 #include "raster/framebuffer.h"
+#include "raster/geometry/clip_line.h"
 #include "raster/geometry/cull.h"
 #include "raster/rasterize/triangle_setup.h"
 #include "scene/scene.h"
@@ -35,6 +36,7 @@ struct RasterSettings {
   std::optional<scene::ShadingMode> shading;  // overrides every material's shading frequency
   EdgeMode edges = EdgeMode::None;
   Color edge_color{1, 1, 1};
+  LineClip line_clip = LineClip::LiangBarsky;  // the clipper of the edges' 3D lines
   bool count_overdraw = false;  // count fragments per pixel (watertightness tests, --overdraw)
   bool progress = false;        // progress on stderr for long renders
 };

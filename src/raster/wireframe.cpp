@@ -10,7 +10,7 @@
 namespace candela::raster {
 
 WireframeStats draw_wireframe(const scene::Scene& scene, const scene::CameraMatrices& camera,
-                              Framebuffer& fb, bool depth_test, Color color) {
+                              Framebuffer& fb, bool depth_test, Color color, LineClip line_clip) {
   WireframeStats stats;
   const scene::FlattenResult flat = scene::flatten(scene);
   std::vector<Vec4> clip;
@@ -31,7 +31,7 @@ WireframeStats draw_wireframe(const scene::Scene& scene, const scene::CameraMatr
       if (!seen.insert(key).second) return;
       ++stats.edges;
       raster::draw_clip_space_line(
-          clip[a], clip[b], fb.width, fb.height, [&](int x, int y, double z) {
+          clip[a], clip[b], fb.width, fb.height, line_clip, [&](int x, int y, double z) {
             const size_t i = fb.index(x, y);
             if (depth_test && !(static_cast<float>(z) <= fb.depth[i] + kEdgeDepthBias)) return;
             fb.r[i] = color.x, fb.g[i] = color.y, fb.b[i] = color.z;

@@ -1,12 +1,13 @@
 // Wireframes: every triangle edge of every drawn instance as a 3D line, clipped against the
-// view volume in homogeneous coordinates (draw2d/line_3d.h: Liang-Barsky before the divide),
-// rasterized by the sub-pixel line rule. Without a depth test the lines show every edge
+// view volume in homogeneous coordinates (line_3d.h: Liang-Barsky or Cohen-Sutherland before the
+// divide), rasterized by the sub-pixel line rule. Without a depth test the lines show every edge
 // (--wireframe); with one they are tested against the shaded surfaces' depth buffer with a
 // small bias, so only the edges of visible faces show (--edges).
 // In: scene, camera matrices, framebuffer (with its depth when testing). Out: line pixels
 // written into the framebuffer's colour; edges drawn and pixels written counted.
 #pragma once
 #include "raster/framebuffer.h"
+#include "raster/geometry/clip_line.h"
 #include "scene/camera.h"
 #include "scene/scene.h"
 
@@ -22,6 +23,7 @@ struct WireframeStats {
 constexpr float kEdgeDepthBias = 2e-5f;
 
 WireframeStats draw_wireframe(const scene::Scene& scene, const scene::CameraMatrices& camera,
-                              Framebuffer& fb, bool depth_test, Color color);
+                              Framebuffer& fb, bool depth_test, Color color,
+                              LineClip clip = LineClip::LiangBarsky);
 
 }  // namespace candela::raster

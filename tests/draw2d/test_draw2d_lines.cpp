@@ -180,17 +180,20 @@ TEST(Draw2dAaLines, WuClipsLikeTheUnclippedLineAndAreaLinesSurviveHugeEnds) {
 }
 
 TEST(Draw2dLine3d, ClipsToTheViewVolumeAndInterpolatesDepth) {
-  std::vector<double> zs;
-  const bool drawn = raster::draw_clip_space_line(
-      Vec4{-2, 0, -0.5f, 1}, Vec4{2, 0, 0.5f, 1}, 100, 50, [&](int x, int y, double z) {
-        EXPECT_TRUE(x >= 0 && x < 100 && (y == 24 || y == 25));
-        zs.push_back(z);
-      });
-  EXPECT_TRUE(drawn);
-  ASSERT_EQ(zs.size(), 100u);
-  EXPECT_NEAR(zs.front(), 0.37625, 1e-4);  // z_ndc -0.25 at x_ndc -1, + 0.0025 at the first centre
-  EXPECT_FALSE(raster::draw_clip_space_line(Vec4{0, 0, 0, -1}, Vec4{1, 0, 0, -1}, 10, 10,
-                                            [](int, int, double) {}));
+  for (raster::LineClip clip : {raster::LineClip::LiangBarsky, raster::LineClip::CohenSutherland}) {
+    std::vector<double> zs;
+    const bool drawn = raster::draw_clip_space_line(
+        Vec4{-2, 0, -0.5f, 1}, Vec4{2, 0, 0.5f, 1}, 100, 50, clip, [&](int x, int y, double z) {
+          EXPECT_TRUE(x >= 0 && x < 100 && (y == 24 || y == 25));
+          zs.push_back(z);
+        });
+    EXPECT_TRUE(drawn);
+    ASSERT_EQ(zs.size(), 100u);
+    // z_ndc -0.25 at x_ndc -1, + 0.0025 at the first centre.
+    EXPECT_NEAR(zs.front(), 0.37625, 1e-4);
+    EXPECT_FALSE(raster::draw_clip_space_line(Vec4{0, 0, 0, -1}, Vec4{1, 0, 0, -1}, 10, 10, clip,
+                                              [](int, int, double) {}));
+  }
 }
 
 }  // namespace

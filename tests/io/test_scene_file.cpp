@@ -343,4 +343,40 @@ TEST(SceneFile, DeepNestingWorks) {
 }
 
 }  // namespace
+TEST(SceneFile, ColoursAsHsvHslAndCieChromaticity) {
+  auto s = parse(R"({"materials": {
+      "red": {"color": {"hsv": [0, 1, 1]}},
+      "green": {"color": {"hsl": [120, 1, 0.25]}},
+      "white": {"color": {"xyY": [0.3127, 0.3290, 1]}},
+      "xyz": {"color": {"XYZ": [0.4124, 0.2126, 0.0193]}}}})");
+  ASSERT_TRUE(s) << s.error().to_string();
+  const auto find = [&](const std::string& name) {
+    for (const scene::Material& m : s->materials)
+      if (m.name == name) return m.color;
+    ADD_FAILURE() << name;
+    return Color{};
+  };
+  EXPECT_EQ(find("red"), (Color{1, 0, 0}));
+  const Color g = find("green");
+  EXPECT_NEAR(g.x, 0, 1e-6f);
+  EXPECT_NEAR(g.y, 0.5f, 1e-6f);
+  const Color w = find("white");  // D65 at Y = 1 is sRGB white
+  EXPECT_NEAR(w.x, 1, 2e-3f);
+  EXPECT_NEAR(w.y, 1, 2e-3f);
+  EXPECT_NEAR(w.z, 1, 2e-3f);
+  const Color r = find("xyz");  // the sRGB red primary's tristimulus values
+  EXPECT_NEAR(r.x, 1, 1e-3f);
+  EXPECT_NEAR(r.y, 0, 1e-3f);
+  EXPECT_NEAR(r.z, 0, 1e-3f);
+  EXPECT_TRUE(contains(error_of(R"({"materials": {"m": {"color": {"hsv": [400, 1, 1]}}}})"),
+                       "materials.m.color.hsv"));
+  EXPECT_TRUE(contains(error_of(R"({"materials": {"m": {"color": {"xyY": [0.5, 0, 1]}}}})"),
+                       "chromaticity"));
+  EXPECT_TRUE(contains(error_of(R"({"materials": {"m": {"color": {"lab": [1, 2, 3]}}}})"),
+                       "unknown colour form"));
+  EXPECT_TRUE(
+      contains(error_of(R"({"materials": {"m": {"color": {"hsv": [0, 1, 1], "hsl": [0, 1, 1]}}}})"),
+               "expected [r, g, b]"));
+}
+
 }  // namespace candela::io

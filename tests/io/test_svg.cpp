@@ -181,4 +181,29 @@ TEST(Svg, TransformsColoursAndStyles) {
 }
 
 }  // namespace
+TEST(Svg, HslColoursAreTheCssColour3Conversion) {
+  // CSS Color 3's examples: hsl(0, 100%, 50%) is red, hsl(120, 100%, 25%) a dark green
+  // (0, 127.5, 0 of 255), hsl(-120 = 240, 100%, 50%) blue; on the encoded sRGB values.
+  SvgLoadStats stats;
+  auto d = parse(
+      "<rect width='1' height='1' fill='hsl(0, 100%, 50%)'/>"
+      "<rect width='1' height='1' fill='hsl(120,100%,25%)'/>"
+      "<rect width='1' height='1' fill='hsl(-120, 100%, 50%)'/>"
+      "<rect width='1' height='1' fill='hsl(120, 100, 50)'/>",
+      &stats);
+  ASSERT_TRUE(d) << d.error().to_string();
+  ASSERT_EQ(d->items.size(), 4u);
+  const auto near = [](scene::Rgba c, float r, float g, float b) {
+    EXPECT_NEAR(c.r, r, 1e-6f);
+    EXPECT_NEAR(c.g, g, 1e-6f);
+    EXPECT_NEAR(c.b, b, 1e-6f);
+  };
+  near(*d->items[0].fill, 1, 0, 0);
+  near(*d->items[1].fill, 0, 0.5f, 0);
+  near(*d->items[2].fill, 0, 0, 1);
+  // Without percentages it is not CSS: refused with a warning naming the value.
+  ASSERT_EQ(stats.warnings.size(), 1u);
+  EXPECT_NE(stats.warnings[0].find("hsl(120, 100, 50)"), std::string::npos) << stats.warnings[0];
+}
+
 }  // namespace candela::io

@@ -20,9 +20,10 @@ scene::Scene cube_scene() {
 }
 
 RasterStats draw(const scene::Scene& sc, EdgeMode mode, Framebuffer* out = nullptr, int w = 128,
-                 int h = 96) {
+                 int h = 96, LineClip clip = LineClip::LiangBarsky) {
   RasterSettings rs;
   rs.edges = mode;
+  rs.line_clip = clip;
   auto fb = make_framebuffer(w, h);
   auto st = render(sc, rs, *fb);
   EXPECT_TRUE(st);
@@ -63,6 +64,29 @@ TEST(Wireframe, GroundGridThroughTheCameraStaysBelowTheHorizon) {
   EXPECT_GT(st.edge_pixels, 500u);
   for (int y = fb.height / 2 + 1; y < fb.height; ++y)
     for (int x = 0; x < fb.width; ++x) ASSERT_EQ(fb.color(x, y), (Color{0, 0, 0})) << x << "," << y;
+}
+
+TEST(Wireframe, CohenSutherlandAndLiangBarskyDrawTheSameGridThroughTheEye) {
+  // A ground grid crossing the near plane and every side plane: both clippers keep the same
+  // edges and, up to an endpoint rounded differently, the same pixels.
+  scene::Scene sc;
+  sc.materials = {scene::Material{}};
+  sc.meshes = {scene::make_plane(400, 400, 20)};
+  sc.nodes.push_back({"ground", {}, 0, 0, {}});
+  sc.roots = {0};
+  sc.camera.eye = {0.3f, 1, 0.7f};
+  sc.camera.target = {0.3f, 1, -10};
+  sc.camera.fov_y_deg = 60;
+  sc.image.background = {0, 0, 0};
+  Framebuffer lb, cs;
+  const RasterStats a = draw(sc, EdgeMode::Wireframe, &lb, 160, 120, LineClip::LiangBarsky);
+  const RasterStats b = draw(sc, EdgeMode::Wireframe, &cs, 160, 120, LineClip::CohenSutherland);
+  EXPECT_EQ(a.edges_drawn, b.edges_drawn);
+  ASSERT_GT(a.edge_pixels, 500u);
+  size_t differ = 0;
+  for (int y = 0; y < lb.height; ++y)
+    for (int x = 0; x < lb.width; ++x) differ += lb.color(x, y) != cs.color(x, y);
+  EXPECT_LE(differ, a.edge_pixels / 200) << "of " << a.edge_pixels;
 }
 
 }  // namespace

@@ -7,6 +7,8 @@
 // (an endpoint already inside is returned bit-identical). NaN coordinates are rejected. The two
 // algorithms agree to rounding (tests/draw2d/test_draw2d_clip.cpp).
 #pragma once
+#include <cstdint>
+
 #include "core/vec.h"
 
 namespace candela::raster {
@@ -15,5 +17,12 @@ namespace candela::raster {
 // (w < 0 and outside near) is rejected by the near plane.
 bool clip_line_homogeneous_cohen_sutherland(Vec4& a, Vec4& b);
 bool clip_line_homogeneous_liang_barsky(Vec4& a, Vec4& b);
+
+// Which of the two clips 3D lines (wireframes and edges; --line-clip): they agree to rounding.
+enum class LineClip : uint8_t { LiangBarsky, CohenSutherland };
+inline bool clip_line_homogeneous(LineClip clip, Vec4& a, Vec4& b) {
+  return clip == LineClip::CohenSutherland ? clip_line_homogeneous_cohen_sutherland(a, b)
+                                           : clip_line_homogeneous_liang_barsky(a, b);
+}
 
 }  // namespace candela::raster
