@@ -155,11 +155,13 @@ class GlRenderer {
     glDisableClientState(GL_COLOR_ARRAY);
     glEnable(GL_LIGHTING);
     glEnable(GL_NORMALIZE);
-    const Color amb = w_.scene.ambient_light * m.ka;
+    // The workloads' lit materials are Phong (raster_workloads.cpp).
+    const scene::PhongModel phong = m.phong() ? *m.phong() : scene::PhongModel{};
+    const Color amb = w_.scene.ambient_light * phong.ka;
     const float model_ambient[4] = {amb.x, amb.y, amb.z, 1};
     glLightModelfv(GL_LIGHT_MODEL_AMBIENT, model_ambient);
     const float ambient[4] = {c.x, c.y, c.z, 1};
-    const float diffuse[4] = {c.x * m.kd, c.y * m.kd, c.z * m.kd, 1};
+    const float diffuse[4] = {c.x * phong.kd, c.y * phong.kd, c.z * phong.kd, 1};
     const float zero[4] = {0, 0, 0, 1};
     glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, ambient);
     glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);

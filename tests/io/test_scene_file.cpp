@@ -81,10 +81,10 @@ TEST(SceneFile, FullScene) {
   const scene::Material& red = s.materials[1];
   EXPECT_EQ(red.name, "red");
   EXPECT_EQ(red.shading, scene::ShadingMode::Flat);
-  EXPECT_FALSE(red.blinn);
+  EXPECT_FALSE(red.phong()->blinn);
   EXPECT_TRUE(red.two_sided);
-  EXPECT_FLOAT_EQ(red.ks, 0.5f);
-  EXPECT_FLOAT_EQ(red.ior, 1.3f);
+  EXPECT_FLOAT_EQ(red.phong()->ks, 0.5f);
+  EXPECT_FLOAT_EQ(red.phong()->ior, 1.3f);
   EXPECT_EQ(s.materials[2].shading, scene::ShadingMode::Unlit);
   // The two identical cubes share a mesh: cube, sphere, torus, plane, cylinder, cone.
   EXPECT_EQ(s.meshes.size(), 6u);
@@ -153,11 +153,11 @@ TEST(SceneFile, DemoFileIsTheBuiltInDemo) {
     const scene::Material &a = f.materials[i], &b = d.materials[i];
     EXPECT_EQ(a.name, b.name);
     EXPECT_EQ(a.color, b.color);
-    EXPECT_EQ(a.specular_color, b.specular_color);
-    EXPECT_EQ(a.ka, b.ka);
-    EXPECT_EQ(a.kd, b.kd);
-    EXPECT_EQ(a.ks, b.ks);
-    EXPECT_EQ(a.shininess, b.shininess);
+    EXPECT_EQ(a.phong()->specular_color, b.phong()->specular_color);
+    EXPECT_EQ(a.phong()->ka, b.phong()->ka);
+    EXPECT_EQ(a.phong()->kd, b.phong()->kd);
+    EXPECT_EQ(a.phong()->ks, b.phong()->ks);
+    EXPECT_EQ(a.phong()->shininess, b.phong()->shininess);
     EXPECT_EQ(a.shading, b.shading);
   }
   const auto fi = scene::flatten(f).instances, di = scene::flatten(d).instances;
@@ -176,7 +176,7 @@ TEST(SceneFile, DemoFileIsTheBuiltInDemo) {
   for (const scene::Material& m : d.materials) {
     flat |= m.shading == scene::ShadingMode::Flat;
     gouraud |= m.shading == scene::ShadingMode::Gouraud;
-    phong_specular |= m.shading == scene::ShadingMode::Phong && m.ks > 0.5f;
+    phong_specular |= m.shading == scene::ShadingMode::Phong && m.phong()->ks > 0.5f;
   }
   EXPECT_TRUE(flat && gouraud && phong_specular);
 }
@@ -343,4 +343,40 @@ TEST(SceneFile, DeepNestingWorks) {
 }
 
 }  // namespace
+TEST(SceneFile, ColoursAsHsvHslAndCieChromaticity) {
+  auto s = parse(R"({"materials": {
+      "red": {"color": {"hsv": [0, 1, 1]}},
+      "green": {"color": {"hsl": [120, 1, 0.25]}},
+      "white": {"color": {"xyY": [0.3127, 0.3290, 1]}},
+      "xyz": {"color": {"XYZ": [0.4124, 0.2126, 0.0193]}}}})");
+  ASSERT_TRUE(s) << s.error().to_string();
+  const auto find = [&](const std::string& name) {
+    for (const scene::Material& m : s->materials)
+      if (m.name == name) return m.color;
+    ADD_FAILURE() << name;
+    return Color{};
+  };
+  EXPECT_EQ(find("red"), (Color{1, 0, 0}));
+  const Color g = find("green");
+  EXPECT_NEAR(g.x, 0, 1e-6f);
+  EXPECT_NEAR(g.y, 0.5f, 1e-6f);
+  const Color w = find("white");  // D65 at Y = 1 is sRGB white
+  EXPECT_NEAR(w.x, 1, 2e-3f);
+  EXPECT_NEAR(w.y, 1, 2e-3f);
+  EXPECT_NEAR(w.z, 1, 2e-3f);
+  const Color r = find("xyz");  // the sRGB red primary's tristimulus values
+  EXPECT_NEAR(r.x, 1, 1e-3f);
+  EXPECT_NEAR(r.y, 0, 1e-3f);
+  EXPECT_NEAR(r.z, 0, 1e-3f);
+  EXPECT_TRUE(contains(error_of(R"({"materials": {"m": {"color": {"hsv": [400, 1, 1]}}}})"),
+                       "materials.m.color.hsv"));
+  EXPECT_TRUE(contains(error_of(R"({"materials": {"m": {"color": {"xyY": [0.5, 0, 1]}}}})"),
+                       "chromaticity"));
+  EXPECT_TRUE(contains(error_of(R"({"materials": {"m": {"color": {"lab": [1, 2, 3]}}}})"),
+                       "unknown colour form"));
+  EXPECT_TRUE(
+      contains(error_of(R"({"materials": {"m": {"color": {"hsv": [0, 1, 1], "hsl": [0, 1, 1]}}}})"),
+               "expected [r, g, b]"));
+}
+
 }  // namespace candela::io
