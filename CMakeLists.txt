@@ -20,6 +20,14 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# The binaries name their sources relative to the tree (assert messages, debug info), so nothing
+# built holds a path of the machine it was built on.
+add_compile_options(-ffile-prefix-map=${CMAKE_SOURCE_DIR}=. -ffile-prefix-map=${CMAKE_BINARY_DIR}=build)
+# The libraries go into libcandela.so (the public API, include/candela): position-independent,
+# and hidden unless the API exports them (CANDELA_API).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 if(CANDELA_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -42,6 +50,11 @@ find_package(tinyexr REQUIRED)
 find_package(ZLIB REQUIRED)
 # SIMD with runtime dispatch (src/simd): Google Highway.
 find_package(hwy REQUIRED)
+# Python: Debian's python3 (with python3-numpy and python3-pybind11) unless
+# -DPython3_EXECUTABLE names another; the layering check, the module and its tests use it.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
 
 # Each folder of src/ is one library (docs/architecture.md, "Layers"); the link graph is the
 # layering, and tests/check_includes.py fails when a file includes a header of a library its
@@ -78,10 +91,37 @@ candela_library(io DEPS candela_scene
                              pugixml::pugixml TinyGLTF::TinyGLTF tinyexr::tinyexr ZLIB::ZLIB
                              candela_shading)
 
+# The public API (include/candela, implemented in src/render): compiled once as objects, linked
+# into libcandela.so (candela::candela, what users and the CLI link) and into the Python module.
+# The internal libraries are private to it: a client's include path holds include/ only.
+include(GNUInstallDirs)
+configure_file(${CMAKE_SOURCE_DIR}/include/candela/version.h.in
+               ${CMAKE_BINARY_DIR}/include/candela/version.h @ONLY)
+file(GLOB render_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/render/*.cpp)
+add_library(candela_render OBJECT ${render_srcs})
+target_include_directories(candela_render
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>
+  PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(candela_render PRIVATE candela_light candela_io candela_draw2d)
+set(CANDELA_LAYERS "${CANDELA_LAYERS}src/render light io draw2d\n")
+add_library(candela SHARED $<TARGET_OBJECTS:candela_render>)
+add_library(candela::candela ALIAS candela)
+target_include_directories(candela PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include> $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(candela PUBLIC cxx_std_20)
+target_link_libraries(candela PRIVATE candela_light candela_io candela_draw2d)
+set_target_properties(candela PROPERTIES VERSION ${PROJECT_VERSION}
+                      SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+
+# The CLI: a client of the public API only (the layering check and its include path hold it
+# to <candela/...>).
 file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/candela/*.cpp)
-add_executable(candela ${app_srcs})
-target_link_libraries(candela PRIVATE candela_raster candela_light candela_io CLI11::CLI11)
-set(CANDELA_LAYERS "${CANDELA_LAYERS}apps/candela raster light io draw2d\n")
+add_executable(candela_cli ${app_srcs})
+set_target_properties(candela_cli PROPERTIES OUTPUT_NAME candela
+                      INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+target_link_libraries(candela_cli PRIVATE candela_raster candela_light candela_io CLI11::CLI11)
+set(CANDELA_LAYERS "${CANDELA_LAYERS}apps/candela raster light io draw2d\ninclude/candela @public\n")
 
 if(CANDELA_BENCH)
   add_subdirectory(bench)

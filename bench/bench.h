@@ -39,4 +39,8 @@ int run_radiosity_bench(const std::string& examples_dir, const std::vector<int>&
 // 100,000 seeded random rays on the bunny (ray_bench.h, verify_accels). Returns 0 when all agree.
 int run_trace_verify(const std::string& data_dir, int threads);
 
+// `candela bench --only api-views,api-memory` (opt-in; api_bench.cpp): the public API's
+// per-frame cost on 100 views of the bunny with every AOV, and a 1080p frame's peak memory.
+int run_api_bench(const BenchOptions& options, bool views, bool memory);
+
 }  // namespace candela::bench

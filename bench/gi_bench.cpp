@@ -105,7 +105,11 @@ int bench_rms(const GiBenchOptions& o, const scene::Scene& diffuse) {
     std::fflush(stdout);
     g.spp = o.reference_spp;
     g.seed = 0x5eed;
-    g.progress = true;
+    Progress progress([](double fraction, const std::string&) {
+      std::fprintf(stderr, "\rgi: %3d%%%s", int(fraction * 100), fraction >= 1 ? "\n" : "");
+      return true;
+    });
+    g.progress = &progress;
     trace::TraceImage img;
     light::GiAccumulator acc;
     Stopwatch sw;
@@ -118,8 +122,8 @@ int bench_rms(const GiBenchOptions& o, const scene::Scene& diffuse) {
     write_reference(cache, o.reference_spp, ref);
     std::printf("rms:    reference rendered in %.1f s\n", sw.seconds());
     ref_error = std::sqrt(r->mean_variance);
+    g.progress = nullptr;
   }
-  g.progress = false;
   g.seed = 1;
   parallel::Executor ex(threads);
   auto frame = light::prepare_gi(diffuse, g, kSize, kSize, ex);

@@ -226,6 +226,8 @@ int run_bench(const BenchOptions& o) {
     g.photon = named("gi") || named("gi-photon");
     rc |= run_gi_bench(g);
   }
+  if (named("api-views") || named("api-memory"))
+    rc |= run_api_bench(o, named("api-views"), named("api-memory"));
   if (named("trace-verify"))  // opt-in: slow
     rc |= run_trace_verify(o.data_dir, o.threads.empty() ? 0 : o.threads.back());
   return rc;

@@ -17,7 +17,7 @@ function(candela_test lib)
     CANDELA_SHARED_DATA="${CANDELA_SHARED_DATA}"
     CANDELA_EXAMPLES="${CANDELA_EXAMPLES}"
     CANDELA_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
-    CANDELA_BINARY="$<TARGET_FILE:candela>")
+    CANDELA_BINARY="$<TARGET_FILE:candela_cli>")
   gtest_discover_tests(test_${lib} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   set(deps "")
   foreach(d IN LISTS ARGN)
@@ -41,6 +41,9 @@ candela_test(trace candela_trace candela_io candela_raster candela_light)
 candela_test(light candela_light candela_io)
 candela_test(io candela_io candela_raster candela_light)
 candela_test(cli candela_io candela_raster)
+# render: the public API (linked as objects, so the internals are at hand as oracles).
+candela_test(render candela_render candela_raster candela_light candela_io)
+candela_test(parallel candela_parallel)
 set(CANDELA_LAYERS "${CANDELA_LAYERS}${CANDELA_LAYERS_TESTS}" PARENT_SCOPE)
 
 # The layering: no file includes a header of a library its target does not link.
@@ -48,3 +51,4 @@ find_package(Python3 COMPONENTS Interpreter REQUIRED)
 add_test(NAME Layers.EveryIncludeIsOfALinkedLibrary
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.py
                  ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/layers.txt)
+

@@ -137,7 +137,7 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
 
 int run_render(RenderOptions o) {
   o.raster.shading = o.shading;
-  o.raster.progress = true;
+
   io::LoadStats load;
   scene::Scene scene;
   if (o.scene_path.empty()) {

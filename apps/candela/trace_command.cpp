@@ -154,7 +154,7 @@ light::GiSettings gi_settings_from(const TraceOptions& o, int threads) {
   g.photon.gather_rays = o.gather;
   g.photon.max_radius = o.photon_radius;
   g.light_pick = o.light_pick == "uniform" ? light::LightPick::Uniform : light::LightPick::Power;
-  g.progress = true;
+
   return g;
 }
 
@@ -266,7 +266,7 @@ int run_gi(const scene::Scene& scene, const TraceOptions& o, const std::string& 
       st.photons_global = frame->photons->global.size(),
       st.photons_caustic = frame->photons->caustic.size();
     light::GiSettings pass = g;
-    pass.progress = false;
+
     const uint32_t batch = static_cast<uint32_t>(std::max(4, o.spp));
     Stopwatch sw, since_write;
     while (sw.milliseconds() < budget * 1e3) {
@@ -356,7 +356,7 @@ int run_trace(const scene::Scene& scene, const TraceOptions& o, const std::strin
   if (o.renderer == "path" || o.renderer == "photon")
     return run_gi(scene, o, output_png, stats, threads, width, height);
   trace::TraceSettings s = settings_from(o, threads);
-  s.progress = true;
+
   trace::TraceImage image;
   auto result = trace::render_trace(scene, s, width, height, image);
   if (!result) {

@@ -29,6 +29,24 @@ Result<bool> write_png(const std::string& path, const Image8& image) {
   return true;
 }
 
+Result<bool> write_jpeg(const std::string& path, const Image8& image, int quality) {
+  if (image.width <= 0 || image.height <= 0 || image.width > kMaxImageSize ||
+      image.height > kMaxImageSize)
+    return Error{path, 0,
+                 "cannot write a " + std::to_string(image.width) + "x" +
+                     std::to_string(image.height) + " image"};
+  if (image.channels != 1 && image.channels != 3)
+    return Error{path, 0,
+                 "JPEG holds grey or RGB, not " + std::to_string(image.channels) + " channels"};
+  if (quality < 1 || quality > 100) return Error{path, 0, "JPEG quality must be 1 to 100"};
+  if (image.pixels.size() != size_t(image.width) * image.height * image.channels)
+    return Error{path, 0, "pixel buffer size does not match width * height * channels"};
+  if (!stbi_write_jpg(path.c_str(), image.width, image.height, image.channels, image.pixels.data(),
+                      quality))
+    return Error{path, 0, "cannot write JPEG (unwritable folder or disk full?)"};
+  return true;
+}
+
 Result<Image8> read_png(const std::string& path, int channels) {
   if (channels != 0 && channels != 1 && channels != 3 && channels != 4)
     return Error{path, 0, "unsupported channel count " + std::to_string(channels)};

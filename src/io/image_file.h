@@ -14,5 +14,7 @@ Result<Image8> read_png(const std::string& path, int channels = 0);
 
 // Writes an 8-bit PNG. Errors name the file (unwritable folder, bad size).
 Result<bool> write_png(const std::string& path, const Image8& image);
+// Writes a baseline JPEG (grey or RGB) at quality 1..100. Errors as write_png.
+Result<bool> write_jpeg(const std::string& path, const Image8& image, int quality = 95);
 
 }  // namespace candela::io

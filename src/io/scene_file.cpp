@@ -196,11 +196,12 @@ Result<bool> parse_image(Context& c, const Json& j) {
 }
 
 // camera.opencv (docs/cameras.md): {"fx", "fy", "cx", "cy", "skew"?, "width", "height"} and
-// either "world_to_camera" (4x4, row-major: 4 rows of 4 numbers) or "R" (3 rows of 3) and "t".
+// either "world_to_camera" (4x4, row-major: 4 rows of 4 numbers) or "R" (3 rows of 3) and "t"
+// (3 numbers: rows == 1 reads a flat list of cols numbers).
 Result<std::vector<float>> numbers_at(const Json& v, const std::string& path, size_t rows,
                                       size_t cols) {
   std::vector<float> out;
-  if (!v.is_array() || v.size() != rows)
+  if (!v.is_array() || (rows > 1 && v.size() != rows))
     return fail(path, "expected " + std::to_string(rows) + " rows");
   for (size_t r = 0; r < rows; ++r) {
     const Json& row = rows == 1 ? v : v[r];

@@ -50,7 +50,15 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray r
   float prev_pdf = 0;
   Vec3 prev_p;
   ++counts.camera;
+  PathEvent* e = nullptr;
+  const auto end = [&](const char* why) {
+    if (e) e->end = why;
+  };
   for (int depth = 0;; ++depth) {
+    if (settings.events) {
+      e = &settings.events->emplace_back();
+      e->depth = depth, e->ray = ray, e->beta = beta;
+    }
     trace::SurfaceHit h;
     if (!find_surface(s, ray, cone, &rng, h, counts.alpha)) {
       if (g.lights.environment) {
@@ -58,7 +66,9 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray r
         const float mis =
             specular ? 1.0f : power_heuristic(prev_pdf, environment_light_pdf(g.lights, w));
         L += beta * escaped_radiance(g.lights, w) * mis;
+        if (e) e->emitted = beta * escaped_radiance(g.lights, w) * mis;
       }
+      end("escaped");
       break;
     }
     const trace::SceneHit& hit = h.hit;
@@ -66,6 +76,10 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray r
     const trace::SurfaceShading sh = trace::shade_surface(s, sp, ray.d, cone.at(h.distance));
     const scene::Material& m = s.scene->materials[sp.material];
     const Vec3 wo = -normalize(ray.d);
+    if (e) {
+      e->hit = true, e->instance = hit.instance, e->triangle = hit.triangle, e->t = hit.t;
+      e->material = sp.material;
+    }
     if (const uint32_t a = g.lights.area_of_instance[hit.instance]; a != trace::kNoHit) {
       const Color le = area_emission(g.lights.area[a], sp.ng, wo);
       if (max_component(le) > 0) {
@@ -73,15 +87,30 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray r
             specular ? 1.0f
                      : power_heuristic(prev_pdf, light_pdf(g.lights, a, prev_p, sp.p, sp.ng));
         L += beta * le * w;
+        if (e) e->emitted = beta * le * w;
       }
     }
-    if (depth >= settings.max_depth) break;
+    if (depth >= settings.max_depth) {
+      end("max depth");
+      break;
+    }
     const Bsdf b = make_bsdf(m, sh.spec, sh.base, sp.ng, sh.ns, wo);
-    if (b.black()) break;
-    if (settings.nee && b.has_smooth()) L += beta * direct_light(g, sp, b, wo, rng, counts, true);
+    if (b.black()) {
+      end("black BSDF");
+      break;
+    }
+    if (settings.nee && b.has_smooth()) {
+      const Color d = beta * direct_light(g, sp, b, wo, rng, counts, true);
+      L += d;
+      if (e) e->direct = d;
+    }
     const float ul = rng.next(), u1 = rng.next(), u2 = rng.next();
     const std::optional<BsdfSample> bs = bsdf_sample(b, wo, ul, u1, u2);
-    if (!bs) break;
+    if (!bs) {
+      end("no BSDF sample");
+      break;
+    }
+    if (e) e->sampled = true, e->wi = bs->wi, e->pdf = bs->pdf, e->delta = bs->delta;
     beta = beta * bs->weight;
     specular = bs->delta || !settings.nee;
     prev_pdf = bs->pdf;
@@ -91,7 +120,10 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray r
     ray.t_max = trace::kInfinity;
     cone = bs->delta ? trace::continue_cone(cone, h.distance) : trace::RayCone{};
     ++counts.bounce;
-    if (depth + 1 >= settings.rr_depth && !survive_russian_roulette(beta, rng)) break;
+    if (depth + 1 >= settings.rr_depth && !survive_russian_roulette(beta, rng)) {
+      end("Russian roulette");
+      break;
+    }
   }
   if (!is_finite(L)) {
     ++counts.nonfinite;

@@ -14,6 +14,7 @@
 // textures are not applied to area lights: they emit the material's emissive colour.
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include "core/rng.h"
 #include "light/light_sampler.h"
@@ -37,10 +38,28 @@ inline bool survive_russian_roulette(Color& beta, SampleRng& rng) {
 
 namespace candela::light {
 
+// --debug-pixel: one record per path vertex (and one for the escape), in path order.
+struct PathEvent {
+  int depth = 0;
+  bool hit = false;  // false: the ray escaped and read the environment
+  trace::Ray ray;
+  uint32_t instance = trace::kNoHit, triangle = trace::kNoHit;
+  float t = 0;
+  scene::MaterialId material = 0;
+  Color beta;     // the path throughput arriving here
+  Color emitted;  // emission (escaped: environment) added here, weighted
+  Color direct;   // light sampled here (path: next-event estimation; photon: direct + maps)
+  bool sampled = false, delta = false;  // the next direction: sampled, from a delta lobe
+  Vec3 wi;
+  float pdf = 0;
+  const char* end = "";  // why the path ended here, "" when it went on
+};
+
 struct PathSettings {
   int max_depth = 16;
   int rr_depth = 3;
   bool nee = true;  // false: BSDF sampling alone finds the lights (to measure what NEE buys)
+  std::vector<PathEvent>* events = nullptr;  // when set, every vertex appends its record
 };
 
 struct PathCounts {

@@ -117,18 +117,30 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
   const trace::TraceScene& s = *g.trace;
   Color L, beta{1, 1, 1};
   ++counts.camera;
+  PathEvent* e = nullptr;  // --debug-pixel's record of this vertex
   for (int depth = 0; depth <= path.max_depth; ++depth) {
+    if (path.events) {
+      e = &path.events->emplace_back();
+      e->depth = depth, e->ray = ray, e->beta = beta;
+    }
     trace::SurfaceHit h;
     if (!find_surface(s, ray, cone, &rng, h, counts.alpha)) {
       L += beta * escaped_radiance(g.lights, normalize(ray.d));
+      if (e) e->emitted = beta * escaped_radiance(g.lights, normalize(ray.d)), e->end = "escaped";
       break;
     }
     const trace::SurfacePoint sp = trace::surface_point(s, h.segment, h.hit);
     const trace::SurfaceShading sh = trace::shade_surface(s, sp, ray.d, cone.at(h.distance));
     const scene::Material& m = s.scene->materials[sp.material];
     const Vec3 wo = -normalize(ray.d);
-    if (const uint32_t a = g.lights.area_of_instance[h.hit.instance]; a != trace::kNoHit)
+    if (e) {
+      e->hit = true, e->instance = h.hit.instance, e->triangle = h.hit.triangle, e->t = h.hit.t;
+      e->material = sp.material;
+    }
+    if (const uint32_t a = g.lights.area_of_instance[h.hit.instance]; a != trace::kNoHit) {
       L += beta * area_emission(g.lights.area[a], sp.ng, wo);
+      if (e) e->emitted = beta * area_emission(g.lights.area[a], sp.ng, wo);
+    }
     const Bsdf b = make_bsdf(m, sh.spec, sh.base, sp.ng, sh.ns, wo);
     cone = trace::continue_cone(cone, h.distance);  // used only if a delta lobe continues the path
     if (b.black()) break;
@@ -175,6 +187,7 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
         }
       }
       L += beta * here;
+      if (e) e->direct = beta * here;
       // Delta lobes of a mixed material continue the camera path; smooth ones were gathered.
       if (p_smooth >= 1) break;
       const float ul = p_smooth + rng.next() * (1 - p_smooth);

@@ -79,6 +79,12 @@ Result<RadiositySolution> solve_radiosity(const scene::Scene& scene, const Radio
       if (p > best_power) best_power = p, best = i;
     }
     if (!(unshot > st.threshold * stats.emitted_power) || best_power <= 0) break;
+    // Done: the shot budget or the unshot power's way from all of the emission to the threshold.
+    const double towards = (1 - unshot / stats.emitted_power) / (1 - double(st.threshold));
+    if (!report(st.progress,
+                std::clamp(std::max(double(stats.shots) / double(max_shots), towards), 0.0, 1.0),
+                "radiosity"))
+      return Error{"", 0, "cancelled"};
     stats.ms_shoot += shoot_clock.milliseconds();
     Stopwatch ff_clock;
     hemicube_form_factors(pm, uint32_t(best), *cube, F);
@@ -124,6 +130,7 @@ Result<RadiositySolution> solve_radiosity(const scene::Scene& scene, const Radio
       patches_out->area[i] = pm.patches[i].area, patches_out->emission[i] = pm.patches[i].emission;
   }
   RadiositySolution sol = to_vertices(pm, shown);
+  report(st.progress, 1, "radiosity");
   if (stats_out) *stats_out = stats;
   return sol;
 }

@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/progress.h"
 #include "core/result.h"
 #include "scene/scene.h"
 #include "trace/render.h"
@@ -31,6 +32,7 @@ struct RadiositySettings {
   size_t max_shots = 0;            // 0: 50 x the patch count
   bool ambient = false;            // add the ambient term to the displayed radiosity
   int threads = 0;                 // threads for the hemicube faces (0: all cores)
+  Progress* progress = nullptr;    // told how far the solve is (shots, unshot power); can cancel
 };
 
 struct RadiosityStats {

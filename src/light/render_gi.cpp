@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cstdio>
 #include <string>
 
 #include "color/color_space.h"
@@ -61,7 +60,8 @@ Result<std::unique_ptr<GiFrame>> prepare_gi(const scene::Scene& scene, const GiS
   if (settings.path.max_depth < 0 || settings.path.max_depth > trace::kMaxTraceDepth)
     return Error{"", 0,
                  "--max-depth must be between 0 and " + std::to_string(trace::kMaxTraceDepth)};
-  auto camera = trace::make_camera_rays(scene.camera, width, height);
+  auto camera =
+      trace::make_camera_rays(settings.camera ? *settings.camera : scene.camera, width, height);
   if (!camera) return camera.error();
   auto frame = std::make_unique<GiFrame>();
   GiFrame& f = *frame;
@@ -75,12 +75,31 @@ Result<std::unique_ptr<GiFrame>> prepare_gi(const scene::Scene& scene, const GiS
   f.scene.lights = build_light_set(f.trace, settings.light_pick);
   f.ms_build = sw.milliseconds();
   if (settings.method == GiMethod::Photon) {
+    if (!report(settings.progress, 0, "photons")) return Error{"", 0, "cancelled"};
     Stopwatch ps;
     f.photons = std::make_unique<PhotonMaps>(
         build_photon_maps(f.scene, settings.photon, settings.path, settings.seed, executor));
     f.ms_photons = ps.milliseconds();
+    if (!report(settings.progress, 1, "photons")) return Error{"", 0, "cancelled"};
   }
   return frame;
+}
+
+Color gi_sample(const GiFrame& f, const GiSettings& settings, const trace::CameraCone& camera_cone,
+                uint32_t x, uint32_t y, uint32_t index, PathCounts& counts) {
+  SampleRng rng = SampleRng::make(x, y, index, settings.seed ^ kPathSalt);
+  // Positions from the pixel's scrambled Sobol points, numbered across passes.
+  Vec2 off = sobol_pixel_sample(x, y, index, settings.seed);
+  off = settings.filter == trace::PixelFilter::Tent
+            ? Vec2{trace::sample_tent(off.x), trace::sample_tent(off.y)}
+            : Vec2{off.x - 0.5f, off.y - 0.5f};
+  const trace::Ray ray = trace::camera_ray(f.camera, static_cast<float>(x) + 0.5f + off.x,
+                                           static_cast<float>(y) + 0.5f + off.y);
+  const trace::RayCone cone = trace::camera_ray_cone(camera_cone, ray);
+  return settings.method == GiMethod::Photon
+             ? photon_radiance(f.scene, *f.photons, settings.photon, settings.path, ray, cone, rng,
+                               counts)
+             : path_radiance(f.scene, settings.path, ray, cone, rng, counts);
 }
 
 PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t count,
@@ -100,6 +119,7 @@ PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t
   const trace::CameraCone camera_cone = trace::make_camera_cone(f.camera);
   executor.parallel_for(tiles, 1, [&](size_t begin, size_t end) {
     for (size_t t = begin; t < end; ++t) {
+      if (cancelled(settings.progress)) return;
       PathCounts& counts = tile_counts[t];
       const int x0 = static_cast<int>(t % tiles_x) * trace::kTraceTile;
       const int r0 = static_cast<int>(t / tiles_x) * trace::kTraceTile;
@@ -110,19 +130,7 @@ PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t
           Color sum;
           double sum_sq = 0;
           for (uint32_t i = 0; i < count; ++i) {
-            SampleRng rng = SampleRng::make(ux, uy, first + i, settings.seed ^ kPathSalt);
-            // Positions from the pixel's scrambled Sobol points, numbered across passes.
-            Vec2 off = sobol_pixel_sample(ux, uy, first + i, settings.seed);
-            off = settings.filter == trace::PixelFilter::Tent
-                      ? Vec2{trace::sample_tent(off.x), trace::sample_tent(off.y)}
-                      : Vec2{off.x - 0.5f, off.y - 0.5f};
-            const trace::Ray ray = trace::camera_ray(f.camera, static_cast<float>(x) + 0.5f + off.x,
-                                                     static_cast<float>(y) + 0.5f + off.y);
-            const trace::RayCone cone = trace::camera_ray_cone(camera_cone, ray);
-            const Color c = settings.method == GiMethod::Photon
-                                ? photon_radiance(f.scene, *f.photons, settings.photon,
-                                                  settings.path, ray, cone, rng, counts)
-                                : path_radiance(f.scene, settings.path, ray, cone, rng, counts);
+            const Color c = gi_sample(f, settings, camera_cone, ux, uy, first + i, counts);
             sum += c;
             const double l = luminance(c);
             sum_sq += l * l;
@@ -132,12 +140,10 @@ PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t
           acc.sum_sq[idx] += sum_sq;
         }
       }
-      const size_t n = ++done;
-      if (settings.progress && tiles >= 64 && n % (tiles / 20) == 0)
-        std::fprintf(stderr, "\rgi: %3zu%%", n * 100 / tiles);
+      report(settings.progress, double(++done) / double(tiles),
+             settings.method == GiMethod::Photon ? "photon" : "path");
     }
   });
-  if (settings.progress && tiles >= 64) std::fprintf(stderr, "\rgi: 100%%\n");
   acc.samples += count;
   PathCounts total;
   for (const PathCounts& c : tile_counts) total.add(c);
@@ -164,6 +170,7 @@ Result<GiStats> render_gi(const scene::Scene& scene, const GiSettings& settings,
   acc = GiAccumulator{};
   Stopwatch sw;
   stats.rays = render_gi_pass(*frame, settings, static_cast<uint32_t>(settings.spp), acc, executor);
+  if (cancelled(settings.progress)) return Error{"", 0, "cancelled"};
   stats.ms_render = sw.milliseconds();
   stats.samples = static_cast<uint64_t>(settings.spp) * static_cast<uint64_t>(width) *
                   static_cast<uint64_t>(height);

@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/progress.h"
 #include "core/result.h"
 #include "light/path.h"
 #include "parallel/parallel_for.h"
@@ -40,7 +41,10 @@ struct GiSettings {
   PhotonSettings photon;
   trace::AccelKind accel = trace::AccelKind::Bvh;
   LightPick light_pick = LightPick::Power;  // Uniform: for comparisons (--light-pick)
-  bool progress = false;
+  // Told the fraction of the pass's tiles done (stage "path" or "photon"; "photons" around
+  // the photon maps); can cancel, after which a pass skips its remaining tiles.
+  Progress* progress = nullptr;
+  const scene::Camera* camera = nullptr;  // when set, traced from instead of scene.camera
 };
 
 struct GiAccumulator {
@@ -86,6 +90,11 @@ Result<std::unique_ptr<GiFrame>> prepare_gi(const scene::Scene& scene, const GiS
 // Adds `count` samples per pixel, numbered from acc.samples, to acc (allocated on first use).
 PathCounts render_gi_pass(const GiFrame& frame, const GiSettings& settings, uint32_t count,
                           GiAccumulator& acc, parallel::Executor& executor);
+// Sample `index` of window pixel (x, y) (y up), as a pass takes it: what --debug-pixel replays
+// with settings.path.events set.
+Color gi_sample(const GiFrame& frame, const GiSettings& settings,
+                const trace::CameraCone& camera_cone, uint32_t x, uint32_t y, uint32_t index,
+                PathCounts& counts);
 // One-shot: prepare, settings.spp samples per pixel, image = the mean.
 Result<GiStats> render_gi(const scene::Scene& scene, const GiSettings& settings, int width,
                           int height, trace::TraceImage& image, GiAccumulator* acc = nullptr);

@@ -1,25 +1,27 @@
 // Executor: a tbb::task_arena of a fixed size; simple_partitioner so chunks follow `grain`.
+// No tbb::global_control: it sets a limit for the whole process (the smallest one alive wins),
+// so one render on one thread would cap every other TBB user of a host program. An arena asks
+// for its threads from TBB's shared pool, which has one worker per core: more threads than
+// cores are not granted, and threads() says so.
 #include "parallel/parallel_for.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
+
 namespace candela::parallel {
 
 struct Executor::Arena {
-  // Lets an arena have more threads than cores (TBB caps workers at the core count otherwise),
-  // so "--threads 7" on two cores really runs seven.
-  tbb::global_control allow;
   tbb::task_arena arena;
-  explicit Arena(int n)
-      : allow(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(n)), arena(n) {}
+  explicit Arena(int n) : arena(n) {}
 };
 
 Executor::Executor(int threads)
-    : threads_(threads > 0 ? threads : tbb::info::default_concurrency()),
+    : threads_(threads > 0 ? std::min(threads, tbb::info::default_concurrency())
+                           : tbb::info::default_concurrency()),
       arena_(std::make_unique<Arena>(threads_)) {}
 
 Executor::~Executor() = default;

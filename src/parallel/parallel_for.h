@@ -1,7 +1,8 @@
 // Parallel loops over index ranges, on a fixed number of threads (oneTBB underneath).
 // Work is split into chunks; which thread runs a chunk is unspecified, so callers write results
 // to per-index slots and never depend on order: that keeps every picture bit-identical for any
-// thread count.
+// thread count. Each Executor is its own tbb::task_arena: nothing it does limits or changes
+// other users of TBB in the same process.
 #pragma once
 #include <cstddef>
 #include <functional>
@@ -11,7 +12,7 @@ namespace candela::parallel {
 
 class Executor {
  public:
-  // threads <= 0: one per core.
+  // threads <= 0: one per core; more than the cores (TBB's pool) are not granted.
   explicit Executor(int threads = 0);
   ~Executor();
   Executor(const Executor&) = delete;

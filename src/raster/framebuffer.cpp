@@ -58,6 +58,7 @@ Result<Framebuffer> make_framebuffer(int width, int height, bool count_overdraw,
       if (aovs & kAovUv) a.uv[c].resize(n);
     if (aovs & kAovObjectId) a.object_id.resize(n);
     if (aovs & kAovMaterialId) a.material_id.resize(n);
+    if (aovs & kAovTriangleId) a.triangle_id.resize(n);
   } catch (const std::bad_alloc&) {
     return Error{"", 0,
                  "image buffers of " + std::to_string(width) + "x" + std::to_string(height) +
@@ -81,6 +82,7 @@ void clear(Framebuffer& fb, Color background, float depth) {
     std::fill(v.begin(), v.end(), typename std::decay_t<decltype(v)>::value_type{});
   };
   zero(a.depth), zero(a.distance), zero(a.mask), zero(a.object_id), zero(a.material_id);
+  zero(a.triangle_id);
   for (int c = 0; c < 3; ++c) zero(a.normal_world[c]), zero(a.normal_view[c]), zero(a.albedo[c]);
   zero(a.uv[0]), zero(a.uv[1]);
 }

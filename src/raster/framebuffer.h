@@ -26,13 +26,14 @@ enum AovBit : uint32_t {
   kAovMask = 1u << 6,         // coverage: 1 opaque surface, alpha of blended ones, 0 background
   kAovAlbedo = 1u << 7,       // base colour times colour texture, linear
   kAovUv = 1u << 8,           // texture coordinates (u, v)
+  kAovTriangleId = 1u << 9,   // index of the triangle in its mesh + 1; 0 on background
 };
 
 struct AovBuffers {
   uint32_t enabled = 0;  // AovBit mask
   std::vector<float> depth, distance, mask;
   std::vector<float> normal_world[3], normal_view[3], albedo[3], uv[2];
-  std::vector<uint32_t> object_id, material_id;
+  std::vector<uint32_t> object_id, material_id, triangle_id;
 };
 
 struct Framebuffer {

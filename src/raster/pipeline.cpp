@@ -5,7 +5,6 @@
 #include "raster/pipeline.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <numeric>
 #include <utility>
 
@@ -57,7 +56,7 @@ class FrameRenderer {
 
   // Classifies, orients, sets up and bins one window-space triangle.
   void emit(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c, uint32_t draw,
-            bool two_sided, int num_varyings, bool blend) {
+            uint32_t primitive, bool two_sided, int num_varyings, bool blend) {
     const FaceResult face = classify_face(a, b, c, settings_.cull, settings_.front_face, two_sided);
     if (face == FaceResult::Degenerate) {
       ++stats_.triangles_degenerate;
@@ -80,6 +79,7 @@ class FrameRenderer {
       return;
     }
     t.draw = draw;
+    t.primitive = primitive;
     if (const int at = ctx.draws[draw].layout.position; at >= 0 && wants_exact_depth_) {
       const auto p = [&](const WindowVertex& v) {
         return Vec3{v.var[at], v.var[at + 1], v.var[at + 2]};
@@ -90,6 +90,12 @@ class FrameRenderer {
     }
     t.front_facing = face == FaceResult::Front;
     ++stats_.triangles_rasterized;
+    if (settings_.debug && covers(t, settings_.debug->x, settings_.debug->y)) {
+      const DrawState& d = ctx.draws[draw];
+      settings_.debug->covering.push_back(
+          {d.node, d.material_index, primitive,
+           eval_plane(t.z, t, settings_.debug->x, settings_.debug->y), t.front_facing, blend});
+    }
     if (deferred || painter()) {
       (deferred ? transparent_keys_ : depth_keys_).push_back(a.z + b.z + c.z);
       return;
@@ -207,7 +213,8 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   FrameMemory& mem = memory ? *memory : local_memory;
   Stopwatch total;
   RasterStats stats;
-  const auto cam = scene::camera_matrices(scene.camera, float(fb.width) / float(fb.height));
+  const scene::Camera& camera = settings.camera ? *settings.camera : scene.camera;
+  const auto cam = scene::camera_matrices(camera, float(fb.width) / float(fb.height));
   if (!cam) return cam.error();
   if (scene.materials.empty())
     return Error{"", 0, "scene has no materials (index 0 is the default)"};
@@ -225,7 +232,7 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   const scene::FlattenResult flat = scene::flatten(scene);
   const Frustum frustum = frustum_planes(cam->clip_from_world);
   const Viewport viewport{fb.width, fb.height};
-  const bool ortho = scene.camera.projection == scene::Projection::Orthographic;
+  const bool ortho = camera.projection == scene::Projection::Orthographic;
 
   std::vector<DrawState> draws;
   draws.reserve(flat.instances.size());
@@ -236,20 +243,14 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   frame.ctx.depth_func = frame.painter() ? DepthFunc::Always : settings.depth_func;
   frame.ctx.depth_write = !frame.painter();
   frame.ctx.world_from_view = inverse(cam->view_from_world).value_or(Mat4{});
-  frame.ctx.view_ray_scale = {1.0f / cam->clip_from_view.m[0][0],
-                              1.0f / cam->clip_from_view.m[1][1]};
-  frame.ctx.orthographic = ortho;
+  frame.ctx.view_rays = scene::make_view_rays(cam->clip_from_view, ortho);
   frame.wants_exact_depth_ = (fb.aov.enabled & (kAovDepth | kAovDistance)) != 0;
 
   TransformedVertices& tv = mem.vertices;
-  Stopwatch progress_clock;
-  double next_progress = 1.0;
   for (size_t inst_index = 0; inst_index < flat.instances.size(); ++inst_index) {
     const scene::Instance& inst = flat.instances[inst_index];
-    if (settings.progress && total.seconds() > next_progress) {
-      std::fprintf(stderr, "\rraster: instance %zu / %zu", inst_index, flat.instances.size());
-      next_progress = total.seconds() + 0.5;
-    }
+    if (!report(settings.progress, double(inst_index) / double(flat.instances.size()), "raster"))
+      return Error{"", 0, "cancelled"};
     const scene::Mesh& mesh = scene.meshes[inst.mesh];
     ++stats.instances;
     const Sphere local = bounding_sphere(scene::mesh_bounds(mesh));
@@ -318,6 +319,7 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
     WindowVertex win[kMaxClippedVertices];
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
       ++stats.triangles_submitted;
+      const auto primitive = static_cast<uint32_t>(t / 3);
       const uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
       if (i0 >= nvert || i1 >= nvert || i2 >= nvert || !is_finite(tv.clip[i0].pos) ||
           !is_finite(tv.clip[i1].pos) || !is_finite(tv.clip[i2].pos)) {
@@ -344,10 +346,10 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
         if (flat_shaded) {
           win[0] = tv.window[i0], win[1] = tv.window[i1], win[2] = tv.window[i2];
           for (int k = 0; k < 3; ++k) set_face(win[k].var);
-          frame.emit(win[0], win[1], win[2], draw_index, two_sided, nv, draw.blend);
+          frame.emit(win[0], win[1], win[2], draw_index, primitive, two_sided, nv, draw.blend);
         } else {
-          frame.emit(tv.window[i0], tv.window[i1], tv.window[i2], draw_index, two_sided, nv,
-                     draw.blend);
+          frame.emit(tv.window[i0], tv.window[i1], tv.window[i2], draw_index, primitive, two_sided,
+                     nv, draw.blend);
         }
         continue;
       }
@@ -368,7 +370,7 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
       }
       stats.triangles_from_clipping += static_cast<size_t>(poly.count - 2);
       for (int k = 1; k + 1 < poly.count; ++k)
-        frame.emit(win[0], win[k], win[k + 1], draw_index, two_sided, nv, draw.blend);
+        frame.emit(win[0], win[k], win[k + 1], draw_index, primitive, two_sided, nv, draw.blend);
     }
     stats.ms_geometry += sw_geometry.milliseconds() - (stats.ms_raster - raster_before);
   }
@@ -379,7 +381,7 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
     const WireframeStats w = draw_wireframe(scene, *cam, fb, true, settings.edge_color);
     stats.edges_drawn = w.edges, stats.edge_pixels = w.pixels;
   }
-  if (settings.progress && total.seconds() > 1.0) std::fprintf(stderr, "\rraster: done%30s\n", "");
+  report(settings.progress, 1.0, "raster");
   stats.ms_total = total.milliseconds();
   return stats;
 }

@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/progress.h"
 #include "core/result.h"
 #include "raster/framebuffer.h"
 #include "raster/geometry/cull.h"
@@ -25,6 +26,20 @@ enum class HiddenSurface : uint8_t { ZBuffer, Painter };
 // surfaces, depth-tested against them (the visible edges).
 enum class EdgeMode : uint8_t { None, Wireframe, Overlay };
 
+// --debug-pixel: the set-up triangles whose coverage includes one pixel's centre, in submission
+// order (what the depth test then sees, nearest not yet decided), with their window depth there.
+struct CoveringTriangle {
+  scene::NodeId node = 0;
+  scene::MaterialId material = 0;
+  uint32_t primitive = 0;  // index in its mesh
+  float window_z = 0;
+  bool front_facing = true, blended = false;
+};
+struct DebugPixel {
+  int x = 0, y = 0;  // window pixel (y up)
+  std::vector<CoveringTriangle> covering;
+};
+
 struct RasterSettings {
   int threads = 0;  // 0: all cores
   RasterizerKind rasterizer = RasterizerKind::Tiled;
@@ -35,8 +50,10 @@ struct RasterSettings {
   std::optional<scene::ShadingMode> shading;  // overrides every material's shading frequency
   EdgeMode edges = EdgeMode::None;
   Color edge_color{1, 1, 1};
-  bool count_overdraw = false;  // count fragments per pixel (watertightness tests, --overdraw)
-  bool progress = false;        // progress on stderr for long renders
+  bool count_overdraw = false;   // count fragments per pixel (watertightness tests, --overdraw)
+  Progress* progress = nullptr;  // told the fraction of instances drawn; can cancel
+  const scene::Camera* camera = nullptr;  // when set, drawn from instead of scene.camera
+  DebugPixel* debug = nullptr;            // when set, records the triangles covering its pixel
 };
 
 struct RasterStats {
@@ -62,7 +79,8 @@ struct RasterStats {
 struct FrameMemory;  // frame_memory.h
 
 // Renders scene into fb (which sets the size; the scene's image size is the caller's business)
-// and returns the stats, or an error for a bad camera. `memory`, when given, is reused across
+// and returns the stats, or an error for a bad camera (or "cancelled" when settings.progress
+// was cancelled). `memory`, when given, is reused across
 // calls; without it the buffers are allocated for this frame alone.
 Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& settings,
                            Framebuffer& fb, FrameMemory* memory = nullptr);

@@ -49,6 +49,27 @@ Mat4 orthographic(float height, float aspect, float near, float far) {
   return m;
 }
 
+Mat4 orthographic(const OrthoWindow& w, float near, float far) {
+  Mat4 m;
+  m.m[0][0] = 2.0f / (w.right - w.left);
+  m.m[0][3] = -(w.right + w.left) / (w.right - w.left);
+  m.m[1][1] = 2.0f / (w.top - w.bottom);
+  m.m[1][3] = -(w.top + w.bottom) / (w.top - w.bottom);
+  m.m[2][2] = -2.0f / (far - near);
+  m.m[2][3] = -(far + near) / (far - near);
+  return m;
+}
+
+ViewRays make_view_rays(const Mat4& p, bool orthographic) {
+  ViewRays r;
+  r.inv_p00 = 1.0f / p.m[0][0];
+  r.inv_p11 = 1.0f / p.m[1][1];
+  r.p01 = p.m[0][1], r.p02 = p.m[0][2], r.p03 = p.m[0][3];
+  r.p12 = p.m[1][2], r.p13 = p.m[1][3];
+  r.orthographic = orthographic;
+  return r;
+}
+
 Mat4 opencv_projection(const OpenCvCamera& cv, float near, float far) {
   // clip = (x_ndc, y_ndc) * w with w = Z = -z_view; x_window = (x_ndc + 1) W / 2 must equal
   // u + 0.5 = fx X/Z + skew Y/Z + cx + 0.5 with X = x_view, Y = -y_view; likewise for y.
@@ -123,6 +144,12 @@ Result<CameraMatrices> camera_matrices(const Camera& c, float aspect) {
     if (!(c.fov_y_deg > 0 && c.fov_y_deg < 180))
       return Error{"", 0, "camera: fov_y must be between 0 and 180 degrees"};
     proj = perspective(c.fov_y_deg, aspect, c.near, c.far);
+  } else if (c.ortho_window) {
+    const OrthoWindow& w = *c.ortho_window;
+    if (!(std::isfinite(w.left) && std::isfinite(w.right) && std::isfinite(w.bottom) &&
+          std::isfinite(w.top) && w.left < w.right && w.bottom < w.top))
+      return Error{"", 0, "camera: the orthographic window needs left < right and bottom < top"};
+    proj = orthographic(w, c.near, c.far);
   } else {
     if (!(std::isfinite(c.ortho_height) && c.ortho_height > 0))
       return Error{"", 0, "camera: ortho_height must be positive"};

@@ -30,6 +30,8 @@ Mat4 opencv_view_from_world(const OpenCvCamera& cam);
 // not finite or whose last row is not (0, 0, 0, 1), or whose rotation part is singular.
 Result<bool> set_opencv(Camera& camera, const OpenCvCamera& cv);
 
+Mat4 orthographic(const OrthoWindow& window, float near, float far);  // glOrtho
+
 struct CameraMatrices {
   Mat4 view_from_world;
   Mat4 clip_from_view;
@@ -40,5 +42,32 @@ struct CameraMatrices {
 // the OpenCV intrinsics and extrinsics give the matrices (aspect is then width / height of the
 // OpenCV image; rendering at another size scales the picture).
 Result<CameraMatrices> camera_matrices(const Camera& camera, float aspect);
+
+// Rays through window positions: the inverse of a projection's x and y rows, the one rule by
+// which every renderer turns a pixel into a view-space ray (the ray tracers' camera rays, the
+// rasterizer's exact AOV depths), so that off-centre principal points, skew and off-centre
+// orthographic windows mean the same everywhere. For NDC (x, y): a perspective ray leaves the
+// eye (origin 0) along (X, Y, -1); an orthographic ray leaves the plane z = 0 at (X, Y, 0)
+// along (0, 0, -1), where clip_from_view maps the point (X, Y, z0) (z0 = -1, resp. 0) to (x, y).
+struct ViewRays {
+  float inv_p00 = 1, inv_p11 = 1;   // reciprocals of the diagonal
+  float p01 = 0, p02 = 0, p03 = 0;  // the x row's skew, centre offset, translation
+  float p12 = 0, p13 = 0;           // the y row's
+  bool orthographic = false;
+};
+ViewRays make_view_rays(const Mat4& clip_from_view, bool orthographic);
+
+inline void view_ray(const ViewRays& r, float ndc_x, float ndc_y, Vec3& origin, Vec3& direction) {
+  const float z0 = r.orthographic ? 0.0f : -1.0f;
+  const float y = (ndc_y - r.p12 * z0 - r.p13) * r.inv_p11;
+  const float x = (ndc_x - r.p01 * y - r.p02 * z0 - r.p03) * r.inv_p00;
+  if (r.orthographic) {
+    origin = {x, y, 0};
+    direction = {0, 0, -1};
+  } else {
+    origin = {0, 0, 0};
+    direction = {x, y, -1};
+  }
+}
 
 }  // namespace candela::scene

@@ -143,6 +143,12 @@ struct OpenCvCamera {
   Mat4 camera_from_world;
 };
 
+// An orthographic view volume's window in view space, as glOrtho's left, right, bottom, top
+// (any position, so off-centre views work); replaces ortho_height and the aspect ratio.
+struct OrthoWindow {
+  float left = -1, right = 1, bottom = -1, top = 1;
+};
+
 struct Camera {
   Vec3 eye{0, 0, 5};
   Vec3 target{0, 0, 0};
@@ -150,6 +156,7 @@ struct Camera {
   Projection projection = Projection::Perspective;
   float fov_y_deg = 45;    // perspective: vertical field of view
   float ortho_height = 2;  // orthographic: height of the view volume in world units
+  std::optional<OrthoWindow> ortho_window;  // orthographic: when set, the window itself
   float near = 0.1f;
   float far = 100.0f;
   // When set, replaces eye/target/up/fov in camera_matrices (eye, target, up and fov_y_deg are

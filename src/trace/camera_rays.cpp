@@ -1,9 +1,7 @@
 // Primary rays: the inverse of the rasterizer's projection (see camera_rays.h). NDC
-// x = 2 wx / W - 1 and y = 2 wy / H - 1 map back to view space through the projection's own
-// diagonal entries, then to world space through the inverse of view_from_world.
+// x = 2 wx / W - 1 and y = 2 wy / H - 1 map back to a view-space ray through scene::view_ray,
+// then to world space through the inverse of view_from_world.
 #include "trace/camera_rays.h"
-
-#include "scene/camera.h"
 
 namespace candela::trace {
 
@@ -15,16 +13,14 @@ Result<CameraRays> make_camera_rays(const scene::Camera& camera, int width, int 
   // exactly (a general inverse loses accuracy, or refuses, at huge scene scales).
   CameraRays c;
   const Mat4& v = m->view_from_world;
+  c.view_from_world = v;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) c.world_from_view.m[i][j] = v.m[j][i];
   c.world_from_view.m[0][3] = camera.eye.x;
   c.world_from_view.m[1][3] = camera.eye.y;
   c.world_from_view.m[2][3] = camera.eye.z;
-  c.x_scale = 1.0f / m->clip_from_view.m[0][0];
-  c.y_scale = 1.0f / m->clip_from_view.m[1][1];
-  c.near = camera.near;
-  c.far = camera.far;
   c.orthographic = camera.projection == scene::Projection::Orthographic;
+  c.rays = scene::make_view_rays(m->clip_from_view, c.orthographic);
   c.width = static_cast<float>(width);
   c.height = static_cast<float>(height);
   return c;
@@ -32,17 +28,12 @@ Result<CameraRays> make_camera_rays(const scene::Camera& camera, int width, int 
 
 Ray camera_ray(const CameraRays& c, float wx, float wy) {
   const float nx = 2 * wx / c.width - 1, ny = 2 * wy / c.height - 1;
+  Vec3 o, d;
+  scene::view_ray(c.rays, nx, ny, o, d);
   Ray r;
-  if (c.orthographic) {
-    r.o = transform_point(c.world_from_view, {nx * c.x_scale, ny * c.y_scale, -c.near});
-    r.d = normalize(transform_vector(c.world_from_view, {0, 0, -1}));
-    r.t_max = c.far - c.near;
-  } else {
-    const Vec3 d_view{nx * c.x_scale, ny * c.y_scale, -1};
-    r.o = transform_point(c.world_from_view, d_view * c.near);
-    r.d = normalize(transform_vector(c.world_from_view, d_view));
-    r.t_max = (c.far - c.near) * length(d_view);
-  }
+  r.o = transform_point(c.world_from_view, o);
+  r.d = normalize(transform_vector(c.world_from_view, d));
+  r.t_max = kInfinity;
   return r;
 }
 

@@ -13,10 +13,10 @@ constexpr float kMinCos = 1e-6f;
 CameraCone make_camera_cone(const CameraRays& c) {
   CameraCone cone;
   if (c.orthographic) {
-    cone.ortho_width = 2 * c.y_scale / c.height;  // ortho_height / image height
+    cone.ortho_width = 2 * c.rays.inv_p11 / c.height;  // the window's height / image height
     return cone;
   }
-  cone.spread = std::atan(2 * c.y_scale / c.height);
+  cone.spread = std::atan(2 * c.rays.inv_p11 / c.height);
   cone.eye = {c.world_from_view.m[0][3], c.world_from_view.m[1][3], c.world_from_view.m[2][3]};
   return cone;
 }

@@ -31,8 +31,8 @@ struct CameraCone {
 };
 CameraCone make_camera_cone(const CameraRays& c);
 
-// The cone of camera ray r: the width the pixel has where r starts (on the near plane, at
-// |r.o - eye| from the cone's apex).
+// The cone of camera ray r: the width the pixel has where r starts (at |r.o - eye| from the
+// cone's apex: 0 for rays from the eye).
 inline RayCone camera_ray_cone(const CameraCone& c, const Ray& r) {
   if (c.spread == 0) return {c.ortho_width, 0};
   return {c.spread * length(r.o - c.eye), c.spread};

@@ -3,7 +3,6 @@
 #include "trace/render.h"
 
 #include <atomic>
-#include <cstdio>
 #include <string>
 
 #include "core/fixed.h"
@@ -13,8 +12,9 @@
 
 namespace candela::trace {
 
-Result<TraceStats> render_trace(const scene::Scene& scene, const TraceSettings& settings, int width,
-                                int height, TraceImage& image) {
+namespace {
+
+Result<bool> check_settings(const TraceSettings& settings, int width, int height) {
   if (width < 1 || height < 1 || width > kMaxImageSize || height > kMaxImageSize)
     return Error{"", 0,
                  "image size " + std::to_string(width) + "x" + std::to_string(height) +
@@ -23,18 +23,52 @@ Result<TraceStats> render_trace(const scene::Scene& scene, const TraceSettings& 
     return Error{"", 0, "--spp must be between 1 and " + std::to_string(kMaxSpp)};
   if (settings.max_depth < 0 || settings.max_depth > kMaxTraceDepth)
     return Error{"", 0, "--max-depth must be between 0 and " + std::to_string(kMaxTraceDepth)};
-  auto camera = make_camera_rays(scene.camera, width, height);
-  if (!camera) return camera.error();
+  return true;
+}
 
+}  // namespace
+
+Result<TraceStats> render_trace(const scene::Scene& scene, const TraceSettings& settings, int width,
+                                int height, TraceImage& image) {
+  if (auto ok = check_settings(settings, width, height); !ok) return ok.error();
+  if (auto camera =
+          make_camera_rays(settings.camera ? *settings.camera : scene.camera, width, height);
+      !camera)
+    return camera.error();
   parallel::Executor executor(settings.threads);
-  TraceStats stats;
-  stats.threads = executor.threads();
   Stopwatch build_time;
   auto ts = build_trace_scene(scene, settings.accel, settings.tessellate, executor);
   if (!ts) return ts.error();
-  stats.ms_build = build_time.milliseconds();
-  stats.build = ts->stats;
+  const double ms_build = build_time.milliseconds();
+  auto stats = render_trace(*ts, settings, width, height, image, executor);
+  if (stats) stats->ms_build = ms_build, stats->build = ts->stats;
+  return stats;
+}
 
+Color trace_pixel(const TraceScene& ts, const CameraRays& camera, const CameraCone& cone,
+                  const TraceSettings& settings, const WhittedSettings& ws, int x, int y,
+                  RayCounts& counts, WhittedScratch& scratch) {
+  const uint32_t spp = static_cast<uint32_t>(settings.spp);
+  Color sum;
+  for (uint32_t i = 0; i < spp; ++i) {
+    const Vec2 off = pixel_sample_offset(static_cast<uint32_t>(x), static_cast<uint32_t>(y), i, spp,
+                                         settings.seed, settings.filter);
+    const Ray ray = camera_ray(camera, static_cast<float>(x) + 0.5f + off.x,
+                               static_cast<float>(y) + 0.5f + off.y);
+    ++counts.primary;
+    sum += whitted_radiance(ts, ws, ray, camera_ray_cone(cone, ray), 0, 1.0f, counts, scratch);
+  }
+  return sum;
+}
+
+Result<TraceStats> render_trace(const TraceScene& ts, const TraceSettings& settings, int width,
+                                int height, TraceImage& image, parallel::Executor& executor) {
+  if (auto ok = check_settings(settings, width, height); !ok) return ok.error();
+  auto camera =
+      make_camera_rays(settings.camera ? *settings.camera : ts.scene->camera, width, height);
+  if (!camera) return camera.error();
+  TraceStats stats;
+  stats.threads = executor.threads();
   image.width = width;
   image.height = height;
   image.pixels.assign(size_t(width) * height, Color{});
@@ -44,38 +78,26 @@ Result<TraceStats> render_trace(const scene::Scene& scene, const TraceSettings& 
   std::vector<RayCounts> tile_counts(tiles);
   const WhittedSettings ws{settings.max_depth, settings.min_weight};
   const CameraCone cone = make_camera_cone(*camera);
-  const uint32_t spp = static_cast<uint32_t>(settings.spp);
-  const float inv_spp = 1.0f / static_cast<float>(spp);
+  const float inv_spp = 1.0f / static_cast<float>(settings.spp);
   std::atomic<size_t> done{0};
   Stopwatch render_time;
   executor.parallel_for(tiles, 1, [&](size_t begin, size_t end) {
     WhittedScratch scratch;
     for (size_t t = begin; t < end; ++t) {
+      if (cancelled(settings.progress)) return;
       RayCounts& counts = tile_counts[t];
       const int x0 = static_cast<int>(t % tiles_x) * kTraceTile;
       const int r0 = static_cast<int>(t / tiles_x) * kTraceTile;
       for (int row = r0; row < std::min(r0 + kTraceTile, height); ++row) {
         const int y = height - 1 - row;  // window y is up, rows run down
-        for (int x = x0; x < std::min(x0 + kTraceTile, width); ++x) {
-          Color sum;
-          for (uint32_t i = 0; i < spp; ++i) {
-            const Vec2 off = pixel_sample_offset(static_cast<uint32_t>(x), static_cast<uint32_t>(y),
-                                                 i, spp, settings.seed, settings.filter);
-            const Ray ray = camera_ray(*camera, static_cast<float>(x) + 0.5f + off.x,
-                                       static_cast<float>(y) + 0.5f + off.y);
-            ++counts.primary;
-            sum += whitted_radiance(*ts, ws, ray, camera_ray_cone(cone, ray), 0, 1.0f, counts,
-                                    scratch);
-          }
-          image.pixels[size_t(row) * width + x] = sum * inv_spp;
-        }
+        for (int x = x0; x < std::min(x0 + kTraceTile, width); ++x)
+          image.pixels[size_t(row) * width + x] =
+              trace_pixel(ts, *camera, cone, settings, ws, x, y, counts, scratch) * inv_spp;
       }
-      const size_t n = ++done;
-      if (settings.progress && tiles >= 64 && n % (tiles / 20) == 0)
-        std::fprintf(stderr, "\rtrace: %3zu%%", n * 100 / tiles);
+      report(settings.progress, double(++done) / double(tiles), "whitted");
     }
   });
-  if (settings.progress && tiles >= 64) std::fprintf(stderr, "\rtrace: 100%%\n");
+  if (cancelled(settings.progress)) return Error{"", 0, "cancelled"};
   stats.ms_render = render_time.milliseconds();
   for (const RayCounts& c : tile_counts) stats.rays.add(c);
   return stats;

@@ -9,9 +9,12 @@
 #include <vector>
 
 #include "core/image.h"
+#include "core/progress.h"
 #include "core/result.h"
 #include "scene/scene.h"
+#include "trace/camera_rays.h"
 #include "trace/pixel_samples.h"
+#include "trace/ray_cone.h"
 #include "trace/trace_scene.h"
 #include "trace/whitted.h"
 
@@ -28,8 +31,9 @@ struct TraceSettings {
   int max_depth = 8;
   float min_weight = 1.0f / 256;
   AccelKind accel = AccelKind::Bvh;
-  bool tessellate = false;  // intersect the triangles of spheres, planes and cubes
-  bool progress = false;    // progress on stderr
+  bool tessellate = false;                // intersect the triangles of spheres, planes and cubes
+  Progress* progress = nullptr;           // told the fraction of tiles done; can cancel
+  const scene::Camera* camera = nullptr;  // when set, traced from instead of scene.camera
 };
 
 struct TraceImage {
@@ -47,9 +51,20 @@ struct TraceStats {
 };
 
 // Errors: a bad camera, a size out of range, spp or max_depth out of range, an index of
-// refraction of 0 or below.
+// refraction of 0 or below; "cancelled" when settings.progress was.
 Result<TraceStats> render_trace(const scene::Scene& scene, const TraceSettings& settings, int width,
                                 int height, TraceImage& image);
+// The same on a scene already prepared by build_trace_scene (with settings.accel and
+// tessellate), on the caller's threads: for callers that ask more of the same scene (AOVs).
+// stats.build and ms_build are left to the caller.
+Result<TraceStats> render_trace(const TraceScene& scene, const TraceSettings& settings, int width,
+                                int height, TraceImage& image, parallel::Executor& executor);
+
+// The sum of window pixel (x, y)'s settings.spp samples (y up), as the frame loop takes them:
+// what --debug-pixel replays with ws.events set.
+Color trace_pixel(const TraceScene& scene, const CameraRays& camera, const CameraCone& cone,
+                  const TraceSettings& settings, const WhittedSettings& ws, int x, int y,
+                  RayCounts& counts, WhittedScratch& scratch);
 
 // Linear colour to 8-bit sRGB, top row first (as the rasterizer's output).
 Image8 to_srgb8(const TraceImage& image);

@@ -81,6 +81,7 @@ Result<TraceScene> build_trace_scene(const scene::Scene& sc, AccelKind accel, bo
     ti.object_from_world = *inv;
     ti.normal_from_object = normal_matrix(inst.world_from_object);
     ti.mesh = inst.mesh;
+    ti.node = inst.node;
     ti.material = inst.material < sc.materials.size() ? inst.material : 0;
     {
       const scene::Material& mat = sc.materials[ti.material];

@@ -22,6 +22,7 @@ struct TraceInstance {
   Mat4 world_from_object, object_from_world, normal_from_object;
   scene::MeshId mesh = 0;
   scene::MaterialId material = 0;
+  scene::NodeId node = 0;   // the scene node drawing it (the object_id AOV)
   uint32_t accel = kNoHit;  // index into TraceScene::meshes; kNoHit for an analytic shape
   scene::AnalyticShape shape;
   // Decided once from the material at build time, so untextured hits and opaque shadow rays

@@ -49,8 +49,18 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
                        const RayCone& cone, int depth, float weight, RayCounts& counts,
                        WhittedScratch& scratch, int layer) {
   ++counts.depth[static_cast<size_t>(depth)];
+  size_t event = 0;
+  if (settings.events) {
+    event = settings.events->size();
+    WhittedEvent& e = settings.events->emplace_back();
+    e.depth = depth, e.layer = layer, e.weight = weight, e.ray = ray;
+    e.lights_total = s.lights.size();
+  }
   SurfaceHit h;
-  if (!find_surface(s, ray, cone, nullptr, h, counts.alpha)) return s.scene->image.background;
+  if (!find_surface(s, ray, cone, nullptr, h, counts.alpha)) {
+    if (settings.events) (*settings.events)[event].radiance = s.scene->image.background;
+    return s.scene->image.background;
+  }
   const SceneHit& hit = h.hit;
   const SurfacePoint sp = surface_point(s, h.segment, hit);
   const SurfaceShading sh = shade_surface(s, sp, ray.d, cone.at(h.distance));
@@ -69,12 +79,14 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
   const RayCone out_cone = continue_cone(cone, h.distance);
 
   Color result;
+  size_t lights_seen = 0;
   if (m.shading == scene::ShadingMode::Unlit) {
     result = base;
   } else {
     if (scratch.visible.size() <= static_cast<size_t>(depth)) scratch.visible.resize(depth + 1);
     std::vector<shading::ShadingLight>& lights = scratch.visible[static_cast<size_t>(depth)];
     visible_lights(s, sp, ng, ns, lights, counts);
+    lights_seen = lights.size();
     const Color ambient = s.scene->ambient_light;
     if (kt < 1)
       result =
@@ -128,6 +140,15 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
   if (!is_finite(result)) {
     ++counts.nonfinite;
     result = {};
+  }
+  if (settings.events) {
+    WhittedEvent& e = (*settings.events)[event];
+    e.hit = true, e.instance = hit.instance, e.triangle = hit.triangle, e.t = hit.t;
+    e.material = sp.material, e.front = front, e.normal = ng;
+    e.base = base, e.emission = sh.emission;
+    e.alpha = sh.alpha, e.reflectivity = kr, e.transparency = kt;
+    e.lights_visible = lights_seen;
+    e.radiance = result;
   }
   return result;
 }

@@ -26,9 +26,28 @@ namespace candela::trace {
 
 constexpr int kMaxTraceDepth = 64;  // the largest --max-depth accepted
 
+// --debug-pixel: one record per call of whitted_radiance, in call order (a ray's record comes
+// before those of the rays it spawns), filled in when the call returns.
+struct WhittedEvent {
+  int depth = 0, layer = 0;
+  float weight = 1;
+  Ray ray;
+  bool hit = false;
+  uint32_t instance = kNoHit, triangle = kNoHit;
+  float t = 0;
+  scene::MaterialId material = 0;
+  bool front = true;
+  Vec3 normal;  // geometric, on the side the ray came from
+  Color base, emission;
+  float alpha = 1, reflectivity = 0, transparency = 0;
+  size_t lights_visible = 0, lights_total = 0;
+  Color radiance;  // what the call returned
+};
+
 struct WhittedSettings {
   int max_depth = 8;
   float min_weight = 1.0f / 256;
+  std::vector<WhittedEvent>* events = nullptr;  // when set, every call appends its record
 };
 
 struct RayCounts {

@@ -48,6 +48,10 @@ double fraction_differing(const Image8& a, const Image8& b, int tol) {
 
 }  // namespace
 
+// Every point of a camera ray between the near and far planes projects onto the ray's pixel;
+// rays leave the eye (orthographic: the plane through the eye, along the view direction) and
+// are not bounded by near and far, which only set the rasterizer's depth range (docs/cameras.md).
+// Before, rays started on the near plane and ended on the far one.
 TEST(CameraRays, ProjectOntoTheirPixelsLikeTheRasterizer) {
   for (auto proj : {scene::Projection::Perspective, scene::Projection::Orthographic}) {
     scene::Camera cam;
@@ -59,20 +63,26 @@ TEST(CameraRays, ProjectOntoTheirPixelsLikeTheRasterizer) {
     ASSERT_TRUE(rays.ok());
     auto m = scene::camera_matrices(cam, float(w) / h);
     ASSERT_TRUE(m.ok());
+    const Vec3 forward = normalize(cam.target - cam.eye);
     for (float wx : {0.5f, 10.5f, 63.5f})
       for (float wy : {0.5f, 20.5f, 35.5f}) {
         const Ray r = camera_ray(*rays, wx, wy);
-        for (float t : {0.0f, 0.5f * r.t_max, r.t_max}) {
-          const Vec3 p = r.o + r.d * t;
+        EXPECT_EQ(r.t_max, kInfinity);
+        if (proj == scene::Projection::Perspective) {
+          EXPECT_NEAR(length(r.o - cam.eye), 0, 1e-5f);
+        } else {
+          EXPECT_NEAR(dot(r.o - cam.eye, forward), 0, 1e-5f);  // on the eye's plane
+          EXPECT_NEAR(dot(r.d, forward), 1, 1e-6f);
+        }
+        // Points at view depths near, midway and far: on the pixel, at those depths.
+        for (float depth : {cam.near, (cam.near + cam.far) / 2, cam.far}) {
+          const Vec3 p = r.o + r.d * (depth / dot(r.d, forward));
           const Vec4 c = m->clip_from_world * Vec4{p.x, p.y, p.z, 1};
           EXPECT_NEAR((c.x / c.w + 1) * 0.5f * w, wx, 2e-3f);
           EXPECT_NEAR((c.y / c.w + 1) * 0.5f * h, wy, 2e-3f);
+          const float expected_z = depth == cam.near ? -1.0f : depth == cam.far ? 1.0f : c.z / c.w;
+          EXPECT_NEAR(c.z / c.w, expected_z, 1e-3f);
         }
-        const Vec3 pn = r.o, pf = r.o + r.d * r.t_max;
-        const Vec4 cn = m->clip_from_world * Vec4{pn.x, pn.y, pn.z, 1};
-        const Vec4 cf = m->clip_from_world * Vec4{pf.x, pf.y, pf.z, 1};
-        EXPECT_NEAR(cn.z / cn.w, -1.0f, 1e-4f);  // starts on the near plane
-        EXPECT_NEAR(cf.z / cf.w, 1.0f, 1e-3f);   // ends on the far plane
       }
   }
 }

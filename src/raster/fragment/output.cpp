@@ -46,16 +46,17 @@ struct PixelWriter {
   }
 
   // The opaque surface at slot i: labels and geometry for the AOVs (layout has what they need).
-  // The view-space point where pixel (x, y)'s ray meets the triangle's plane.
-  Vec3 exact_view_point(int x, int y) const {
+  // The view-space point where pixel (x, y)'s ray meets the triangle's plane, and its distance
+  // along the ray (from the eye, or from the eye's plane when orthographic).
+  Vec3 exact_view_point(int x, int y, float& distance) const {
     const Framebuffer& fb = *ctx.fb;
     const float nx = (static_cast<float>(x) + 0.5f) / static_cast<float>(fb.width) * 2 - 1;
     const float ny = (static_cast<float>(y) + 0.5f) / static_cast<float>(fb.height) * 2 - 1;
-    const Vec3 across{nx * ctx.view_ray_scale.x, ny * ctx.view_ray_scale.y, 0};
-    const Vec3 o = ctx.orthographic ? across : Vec3{};
-    const Vec3 d = ctx.orthographic ? Vec3{0, 0, -1} : across + Vec3{0, 0, -1};
+    Vec3 o, d;
+    scene::view_ray(ctx.view_rays, nx, ny, o, d);
     const Vec3& n = interp.t.view_normal;
     const float s = (interp.t.view_d - dot(n, o)) / dot(n, d);
+    distance = s * length(d);
     return o + d * s;
   }
 
@@ -64,9 +65,10 @@ struct PixelWriter {
     const VaryingLayout& l = draw.layout;
     if (l.position >= 0) {
       if (!a.depth.empty() || !a.distance.empty()) {
-        const Vec3 p = exact_view_point(x, y);
+        float distance;
+        const Vec3 p = exact_view_point(x, y, distance);
         if (!a.depth.empty()) a.depth[i] = -p.z;
-        if (!a.distance.empty()) a.distance[i] = length(p);
+        if (!a.distance.empty()) a.distance[i] = distance;
       }
       if (l.normal >= 0 && (!a.normal_view[0].empty() || !a.normal_world[0].empty())) {
         Vec3 n = normalize(Vec3{var[l.normal], var[l.normal + 1], var[l.normal + 2]});
@@ -80,6 +82,7 @@ struct PixelWriter {
     }
     if (!a.object_id.empty()) a.object_id[i] = draw.node + 1;
     if (!a.material_id.empty()) a.material_id[i] = draw.material_index + 1;
+    if (!a.triangle_id.empty()) a.triangle_id[i] = interp.t.primitive + 1;
     if (!a.mask.empty()) a.mask[i] = 1;
     if (!a.albedo[0].empty() && l.base >= 0) {
       a.albedo[0][i] = var[l.base] * tint.x;

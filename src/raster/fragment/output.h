@@ -12,6 +12,7 @@
 #include "raster/rasterize/multisample.h"
 #include "raster/rasterize/scan.h"
 #include "raster/rasterize/scanline.h"
+#include "scene/camera.h"
 #include "shading/phong.h"
 
 namespace candela::raster {
@@ -24,10 +25,9 @@ struct FragmentContext {
   DepthFunc depth_func = DepthFunc::Less;
   bool depth_write = true;
   Mat4 world_from_view;  // for world-space normals in the AOVs
-  // Pixel rays in view space for exact AOV depths: at NDC (x, y) the ray is
-  // (x * sx, y * sy, -1) from the eye (perspective) or (0, 0, -1) from (x * sx, y * sy, 0).
-  Vec2 view_ray_scale{1, 1};
-  bool orthographic = false;
+  // Pixel rays in view space for exact AOV depths and distances (scene::view_ray: the ray
+  // tracers' camera rays, so both agree for any principal point, skew or window).
+  scene::ViewRays view_rays;
 };
 
 struct FragmentCounters {

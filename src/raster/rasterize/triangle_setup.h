@@ -49,7 +49,8 @@ struct TriangleSetup {
   // sub-pixel snapping that moves the rasterized triangle by up to 1/512 pixel.
   Vec3 view_normal;
   float view_d = 0;
-  uint32_t draw = 0;  // which draw call (material, shading) it belongs to
+  uint32_t draw = 0;       // which draw call (material, shading) it belongs to
+  uint32_t primitive = 0;  // the triangle's index in its mesh (the triangle_id AOV)
   uint8_t num_varyings = 0;
   bool front_facing = true;  // false: a back face kept (two-sided or cull none)
   bool affine = false;       // equal inv_w (bit-exact) at all three vertices

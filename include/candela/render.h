@@ -1,0 +1,100 @@
+// render(scene, options) -> Frame, for every renderer: the rasterizer (Raster), Whitted ray
+// tracing, path tracing, photon mapping and radiosity. One RenderOptions for all; the fields
+// a renderer does not use are ignored (unused_options names them, for front ends that warn).
+// Thread-safe: renders of different scenes, or of one const scene, may run at once. Each
+// render runs on its own TBB task arena of `threads` threads and changes nothing process-wide.
+// Throws candela::Exception for bad options or scenes, candela::Cancelled when the progress
+// callback asked to stop.
+#pragma once
+#include <candela/camera.h>
+#include <candela/export.h>
+#include <candela/frame.h>
+#include <candela/progress.h>
+#include <candela/scene.h>
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace candela {
+
+enum class Antialias : uint8_t { None, Msaa2, Msaa4, Msaa8, Ssaa2, Ssaa3, Ssaa4 };
+enum class Cull : uint8_t { Back, Front, None };
+enum class FrontFace : uint8_t { CounterClockwise, Clockwise };
+enum class Rasterizer : uint8_t { Tiled, Scanline };
+enum class DepthFunc : uint8_t { Less, LessEqual, Greater, GreaterEqual, Equal, Always };
+enum class HiddenSurface : uint8_t { ZBuffer, Painter };
+enum class Edges : uint8_t { None, Wireframe, Overlay };
+enum class PixelFilter : uint8_t { Box, Tent };
+enum class Accel : uint8_t { Bvh, Grid, None };
+enum class LightPick : uint8_t { Power, Uniform };
+
+struct RasterOptions {
+  Cull cull = Cull::Back;
+  FrontFace front_face = FrontFace::CounterClockwise;
+  Rasterizer rasterizer = Rasterizer::Tiled;
+  DepthFunc depth_func = DepthFunc::Less;
+  HiddenSurface hidden_surface = HiddenSurface::ZBuffer;
+  std::optional<Shading> shading;  // overrides every material's
+  Edges edges = Edges::None;
+};
+
+// The ray tracers (whitted, path, photon).
+struct TraceOptions {
+  PixelFilter filter = PixelFilter::Box;
+  float min_weight = 1.0f / 256;  // whitted: path weight below which recursion stops
+  Accel accel = Accel::Bvh;
+  bool tessellate = false;  // whitted: intersect the triangles of built-in shapes, not the shapes
+  LightPick light_pick = LightPick::Power;  // path, photon
+};
+
+struct PhotonOptions {
+  int global_photons = 200000, caustic_photons = 200000;
+  int k_nearest = 100;
+  float max_radius = 0;  // 0: 5% of the scene's radius
+  int gather_rays = 1;   // final-gather rays per sample (0: show the global map)
+};
+
+struct RadiosityOptions {
+  float max_patch_area = 0.0005f;  // world units^2
+  int hemicube_res = 128;
+  float threshold = 0.05f;                   // stop below this fraction of the emitted power unshot
+  size_t max_shots = 0;                      // 0: 50 x the patch count
+  bool ambient = false;                      // add the ambient term (unshot energy) for display
+  std::string load_solution, save_solution;  // files of a solved radiosity (skip / keep the solve)
+};
+
+struct RenderOptions {
+  Renderer renderer = Renderer::Raster;
+  int width = 0, height = 0;              // 0: the scene's size (an OpenCV camera's own image size)
+  std::optional<Camera> camera;           // unset: the scene's camera
+  int spp = 0;                            // samples per pixel; 0: 1 (whitted), 16 (path, photon)
+  uint64_t seed = 0;                      // of the ray tracers' sample positions and paths
+  int threads = 0;                        // 0: all cores; the picture is the same for any count
+  Antialias antialias = Antialias::None;  // raster (the ray tracers sample with spp)
+  std::vector<Aov> aovs;
+  ToneMapping tone;          // of Frame::to_srgb8 (colour stays linear)
+  int max_depth = -1;        // bounces; -1: 8 (whitted), 16 (path, photon)
+  double time_budget_s = 0;  // path, photon: > 0 renders passes of spp until it runs out
+  ProgressCallback progress;
+  // Path and photon with a time budget: called with the frame so far after a pass, at most
+  // every preview_interval_s (e.g. to write the picture as it improves).
+  std::function<void(const Frame&)> preview;
+  double preview_interval_s = 10;
+  RasterOptions raster;
+  TraceOptions trace;
+  PhotonOptions photon;
+  RadiosityOptions radiosity;
+};
+
+CANDELA_API Frame render(const Scene& scene, const RenderOptions& options);
+
+// Names ("spp", "antialias", "raster.cull", "photon", ...) of the options set away from their
+// defaults that `options.renderer` does not use.
+CANDELA_API std::vector<std::string> unused_options(const RenderOptions& options);
+
+CANDELA_API const char* renderer_name(Renderer renderer);  // "raster", "whitted", ...
+CANDELA_API std::optional<Renderer> parse_renderer(const std::string& name);
+
+}  // namespace candela

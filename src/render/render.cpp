@@ -1,0 +1,176 @@
+// render(scene, options) (candela/render.h): resolve the options into a Job (size, camera,
+// AOVs, progress), dispatch to the renderer, time it.
+#include <candela/render.h>
+
+#include <cmath>
+
+#include "core/fixed.h"
+#include "core/timer.h"
+#include "render/convert.h"
+#include "render/errors.h"
+#include "render/job.h"
+#include "render/scene_impl.h"
+
+namespace candela {
+namespace {
+
+using api::raise;
+
+struct RendererName {
+  Renderer renderer;
+  const char* name;
+};
+constexpr RendererName kRenderers[] = {{Renderer::Raster, "raster"},
+                                       {Renderer::Whitted, "whitted"},
+                                       {Renderer::Path, "path"},
+                                       {Renderer::Photon, "photon"},
+                                       {Renderer::Radiosity, "radiosity"}};
+
+// The size a render gets: the options', else the OpenCV camera's own, else the scene's; one of
+// width and height given keeps the default's aspect for the other.
+void resolve_size(const RenderOptions& o, const scene::Scene& s, const scene::Camera& cam, int& w,
+                  int& h) {
+  if (o.width < 0 || o.height < 0)
+    raise("image size " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+          " is negative");
+  int dw = s.image.width, dh = s.image.height;
+  if (cam.opencv) dw = cam.opencv->width, dh = cam.opencv->height;
+  w = o.width, h = o.height;
+  if (w == 0 && h == 0)
+    w = dw, h = dh;
+  else if (w == 0 && dh > 0)
+    w = std::max(1, int(std::lround(double(h) * dw / dh)));
+  else if (h == 0 && dw > 0)
+    h = std::max(1, int(std::lround(double(w) * dh / dw)));
+  if (w < 1 || h < 1)
+    raise("image size " + std::to_string(w) + "x" + std::to_string(h) + " is empty");
+  if (w > kMaxImageSize || h > kMaxImageSize)
+    raise("image size " + std::to_string(w) + "x" + std::to_string(h) + " exceeds the maximum of " +
+          std::to_string(kMaxImageSize) + " pixels per side");
+}
+
+}  // namespace
+
+const char* renderer_name(Renderer r) {
+  for (const RendererName& n : kRenderers)
+    if (n.renderer == r) return n.name;
+  return "?";
+}
+
+std::optional<Renderer> parse_renderer(const std::string& name) {
+  for (const RendererName& n : kRenderers)
+    if (name == n.name) return n.renderer;
+  return std::nullopt;
+}
+
+std::vector<std::string> unused_options(const RenderOptions& o) {
+  const RenderOptions d;
+  const Renderer r = o.renderer;
+  const bool raster = r == Renderer::Raster, whitted = r == Renderer::Whitted;
+  const bool gi = r == Renderer::Path || r == Renderer::Photon;
+  const bool rays = whitted || gi;
+  std::vector<std::string> out;
+  const auto add = [&](bool unused, bool changed, const char* name) {
+    if (unused && changed) out.push_back(name);
+  };
+  add(!rays, o.spp != d.spp, "spp");
+  add(!rays, o.seed != d.seed, "seed");
+  add(!rays, o.max_depth != d.max_depth, "max_depth");
+  add(!raster, o.antialias != d.antialias, "antialias");
+  add(!gi, o.time_budget_s != d.time_budget_s, "time_budget_s");
+  add(!gi, bool(o.preview), "preview");
+  const RasterOptions& ra = o.raster;
+  add(!raster, ra.cull != d.raster.cull, "raster.cull");
+  add(!raster, ra.front_face != d.raster.front_face, "raster.front_face");
+  add(!raster, ra.rasterizer != d.raster.rasterizer, "raster.rasterizer");
+  add(!raster, ra.depth_func != d.raster.depth_func, "raster.depth_func");
+  add(!raster, ra.hidden_surface != d.raster.hidden_surface, "raster.hidden_surface");
+  add(!raster, ra.shading.has_value(), "raster.shading");
+  add(!raster, ra.edges != d.raster.edges, "raster.edges");
+  const TraceOptions& t = o.trace;
+  add(!rays, t.filter != d.trace.filter, "trace.filter");
+  add(!whitted, t.min_weight != d.trace.min_weight, "trace.min_weight");
+  add(!rays, t.accel != d.trace.accel, "trace.accel");
+  add(!whitted, t.tessellate != d.trace.tessellate, "trace.tessellate");
+  add(!gi, t.light_pick != d.trace.light_pick, "trace.light_pick");
+  const PhotonOptions& p = o.photon;
+  add(r != Renderer::Photon, p.global_photons != d.photon.global_photons, "photon.global_photons");
+  add(r != Renderer::Photon, p.caustic_photons != d.photon.caustic_photons,
+      "photon.caustic_photons");
+  add(r != Renderer::Photon, p.k_nearest != d.photon.k_nearest, "photon.k_nearest");
+  add(r != Renderer::Photon, p.max_radius != d.photon.max_radius, "photon.max_radius");
+  add(r != Renderer::Photon, p.gather_rays != d.photon.gather_rays, "photon.gather_rays");
+  const RadiosityOptions& q = o.radiosity;
+  const bool rad = r == Renderer::Radiosity;
+  add(!rad, q.max_patch_area != d.radiosity.max_patch_area, "radiosity.max_patch_area");
+  add(!rad, q.hemicube_res != d.radiosity.hemicube_res, "radiosity.hemicube_res");
+  add(!rad, q.threshold != d.radiosity.threshold, "radiosity.threshold");
+  add(!rad, q.max_shots != d.radiosity.max_shots, "radiosity.max_shots");
+  add(!rad, q.ambient != d.radiosity.ambient, "radiosity.ambient");
+  add(!rad, !q.load_solution.empty(), "radiosity.load_solution");
+  add(!rad, !q.save_solution.empty(), "radiosity.save_solution");
+  return out;
+}
+
+namespace api {
+
+void check(const Result<bool>& result, const Job& job, const char* stage) {
+  if (result) return;
+  if (cancelled(job.progress)) throw Cancelled(stage);
+  raise(result.error());
+}
+
+}  // namespace api
+
+namespace api {
+
+Job resolve(const Scene& scene, const RenderOptions& options, Progress* progress) {
+  const scene::Scene& s = scene.impl().scene;
+  scene::Camera camera = options.camera ? to_internal(*options.camera) : s.camera;
+  int width = 0, height = 0;
+  resolve_size(options, s, camera, width, height);
+  if (options.threads < 0) raise("threads must be 0 (all cores) or more");
+  if (options.spp < 0) raise("spp must be 0 (the renderer's default) or more");
+  if (!(options.time_budget_s >= 0) || !std::isfinite(options.time_budget_s))
+    raise("time_budget_s must be 0 or more");
+  uint32_t aovs = 0;
+  for (Aov a : options.aovs) {
+    if (static_cast<int>(a) >= kAovCount) raise("unknown AOV");
+    aovs |= aov_bit(a);
+  }
+  return Job{s, options, std::move(camera), width, height, aovs, progress};
+}
+
+}  // namespace api
+
+Frame render(const Scene& scene, const RenderOptions& options) {
+  Stopwatch total;
+  Progress progress(options.progress);
+  const api::Job job = api::resolve(scene, options, options.progress ? &progress : nullptr);
+  const int width = job.width, height = job.height;
+  Frame frame;
+  frame.width = width, frame.height = height;
+  frame.renderer = options.renderer;
+  frame.tone = options.tone;
+  switch (options.renderer) {
+    case Renderer::Raster:
+      api::render_raster(job, frame);
+      break;
+    case Renderer::Whitted:
+      api::render_whitted(job, frame);
+      break;
+    case Renderer::Path:
+    case Renderer::Photon:
+      api::render_path_or_photon(job, frame);
+      break;
+    case Renderer::Radiosity:
+      api::render_radiosity(job, frame);
+      break;
+    default:
+      raise("unknown renderer");
+  }
+  frame.stats.ms_total = total.milliseconds();
+  return frame;
+}
+
+}  // namespace candela
