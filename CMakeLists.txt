@@ -120,8 +120,8 @@ file(GLOB app_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/candela/*.cpp)
 add_executable(candela_cli ${app_srcs})
 set_target_properties(candela_cli PROPERTIES OUTPUT_NAME candela
                       INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-target_link_libraries(candela_cli PRIVATE candela_raster candela_light candela_io CLI11::CLI11)
-set(CANDELA_LAYERS "${CANDELA_LAYERS}apps/candela raster light io draw2d\ninclude/candela @public\n")
+target_link_libraries(candela_cli PRIVATE candela::candela CLI11::CLI11)
+set(CANDELA_LAYERS "${CANDELA_LAYERS}apps/candela @public\ninclude/candela @public\n")
 
 if(CANDELA_BENCH)
   add_subdirectory(bench)

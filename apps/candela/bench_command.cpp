@@ -16,7 +16,8 @@ int run_bench_program(const char* argv0, const std::vector<std::string>& args) {
   std::error_code ec;
   fs::path self = fs::read_symlink("/proc/self/exe", ec);
   if (ec) self = fs::absolute(argv0, ec);
-  // Build tree: build/candela beside build/bench/candela-bench; installed: both in bin/.
+  // Build tree: build/candela beside build/bench/candela-bench; installed: both
+  // in bin/.
   fs::path program;
   for (const fs::path& p :
        {self.parent_path() / "candela-bench", self.parent_path() / "bench" / "candela-bench"})

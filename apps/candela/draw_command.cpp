@@ -1,94 +1,47 @@
-// The draw subcommand: load_svg -> render_drawing -> write_png, reporting warnings and counts.
+// The draw subcommand: candela::draw_svg -> candela::write_image, reporting
+// warnings and counts.
 #include "draw_command.h"
 
-#include <cmath>
+#include <candela/candela.h>
+
 #include <cstdio>
 
-#include "core/timer.h"
-#include "draw2d/render_drawing.h"
-#include "io/image_file.h"
-#include "io/svg.h"
+#include "cli_options.h"
 
 namespace candela::app {
 
-CLI::App* add_draw_command(CLI::App& app, DrawOptions& o) {
+CLI::App* add_draw_command(CLI::App& app, DrawCommand& c) {
   auto* cmd = app.add_subcommand("draw", "rasterize an SVG drawing (subset: docs/svg.md) to PNG");
-  cmd->add_option("drawing", o.input, "SVG file")->required();
-  cmd->add_option("-o,--output", o.output, "output PNG")->capture_default_str();
-  cmd->add_option("--width", o.width, "output width (default: the drawing's)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--height", o.height, "output height (default: the drawing's)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_flag("--aliased", o.aliased,
+  cmd->add_option("drawing", c.input, "SVG file")->required();
+  cmd->add_option("-o,--output", c.output, "output PNG")->capture_default_str();
+  add_int(*cmd, "--width", c.width, 1, 16384, "output width (default: the drawing's)");
+  add_int(*cmd, "--height", c.height, 1, 16384, "output height (default: the drawing's)");
+  cmd->add_flag("--aliased", c.aliased,
                 "aliased scanline fill (top-left rule) instead of area coverage");
-  cmd->add_option("--background", o.background,
+  cmd->add_option("--background", c.background,
                   "background colour, e.g. white or #rrggbb (default: transparent)");
-  cmd->add_flag("--stats", o.stats, "print counts and timings");
+  cmd->add_flag("--stats", c.stats, "print counts and timings");
   return cmd;
 }
 
-int run_draw(const DrawOptions& o) {
-  Stopwatch total;
-  io::SvgLoadStats load;
-  auto drawing = io::load_svg(o.input, &load);
-  for (const std::string& w : load.warnings)
-    std::fprintf(stderr, "candela: warning: %s\n", w.c_str());
-  if (load.warnings_dropped)
-    std::fprintf(stderr, "candela: warning: %zu more warnings\n", load.warnings_dropped);
-  if (!drawing) {
-    std::fprintf(stderr, "candela: %s\n", drawing.error().to_string().c_str());
+int run_draw(const DrawCommand& c) {
+  DrawOptions o;
+  o.width = c.width, o.height = c.height;
+  o.antialias = !c.aliased;
+  o.background = c.background;
+  try {
+    const DrawingImage d = draw_svg(c.input, o);
+    for (const std::string& w : d.warnings)
+      std::fprintf(stderr, "candela: warning: %s\n", w.c_str());
+    ImageData im;
+    im.width = d.width, im.height = d.height, im.channels = 4;
+    im.u8 = d.rgba;
+    write_image(c.output, im);
+    if (c.stats) std::fputs(d.report.c_str(), stderr);
+  } catch (const Exception& e) {
+    std::fprintf(stderr, "candela: %s\n", e.what());
     return 1;
   }
-  const double ms_load = total.milliseconds();
-  const scene::Drawing& d = *drawing;
-  int w = 0, h = 0;
-  if (o.width && o.height)
-    w = *o.width, h = *o.height;
-  else if (o.width)
-    w = *o.width, h = std::max(1, int(std::lround(*o.width * d.height / d.width)));
-  else if (o.height)
-    h = *o.height, w = std::max(1, int(std::lround(*o.height * d.width / d.height)));
-  else
-    w = int(std::ceil(std::min(d.width, 1e9))), h = int(std::ceil(std::min(d.height, 1e9)));
-  draw2d::DrawingRenderOptions ro;
-  ro.antialias = !o.aliased;
-  if (!o.background.empty()) {
-    const std::string probe =
-        "<svg xmlns='http://www.w3.org/2000/svg' width='1' height='1'><rect width='1' height='1' "
-        "fill='" +
-        o.background + "'/></svg>";
-    auto bg = io::parse_svg(probe, "--background");
-    if (!bg || bg->items.empty() || !bg->items[0].fill) {
-      std::fprintf(stderr, "candela: --background: cannot read colour '%s'\n",
-                   o.background.c_str());
-      return 1;
-    }
-    ro.background = *bg->items[0].fill;
-  }
-  draw2d::DrawingRenderStats rs;
-  Stopwatch render_time;
-  auto canvas = draw2d::render_drawing(d, w, h, ro, &rs);
-  if (!canvas) {
-    std::fprintf(stderr, "candela: %s: %s\n", o.input.c_str(), canvas.error().message.c_str());
-    return 1;
-  }
-  const double ms_render = render_time.milliseconds();
-  if (auto wr = io::write_png(o.output, draw2d::to_image8(*canvas)); !wr) {
-    std::fprintf(stderr, "candela: %s\n", wr.error().to_string().c_str());
-    return 1;
-  }
-  if (rs.contours_skipped)
-    std::fprintf(stderr,
-                 "candela: warning: %s: %zu contours skipped (non-finite or huge coordinates)\n",
-                 o.input.c_str(), rs.contours_skipped);
-  if (o.stats)
-    std::fprintf(stderr,
-                 "load:   %zu elements, %zu unsupported skipped, %zu shapes skipped, %zu path "
-                 "errors  %8.2f ms\n"
-                 "render: %dx%d, %zu items (%zu fills, %zu strokes), %zu points after flattening  "
-                 "%8.2f ms\n",
-                 load.elements, load.elements_skipped, load.shapes_skipped, load.path_errors,
-                 ms_load, w, h, rs.items, rs.fills, rs.strokes, rs.polyline_points, ms_render);
   return 0;
 }
 

@@ -1,230 +1,277 @@
-// The render subcommand: options -> load -> render (per view) -> write.
+// The render subcommand: options -> candela::Scene::load -> candela::render
+// (per view) -> files.
 #include "render_command.h"
 
-#include <cstdio>
-#include <map>
+#include <unistd.h>
 
-#include "aov_output.h"
-#include "core/timer.h"
-#include "io/image_file.h"
-#include "io/scene_file.h"
-#include "io/views_file.h"
-#include "raster/frame_memory.h"
-#include "raster/supersample.h"
-#include "scene/demo.h"
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "cli_options.h"
+#include "render_output.h"
 
 namespace candela::app {
 namespace {
 
-template <class T>
-std::map<std::string, T> choices(std::initializer_list<std::pair<const std::string, T>> l) {
-  return std::map<std::string, T>(l);
-}
-
-void print_stats(const raster::RasterStats& s, const io::LoadStats& load, int threads) {
-  std::fprintf(
-      stderr,
-      "load:      %zu meshes, %zu triangles, %zu faces dropped, %zu warnings\n"
-      "instances: %zu drawn (%zu inside, %zu intersecting), %zu culled by the frustum\n"
-      "vertex:    %zu vertices                         %8.2f ms\n"
-      "geometry:  %zu triangles submitted               %8.2f ms\n"
-      "           %zu invalid (NaN/inf or bad index), %zu degenerate, %zu back/front culled\n"
-      "           %zu clipped, %zu rejected by clipping, %zu produced by clipping\n"
-      "raster:    %zu triangles set up, %zu tile bins    %8.2f ms (%d threads)\n"
-      "fragment:  %zu covered, %zu failed the depth test, %zu discarded (alpha), %zu shaded\n"
-      "edges:     %zu drawn, %zu pixels\n"
-      "total:     %.2f ms\n",
-      load.meshes_loaded, load.triangles_loaded, load.faces_dropped, load.warnings.size(),
-      s.instances - s.instances_culled, s.instances_inside, s.instances_intersecting,
-      s.instances_culled, s.vertices, s.ms_vertex, s.triangles_submitted, s.ms_geometry,
-      s.triangles_invalid, s.triangles_degenerate, s.triangles_culled, s.triangles_clipped,
-      s.triangles_clip_rejected, s.triangles_from_clipping, s.triangles_rasterized, s.tile_bins,
-      s.ms_raster, threads, s.fragments_covered, s.depth_failures, s.fragments_discarded,
-      s.fragments_shaded, s.edges_drawn, s.edge_pixels, s.ms_total);
-}
-
-int fail(const Error& e) {
-  std::fprintf(stderr, "candela: %s\n", e.to_string().c_str());
+int fail(const Exception& e) {
+  std::fprintf(stderr, "candela: %s\n", e.what());
   return 1;
 }
 
-// out.png -> out_007.png for view 7 of several.
-std::string view_path(const std::string& path, size_t index, size_t count) {
-  if (count <= 1 || path.empty()) return path;
-  char suffix[32];
-  std::snprintf(suffix, sizeof suffix, "_%03zu", index);
-  const size_t dot = path.rfind('.'), slash = path.rfind('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return path + suffix;
-  return path.substr(0, dot) + suffix + path.substr(dot);
+int usage(const std::string& message) {
+  std::fprintf(stderr, "candela: %s\n", message.c_str());
+  return 2;
+}
+
+// Progress on stderr for renders that take more than a second: "\rstage: 42%",
+// a line per stage.
+class ProgressPrinter {
+ public:
+  bool operator()(double fraction, const std::string& stage) {
+    const double s = std::chrono::duration<double>(Clock::now() - start_).count();
+    if (s < 1 && !printing_) return true;
+    if (printing_ && stage != stage_) std::fprintf(stderr, "\n");
+    printing_ = true;
+    stage_ = stage;
+    std::fprintf(stderr, "\r%s: %3d%%", stage.c_str(), int(fraction * 100));
+    return true;
+  }
+  void finish() {
+    if (printing_) std::fprintf(stderr, "\n");
+    printing_ = false;
+    start_ = Clock::now();
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point start_ = Clock::now();
+  bool printing_ = false;
+  std::string stage_;
+};
+
+void print_load(const SceneInfo& info) {
+  std::fprintf(stderr, "load:      %zu meshes, %zu triangles, %zu faces dropped, %zu warnings\n",
+               info.meshes, info.triangles, info.faces_dropped, info.warnings.size());
+}
+
+// The command-line flag of an option named by candela::unused_options ("raster.cull" ->
+// "--cull").
+std::string flag_of(const std::string& api) {
+  static const std::pair<const char*, const char*> kFlags[] = {
+      {"spp", "--spp"},
+      {"seed", "--seed"},
+      {"max_depth", "--max-depth"},
+      {"antialias", "--aa"},
+      {"time_budget_s", "--time"},
+      {"preview", "--write-every"},
+      {"raster.cull", "--cull"},
+      {"raster.front_face", "--front-face"},
+      {"raster.rasterizer", "--rasterizer"},
+      {"raster.depth_func", "--depth-func"},
+      {"raster.hidden_surface", "--hidden-surface"},
+      {"raster.shading", "--shading"},
+      {"raster.edges", "--wireframe/--edges"},
+      {"trace.filter", "--filter"},
+      {"trace.min_weight", "--min-weight"},
+      {"trace.accel", "--accel"},
+      {"trace.tessellate", "--tessellate"},
+      {"trace.light_pick", "--light-pick"},
+      {"photon.global_photons", "--photons"},
+      {"photon.caustic_photons", "--caustic-photons"},
+      {"photon.k_nearest", "--k-nearest"},
+      {"photon.max_radius", "--photon-radius"},
+      {"photon.gather_rays", "--gather"},
+      {"radiosity.max_patch_area", "--patch-area"},
+      {"radiosity.hemicube_res", "--hemicube"},
+      {"radiosity.threshold", "--unshot"},
+      {"radiosity.max_shots", "--max-shots"},
+      {"radiosity.ambient", "--radiosity-ambient"},
+      {"radiosity.load_solution", "--load-radiosity"},
+      {"radiosity.save_solution", "--save-radiosity"}};
+  for (const auto& [name, flag] : kFlags)
+    if (api == name) return flag;
+  return api;
 }
 
 }  // namespace
 
-CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
-  raster::RasterSettings& rs = o.raster;
-  auto* render = app.add_subcommand(
-      "render", "render a scene file (JSON, glTF, OBJ; none: the built-in demo) to PNG");
-  render->add_option("scene", o.scene_path, "scene file; omitted: the built-in demo");
-  render->add_option("-o,--output", o.output, "output PNG")->capture_default_str();
-  render->add_option("--width", o.width, "image width (overrides the scene)")
-      ->check(CLI::PositiveNumber);
-  render->add_option("--height", o.height, "image height (overrides the scene)")
-      ->check(CLI::PositiveNumber);
-  render->add_option("--threads", rs.threads, "worker threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber);
-  render->add_option("--shading", o.shading, "override every material: flat, gouraud, phong, unlit")
-      ->transform(CLI::CheckedTransformer(
-          choices<scene::ShadingMode>({{"flat", scene::ShadingMode::Flat},
-                                       {"gouraud", scene::ShadingMode::Gouraud},
-                                       {"phong", scene::ShadingMode::Phong},
-                                       {"unlit", scene::ShadingMode::Unlit}})));
-  render->add_option("--cull", rs.cull, "face culling: back, front, none")
-      ->transform(
-          CLI::CheckedTransformer(choices<raster::CullMode>({{"back", raster::CullMode::Back},
-                                                             {"front", raster::CullMode::Front},
-                                                             {"none", raster::CullMode::None}})));
-  render->add_option("--front-face", rs.front_face, "winding of front faces: ccw, cw")
-      ->transform(CLI::CheckedTransformer(choices<raster::FrontFace>(
-          {{"ccw", raster::FrontFace::CounterClockwise}, {"cw", raster::FrontFace::Clockwise}})));
-  render
-      ->add_option("--rasterizer", rs.rasterizer,
-                   "tiled (default, parallel) or scanline (reference)")
-      ->transform(CLI::CheckedTransformer(
-          choices<raster::RasterizerKind>({{"tiled", raster::RasterizerKind::Tiled},
-                                           {"scanline", raster::RasterizerKind::Scanline}})));
-  render
-      ->add_option("--depth-func", rs.depth_func,
-                   "depth test: less, lequal, greater, gequal, equal, always")
-      ->transform(CLI::CheckedTransformer(
-          choices<raster::DepthFunc>({{"less", raster::DepthFunc::Less},
-                                      {"lequal", raster::DepthFunc::LessEqual},
-                                      {"greater", raster::DepthFunc::Greater},
-                                      {"gequal", raster::DepthFunc::GreaterEqual},
-                                      {"equal", raster::DepthFunc::Equal},
-                                      {"always", raster::DepthFunc::Always}})));
-  render
-      ->add_option("--hidden-surface", rs.hidden_surface,
-                   "zbuffer (default) or painter (sort, no z-buffer)")
-      ->transform(CLI::CheckedTransformer(
-          choices<raster::HiddenSurface>({{"zbuffer", raster::HiddenSurface::ZBuffer},
-                                          {"painter", raster::HiddenSurface::Painter}})));
-  render->add_option("--aa", o.aa, "anti-aliasing: none, msaa2, msaa4, msaa8, ssaa2, ssaa3, ssaa4")
-      ->check(CLI::IsMember({"none", "msaa2", "msaa4", "msaa8", "ssaa2", "ssaa3", "ssaa4"}))
+CLI::App* add_render_command(CLI::App& app, RenderCommand& c) {
+  RenderOptions& o = c.options;
+  auto* r = app.add_subcommand(
+      "render", "render a scene file (JSON, glTF, OBJ; none: the built-in demo) to an image");
+  r->add_option("scene", c.scene_path, "scene file; omitted: the built-in demo");
+  r->add_option("-o,--output", c.output,
+                std::string("output picture: ") + color_extensions() + " (.exr, .npy: linear)")
       ->capture_default_str();
-  render->add_flag_callback(
-      "--wireframe", [&o] { o.raster.edges = raster::EdgeMode::Wireframe; },
-      "draw every triangle edge as a 3D line instead of the surfaces");
-  render->add_flag_callback(
-      "--edges", [&o] { o.raster.edges = raster::EdgeMode::Overlay; },
-      "draw the visible triangle edges over the shaded surfaces");
-  render->add_option("--depth", o.depth_path, "also write the depth buffer as a grey PNG");
-  render
-      ->add_option("--aov", o.aovs,
-                   "extra outputs: depth, distance, normal, normal_view, id, material_id, mask, "
-                   "albedo, uv, all")
+  add_enum(*r, "--renderer", o.renderer,
+           {{"raster", Renderer::Raster},
+            {"whitted", Renderer::Whitted},
+            {"path", Renderer::Path},
+            {"photon", Renderer::Photon},
+            {"radiosity", Renderer::Radiosity}},
+           "the rasterizer, Whitted ray tracing, path tracing, photon mapping or radiosity "
+           "(progressive refinement, hemicube form factors)",
+           "raster");
+  add_int(*r, "--width", o.width, 1, 16384, "image width (overrides the scene)");
+  add_int(*r, "--height", o.height, 1, 16384, "image height (overrides the scene)");
+  add_int(*r, "--threads", o.threads, 0, 4096,
+          "worker threads, 0: all cores (the picture is the same for any count)");
+  r->add_option("--depth", c.depth_path,
+                "also write the view depth (the depth AOV): .png grey, nearest white (range "
+                "printed), or .npy/.exr floats");
+  r->add_option("--aov", c.aovs,
+                "extra outputs, every renderer: depth, distance, normal, normal_view, object_id "
+                "(or id), triangle_id, material_id, mask, albedo, uv, overdraw, all")
       ->delimiter(',');
-  render->add_option("--aov-out", o.aov_output,
-                     "AOV file: NAME.exr (one layer each) or a prefix for .npy/.png files");
-  render->add_option("--views", o.views_path,
-                     "render every camera of a views file from one loaded scene");
-  render->add_option("--camera", o.camera, "glTF: the camera to use, by name or index");
-  render->add_flag("--allow-outside-paths", o.allow_outside_paths,
-                   "glTF: allow buffer/image URIs outside the file's folder");
-  render->add_flag("--stats", o.stats, "print what every stage did and how long it took");
-  add_trace_options(*render, o.trace);
-  return render;
+  r->add_option("--aov-out", c.aov_output,
+                "AOV file: NAME.exr (one layer each) or a prefix for .npy/.png files");
+  r->add_option("--views", c.views_path,
+                "render every camera of a views file from one loaded scene (docs/scene-format.md, "
+                "\"Views\"): OUT_000.png, OUT_001.png, ...");
+  r->add_option("--camera", c.camera, "glTF: the camera to use, by name or index");
+  r->add_flag("--allow-outside-paths", c.allow_outside_paths,
+              "glTF: allow buffer/image URIs outside the file's folder");
+  r->add_flag("--stats", c.stats, "print what every stage did and how long it took");
+  r->add_option("--hdr", c.hdr_path, "also write the linear colour as EXR");
+  r->add_option("--exposure", o.tone.exposure, "display: exposure in EV (times 2^EV)");
+  add_enum(*r, "--tonemap", o.tone.curve,
+           {{"clamp", ToneCurve::Clamp},
+            {"none", ToneCurve::Clamp, false},
+            {"reinhard", ToneCurve::Reinhard},
+            {"filmic", ToneCurve::Filmic}},
+           "display: tone curve", "clamp");
+  add_enum(*r, "--dither", o.tone.dither,
+           {{"none", Dither::None},
+            {"round", Dither::None, false},
+            {"ordered", Dither::Ordered},
+            {"bayer", Dither::Ordered, false},
+            {"floyd-steinberg", Dither::FloydSteinberg},
+            {"fs", Dither::FloydSteinberg, false}},
+           "display: 8-bit quantisation (ordered: Bayer)", "none");
+  add_raster_options(*r, o);
+  add_trace_options(*r, o);
+  add_gi_options(*r, c);
+  add_radiosity_options(*r, o.radiosity);
+  return r;
 }
 
-int run_render(RenderOptions o) {
-  o.raster.shading = o.shading;
-
-  io::LoadStats load;
-  scene::Scene scene;
-  if (o.scene_path.empty()) {
-    scene = scene::make_demo_scene();
-  } else {
-    io::LoadOptions lo;
-    lo.camera = o.camera;
-    lo.allow_outside_paths = o.allow_outside_paths;
-    auto loaded = io::load_scene_file(o.scene_path, lo, &load);
-    if (!loaded) return fail(loaded.error());
-    scene = std::move(loaded).value();
+int run_render(RenderCommand c) {
+  RenderOptions& o = c.options;
+  if (o.antialias >= Antialias::Msaa2 && o.antialias <= Antialias::Msaa8 &&
+      o.raster.rasterizer == Rasterizer::Scanline)
+    return usage("--aa msaa* needs the tiled rasterizer");
+  if (!output_extension_ok(c.output))
+    return usage("-o " + c.output + ": candela writes " + color_extensions() +
+                 " pictures; name the output with one of those");
+  if (!c.hdr_path.empty() && !has_extension(c.hdr_path, ".exr"))
+    return usage("--hdr " + c.hdr_path + ": expected a .exr file");
+  if (!c.time_budget.empty()) {
+    o.time_budget_s = parse_seconds(c.time_budget);
+    if (!(o.time_budget_s > 0))
+      return usage("--time: expected a duration such as 30s, 2m or 500ms, got \"" + c.time_budget +
+                   "\"");
   }
-  for (const std::string& w : load.warnings)
-    std::fprintf(stderr, "candela: warning: %s\n", w.c_str());
-
-  uint32_t aovs = 0;
-  if (!o.aovs.empty()) {
-    auto bits = parse_aov_list(o.aovs);
-    if (!bits) return fail(bits.error());
-    aovs = *bits;
-    if (o.aov_output.empty()) {
-      const size_t dot = o.output.rfind('.');
-      o.aov_output = (dot == std::string::npos ? o.output : o.output.substr(0, dot)) + "_aov.exr";
+  std::vector<Aov> aovs;
+  for (const std::string& name : c.aovs) {
+    if (name == "all") {
+      for (int a = 0; a < kAovCount; ++a) aovs.push_back(static_cast<Aov>(a));
+      continue;
     }
-  }
-  const int msaa = o.aa.rfind("msaa", 0) == 0 ? std::stoi(o.aa.substr(4)) : 1;
-  const int ssaa = o.aa.rfind("ssaa", 0) == 0 ? std::stoi(o.aa.substr(4)) : 1;
-  if (msaa > 1 && o.raster.rasterizer == raster::RasterizerKind::Scanline) {
-    std::fprintf(stderr, "candela: --aa %s needs the tiled rasterizer\n", o.aa.c_str());
-    return 2;
-  }
-
-  std::vector<scene::Camera> cameras{scene.camera};
-  if (!o.views_path.empty()) {
-    auto views = io::load_views_file(o.views_path);
-    if (!views) return fail(views.error());
-    cameras = std::move(views).value();
-  }
-  const int width = o.width.value_or(scene.image.width),
-            height = o.height.value_or(scene.image.height);
-  if (o.trace.renderer != "raster") {
-    if (cameras.size() > 1 || aovs || !o.depth_path.empty() || o.aa != "none") {
+    const auto a = parse_aov(name);
+    if (!a) {
       std::fprintf(stderr,
-                   "candela: --views, --aov, --depth and --aa are rasterizer options (the ray "
-                   "tracers use --spp)\n");
-      return 2;
+                   "candela: unknown AOV '%s' (depth, distance, normal, normal_view, object_id, "
+                   "triangle_id, material_id, mask, albedo, uv, overdraw, all)\n",
+                   name.c_str());
+      return 1;
     }
-    return run_trace(scene, o.trace, o.output, o.stats, o.raster.threads, width, height);
+    aovs.push_back(*a);
   }
-  auto fb = raster::make_framebuffer(width, height, false, aovs, msaa);
-  if (!fb) return fail(fb.error());
-  raster::FrameMemory memory;
-  std::vector<double> view_ms;
-  for (size_t v = 0; v < cameras.size(); ++v) {
-    scene.camera = cameras[v];
-    Stopwatch sw;
-    auto stats = ssaa > 1 ? raster::render_supersampled(scene, o.raster, ssaa, *fb, &memory)
-                          : raster::render(scene, o.raster, *fb, &memory);
-    if (!stats) {
-      Error e = stats.error();
-      if (e.file.empty()) e.file = o.scene_path.empty() ? "built-in demo" : o.scene_path;
-      return fail(e);
+  if (!aovs.empty() && c.aov_output.empty()) c.aov_output = strip_extension(c.output) + "_aov.exr";
+  o.aovs = aovs;
+  if (!c.depth_path.empty()) o.aovs.push_back(Aov::Depth);
+
+  for (const std::string& name : unused_options(o))
+    std::fprintf(stderr, "candela: warning: %s does not apply to --renderer %s (ignored)\n",
+                 flag_of(name).c_str(), renderer_name(o.renderer));
+  if (!c.time_budget.empty() && o.renderer != Renderer::Path && o.renderer != Renderer::Photon)
+    std::fprintf(stderr, "candela: warning: --time does not apply to --renderer %s (ignored)\n",
+                 renderer_name(o.renderer));
+
+  try {
+    Scene scene;
+    if (c.scene_path.empty()) {
+      scene = Scene::demo();
+    } else {
+      LoadOptions lo;
+      lo.camera = c.camera;
+      lo.allow_outside_paths = c.allow_outside_paths;
+      scene = Scene::load(c.scene_path, lo);
     }
-    view_ms.push_back(sw.milliseconds());
-    if (auto w = io::write_png(view_path(o.output, v, cameras.size()), raster::to_srgb8(*fb)); !w)
-      return fail(w.error());
-    if (!o.depth_path.empty()) {
-      raster::DepthRange range;
-      const Image8 depth = raster::depth_to_gray8(*fb, &range);
-      const std::string path = view_path(o.depth_path, v, cameras.size());
-      if (auto w = io::write_png(path, depth); !w) return fail(w.error());
-      if (range.lo <= range.hi)
-        std::fprintf(stderr, "depth: window depth %.6f (white) to %.6f (darkest) in %s\n", range.lo,
-                     range.hi, path.c_str());
-      else
-        std::fprintf(stderr, "depth: nothing drawn, %s is black\n", path.c_str());
+    const SceneInfo info = scene.info();
+    for (const std::string& w : info.warnings)
+      std::fprintf(stderr, "candela: warning: %s\n", w.c_str());
+
+    std::vector<std::optional<Camera>> cameras{std::nullopt};
+    if (!c.views_path.empty()) {
+      const int w = o.width > 0 ? o.width : info.width, h = o.height > 0 ? o.height : info.height;
+      cameras.clear();
+      for (const Camera& cam : load_views(c.views_path, float(w) / float(h)))
+        cameras.push_back(cam);
     }
-    if (aovs)
-      if (auto w = write_aovs(*fb, view_path(o.aov_output, v, cameras.size())); !w)
-        return fail(w.error());
-    if (o.stats) print_stats(*stats, load, o.raster.threads);
-  }
-  if (cameras.size() > 1) {
-    double total = 0;
-    for (double ms : view_ms) total += ms;
-    std::fprintf(stderr, "views: %zu rendered, %.2f ms per view on average\n", cameras.size(),
-                 total / double(cameras.size()));
+
+    ProgressPrinter printer;
+    o.progress = [&printer](double f, const std::string& stage) { return printer(f, stage); };
+    if (o.time_budget_s > 0) {
+      // Progressive: every pass prints the samples so far, every --write-every
+      // writes the picture.
+      auto since_write = std::chrono::steady_clock::now();
+      const auto start = since_write;
+      const std::string out = c.output;
+      const double every = c.write_every_s;
+      o.preview_interval_s = std::min(0.5, every);
+      o.preview = [&, out, every](const Frame& preview) {
+        const auto now = std::chrono::steady_clock::now();
+        std::fprintf(stderr, "\r%s: %u spp, %.1f s", renderer_name(preview.renderer),
+                     preview.stats.spp, std::chrono::duration<double>(now - start).count());
+        if (std::chrono::duration<double>(now - since_write).count() >= every) {
+          write_color(preview, out);
+          since_write = now;
+        }
+      };
+      o.progress = nullptr;
+    }
+
+    std::vector<double> view_ms;
+    for (size_t v = 0; v < cameras.size(); ++v) {
+      o.camera = cameras[v];
+      Frame frame;
+      try {
+        frame = render(scene, o);
+      } catch (const Cancelled&) {
+        throw;
+      } catch (const Exception& e) {  // name the scene, as its loading errors do
+        if (!e.file().empty()) throw;
+        throw Exception(c.scene_path.empty() ? "built-in demo" : c.scene_path, 0, e.message());
+      }
+      printer.finish();
+      if (o.time_budget_s > 0) std::fprintf(stderr, "\n");
+      view_ms.push_back(frame.stats.ms_total);
+      write_outputs(frame, c, aovs, v, cameras.size());
+      if (c.stats) {
+        print_load(info);
+        std::fputs(frame.stats.report.c_str(), stderr);
+      }
+    }
+    if (cameras.size() > 1) {
+      double total = 0;
+      for (double ms : view_ms) total += ms;
+      std::fprintf(stderr, "views: %zu rendered, %.2f ms per view on average\n", cameras.size(),
+                   total / double(cameras.size()));
+    }
+  } catch (const Exception& e) {
+    return fail(e);
   }
   return 0;
 }

@@ -1,35 +1,44 @@
-// `candela render [SCENE] -o OUT.png`: load a scene (JSON, glTF, OBJ; none: the built-in
-// demo), rasterize it, write the picture, the depth image and the AOVs; with --views, every
-// camera of a views file from the one loaded scene. Exit status 0 / 1 (bad input) / 2 (usage).
+// `candela render [SCENE] -o OUT.png`: load a scene (JSON, glTF, OBJ; none: the
+// built-in demo), render it with any renderer through the public API
+// (candela::render), write the picture, the depth image and the AOVs; with
+// --views, every camera of a views file from the one loaded scene. Exit status
+// 0 / 1 (bad input) / 2 (usage). The options are grouped per renderer, one file
+// each: raster_options.cpp, trace_options.cpp (Whitted and what every ray
+// tracer shares), gi_options.cpp (path, photon), radiosity_options.cpp; an
+// option given to a renderer that does not use it is a warning, not silence.
 #pragma once
+#include <candela/candela.h>
+
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "raster/pipeline.h"
-#include "trace_command.h"
-
 namespace candela::app {
 
-struct RenderOptions {
+struct RenderCommand {
   std::string scene_path;
   std::string output = "out.png";
-  std::optional<int> width, height;
-  std::string depth_path;
-  std::string aa = "none";        // none, msaa2/4/8, ssaa2/3/4
-  std::vector<std::string> aovs;  // parse_aov_list names
+  std::string depth_path;         // --depth: the view depth (the depth AOV) as a grey PNG
+  std::vector<std::string> aovs;  // --aov names
   std::string aov_output;         // .exr, or a prefix for .npy/.png files
   std::string views_path;
   std::string camera;  // glTF camera by name or index
   bool allow_outside_paths = false;
   bool stats = false;
-  std::optional<scene::ShadingMode> shading;
-  raster::RasterSettings raster;
-  TraceOptions trace;  // --renderer whitted and its options
+  std::string time_budget;    // --time ("30s")
+  double write_every_s = 10;  // progressive: image writes this often
+  std::string hdr_path;       // --hdr: linear colour as EXR
+  RenderOptions options;
 };
 
-CLI::App* add_render_command(CLI::App& app, RenderOptions& o);
-int run_render(RenderOptions o);
+CLI::App* add_render_command(CLI::App& app, RenderCommand& c);
+int run_render(RenderCommand c);
+
+// The per-renderer option groups (one file each).
+void add_raster_options(CLI::App& render, RenderOptions& o);
+void add_trace_options(CLI::App& render, RenderOptions& o);
+void add_gi_options(CLI::App& render, RenderCommand& c);
+void add_radiosity_options(CLI::App& render, RadiosityOptions& o);
 
 }  // namespace candela::app

@@ -79,8 +79,9 @@ Result<RadiositySolution> solve_radiosity(const scene::Scene& scene, const Radio
       if (p > best_power) best_power = p, best = i;
     }
     if (!(unshot > st.threshold * stats.emitted_power) || best_power <= 0) break;
-    // Done: the shot budget or the unshot power's way from all of the emission to the threshold.
-    const double towards = (1 - unshot / stats.emitted_power) / (1 - double(st.threshold));
+    // Done: the shot budget, or the unshot power's way from all of the emission down to the
+    // threshold on a log scale (it falls about geometrically with the shots).
+    const double towards = std::log(unshot / stats.emitted_power) / std::log(double(st.threshold));
     if (!report(st.progress,
                 std::clamp(std::max(double(stats.shots) / double(max_shots), towards), 0.0, 1.0),
                 "radiosity"))

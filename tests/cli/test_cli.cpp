@@ -82,10 +82,13 @@ TEST(Cli, ZeroSizedImageInTheSceneIsExitOne) {
   EXPECT_EQ(r.status, 1) << r.output;
 }
 
+// --width and --height take 1 to 16384 (kMaxImageSize): a larger one is a usage error that
+// names the range, before anything is loaded or allocated. (A scene file's own huge size is
+// refused by the loader, exit 1; the API's render() says "exceeds", tests/render.)
 TEST(Cli, HugeImageIsRefusedNotAllocated) {
   const CliRun r = run("render -o " + temp("x.png").string() + " --width 1000000 --height 1000000");
-  EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_NE(r.output.find("exceeds"), std::string::npos) << r.output;
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("expected 1 to 16384, got 1000000"), std::string::npos) << r.output;
 }
 
 TEST(Cli, UsageErrorsAreExitTwo) {
@@ -152,7 +155,9 @@ TEST(Cli, AovsGoToOneExrOrToSeparateFiles) {
   r = run("render -o " + temp("a.png").string() +
           " --width 48 --height 32 --aov depth,id,mask --aov-out " + prefix.string());
   ASSERT_EQ(r.status, 0) << r.output;
-  for (const char* f : {"_depth.npy", "_id.npy", "_id.png", "_mask.png"})
+  // Files are named by the AOV's one name, object_id (as in the EXR's object_id.id layer, the
+  // API and Python); "id" is still accepted on the command line.
+  for (const char* f : {"_depth.npy", "_object_id.npy", "_object_id.png", "_mask.png"})
     EXPECT_TRUE(fs::exists(prefix.string() + f)) << f;
   EXPECT_EQ(run("render --aov nonsense -o " + temp("a.png").string()).status, 1);
 }
@@ -161,10 +166,10 @@ TEST(Cli, PathTracerRendersProgressivelyForATimeBudget) {
   const fs::path out = temp("progressive.png");
   fs::remove(out);
   const std::string scene = std::string(CANDELA_EXAMPLES) + "/cornell_diffuse.json";
-  const CliRun r = run("render " + scene +
-                       " --renderer path --width 32 --height 32 --spp 4 --time 600ms "
-                       "--write-every 0.1 --stats -o " +
-                       out.string());
+  const CliRun r = run(
+      "render " + scene +
+      " --renderer path --width 32 --height 32 --spp 4 --time 600ms --write-every 0.1 --stats -o " +
+      out.string());
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_TRUE(fs::exists(out));
   EXPECT_NE(r.output.find(" spp, "), std::string::npos) << r.output;  // progress on stderr
