@@ -123,6 +123,8 @@ set_target_properties(candela_cli PROPERTIES OUTPUT_NAME candela
 target_link_libraries(candela_cli PRIVATE candela::candela CLI11::CLI11)
 set(CANDELA_LAYERS "${CANDELA_LAYERS}apps/candela @public\ninclude/candela @public\n")
 
+include(cmake/install.cmake)
+
 if(CANDELA_BENCH)
   add_subdirectory(bench)
 endif()

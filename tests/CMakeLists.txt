@@ -44,7 +44,8 @@ candela_test(cli candela_io candela_raster)
 # render: the public API (linked as objects, so the internals are at hand as oracles).
 candela_test(render candela_render candela_raster candela_light candela_io)
 candela_test(parallel candela_parallel)
-set(CANDELA_LAYERS "${CANDELA_LAYERS}${CANDELA_LAYERS_TESTS}" PARENT_SCOPE)
+# The installed-package test's consumer program sees the public headers only.
+set(CANDELA_LAYERS "${CANDELA_LAYERS}${CANDELA_LAYERS_TESTS}tests/install @public\n" PARENT_SCOPE)
 
 # The layering: no file includes a header of a library its target does not link.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
@@ -52,3 +53,9 @@ add_test(NAME Layers.EveryIncludeIsOfALinkedLibrary
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.py
                  ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/layers.txt)
 
+# The installed package: cmake --install into a temporary prefix, a program built against it
+# (CMake and pkg-config), the installed CLI and Python module, no build-machine paths.
+add_test(NAME Install.APackageOutsideTheTreeBuildsAndRenders
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.py
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${Python3_EXECUTABLE})
+set_tests_properties(Install.APackageOutsideTheTreeBuildsAndRenders PROPERTIES TIMEOUT 600)
