@@ -132,4 +132,10 @@ if(CANDELA_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+# The Python module (python/), after the tests so that its pytest run is one of them.
+option(CANDELA_PYTHON "Build the Python module (pybind11)" ON)
+if(CANDELA_PYTHON)
+  add_subdirectory(python)
+endif()
+
 file(WRITE ${CMAKE_BINARY_DIR}/layers.txt "${CANDELA_LAYERS}")

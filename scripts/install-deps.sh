@@ -4,7 +4,9 @@
 set -euo pipefail
 packages=(cmake ninja-build g++ pkg-config libtbb-dev libstb-dev libtinyobjloader-dev
           nlohmann-json3-dev libcli11-dev libpugixml-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libtinygltf-dev libtinyexr-dev zlib1g-dev libhwy-dev python3)
+          libtinygltf-dev libtinyexr-dev zlib1g-dev libhwy-dev python3
+          # the Python module (python/) and its tests
+          python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")
