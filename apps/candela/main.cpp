@@ -1,6 +1,7 @@
 // The candela command line: parse arguments, then hand over to one subcommand,
 // each a client of the public API (include/candela).
 //   candela render [SCENE] -o OUT.png [options]   (no scene: the built-in demo)
+//   candela info FILE                             (what a scene or model holds)
 //   candela draw DRAWING.svg -o OUT.png [--width W --height H]
 //   candela bench [--only mesh,fill,setup,trace,radiosity] [--threads 1,2]
 //   (runs candela-bench) candela --version
@@ -14,11 +15,12 @@
 
 #include "bench_command.h"
 #include "draw_command.h"
+#include "info_command.h"
 #include "render_command.h"
 
 namespace {
 
-constexpr const char* kCommands[] = {"render", "draw", "bench"};
+constexpr const char* kCommands[] = {"render", "info", "draw", "bench"};
 
 // Levenshtein distance, for "did you mean".
 size_t distance(const std::string& a, const std::string& b) {
@@ -44,7 +46,7 @@ int unknown_command(const std::string& word) {
   for (const char* c : kCommands)
     if (const size_t d = distance(word, c); d < best_distance) best = c, best_distance = d;
   std::fprintf(stderr,
-               "candela: unknown command '%s'%s; the commands are render, draw and bench "
+               "candela: unknown command '%s'%s; the commands are render, info, draw and bench "
                "(candela --help)\n",
                word.c_str(), best.empty() ? "" : (" (did you mean '" + best + "'?)").c_str());
   return 2;
@@ -66,6 +68,8 @@ int main(int argc, char** argv) {
 
   RenderCommand render;
   CLI::App* render_cmd = add_render_command(cli, render);
+  InfoCommand info;
+  CLI::App* info_cmd = add_info_command(cli, info);
   DrawCommand draw;
   CLI::App* draw_cmd = add_draw_command(cli, draw);
 
@@ -83,6 +87,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : 2;
   }
   if (render_cmd->parsed()) return run_render(render);
+  if (info_cmd->parsed()) return run_info(info);
   if (draw_cmd->parsed()) return run_draw(draw);
   return run_bench_program(argv[0], bench->remaining());
 }

@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "cli_options.h"
+#include "debug_pixel.h"
 #include "render_output.h"
 
 namespace candela::app {
@@ -133,6 +134,10 @@ CLI::App* add_render_command(CLI::App& app, RenderCommand& c) {
   r->add_flag("--allow-outside-paths", c.allow_outside_paths,
               "glTF: allow buffer/image URIs outside the file's folder");
   r->add_flag("--stats", c.stats, "print what every stage did and how long it took");
+  r->add_option("--debug-pixel", c.debug_pixel,
+                "replay pixel x,y (column, row from the top) through the renderer and print what "
+                "each stage or bounce did")
+      ->type_name("X,Y");
   r->add_option("--hdr", c.hdr_path, "also write the linear colour as EXR");
   r->add_option("--exposure", o.tone.exposure, "display: exposure in EV (times 2^EV)");
   add_enum(*r, "--tonemap", o.tone.curve,
@@ -220,6 +225,7 @@ int run_render(RenderCommand c) {
       for (const Camera& cam : load_views(c.views_path, float(w) / float(h)))
         cameras.push_back(cam);
     }
+    if (!c.debug_pixel.empty()) return run_debug_pixel(scene, o, c.debug_pixel);
 
     ProgressPrinter printer;
     o.progress = [&printer](double f, const std::string& stage) { return printer(f, stage); };

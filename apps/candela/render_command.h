@@ -29,6 +29,7 @@ struct RenderCommand {
   std::string time_budget;    // --time ("30s")
   double write_every_s = 10;  // progressive: image writes this often
   std::string hdr_path;       // --hdr: linear colour as EXR
+  std::string debug_pixel;    // --debug-pixel x,y
   RenderOptions options;
 };
 

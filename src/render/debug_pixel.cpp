@@ -50,6 +50,11 @@ std::string node_name(const scene::Scene& s, scene::NodeId node) {
   return "object " + std::to_string(node + 1) + (n.empty() ? "" : " \"" + n + "\"");
 }
 
+// "triangle N" (1-based, as the triangle_id AOV), or the exact shape a ray tracer intersects.
+std::string primitive_name(uint32_t triangle) {
+  return triangle == trace::kNoHit ? "its exact shape" : "triangle " + std::to_string(triangle + 1);
+}
+
 std::string material_name(const scene::Scene& s, scene::MaterialId m) {
   return "material " + std::to_string(m + 1) +
          (m < s.materials.size() ? " \"" + s.materials[m].name + "\"" : "");
@@ -73,8 +78,9 @@ void describe_frame(const Scene& scene, const RenderOptions& options, int x, int
     return;
   }
   const scene::Scene& s = scene.impl().scene;
-  line(out, "surface:   %s, triangle %u, %s", node_name(s, f.object_id[i] - 1).c_str(),
-       f.triangle_id[i], material_name(s, f.material_id[i] - 1).c_str());
+  line(out, "surface:   %s, %s, %s", node_name(s, f.object_id[i] - 1).c_str(),
+       f.triangle_id[i] ? primitive_name(f.triangle_id[i] - 1).c_str() : "its exact shape",
+       material_name(s, f.material_id[i] - 1).c_str());
   line(out, "aovs:      depth %.6g, distance %.6g, mask %.4g, overdraw %u", f.depth[i],
        f.distance[i], f.mask[i], f.overdraw[i]);
   line(out, "           normal %s, normal_view %s", vec(f.normal, i, 3).c_str(),
@@ -134,7 +140,7 @@ void describe_whitted(const Job& job, int wx, int wy, std::string& out) {
                                        counts, scratch);
   line(out, "whitted:   %d sample%s, %zu rays traced (%llu shadow rays); the mean %s", s.spp,
        s.spp == 1 ? "" : "s", events.size(), static_cast<unsigned long long>(counts.shadow),
-       vec(sum / float(s.spp)).c_str());
+       vec(sum * (1.0f / float(s.spp))).c_str());  // as the frame loop scales it
   std::vector<const trace::WhittedEvent*> parent(kMaxDepthShown + 1, nullptr);
   for (const trace::WhittedEvent& e : events) {
     const std::string indent(size_t(2 + 2 * (e.depth + e.layer)), ' ');
@@ -149,9 +155,9 @@ void describe_whitted(const Job& job, int wx, int wy, std::string& out) {
       line(out, "%s%s, weight %.3g, from %s along %s: missed, background %s", indent.c_str(), kind,
            e.weight, vec(e.ray.o).c_str(), vec(e.ray.d).c_str(), vec(e.radiance).c_str());
     } else {
-      line(out, "%s%s, weight %.3g: hit %s triangle %u at t %.6g (%s face), %s", indent.c_str(),
-           kind, e.weight, node_name(job.scene, ts.instances[e.instance].node).c_str(),
-           e.triangle == trace::kNoHit ? 0 : e.triangle + 1, e.t, e.front ? "front" : "back",
+      line(out, "%s%s, weight %.3g: hit %s, %s, at t %.6g (%s face), %s", indent.c_str(), kind,
+           e.weight, node_name(job.scene, ts.instances[e.instance].node).c_str(),
+           primitive_name(e.triangle).c_str(), e.t, e.front ? "front" : "back",
            material_name(job.scene, e.material).c_str());
       line(out,
            "%s  base %s, alpha %.3g, %zu of %zu lights visible, reflectivity %.3g, "
@@ -201,10 +207,10 @@ void describe_gi(const Job& job, int wx, int wy, std::string& out) {
              vec(e.emitted).c_str());
         continue;
       }
-      line(out, "  [%d] hit %s triangle %u at t %.6g, %s; throughput %s", e.depth,
+      line(out, "  [%d] hit %s, %s, at t %.6g, %s; throughput %s", e.depth,
            node_name(job.scene, frame->trace.instances[e.instance].node).c_str(),
-           e.triangle == trace::kNoHit ? 0 : e.triangle + 1, e.t,
-           material_name(job.scene, e.material).c_str(), vec(e.beta).c_str());
+           primitive_name(e.triangle).c_str(), e.t, material_name(job.scene, e.material).c_str(),
+           vec(e.beta).c_str());
       line(out, "       emitted %s, %s %s", vec(e.emitted).c_str(),
            g.method == light::GiMethod::Photon ? "direct + photon maps" : "light sampled",
            vec(e.direct).c_str());

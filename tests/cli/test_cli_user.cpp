@@ -1,6 +1,6 @@
 // The command line as a new user meets it: --version, unknown commands, enum options that list
 // their choices, ranges that read as ranges, the picture format by extension, options that do
-// not apply to the renderer named, AOVs from every renderer.
+// not apply to the renderer named, AOVs and --debug-pixel from every renderer, `candela info`.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -136,6 +136,39 @@ TEST(CliUser, EveryRendererWritesAovsAndTheDepthImage) {
       EXPECT_TRUE(fs::exists(prefix.string() + f)) << r << " " << f;
     EXPECT_TRUE(has(c, "depth: view depth")) << r << "\n" << c.output;
   }
+}
+
+TEST(CliUser, InfoDescribesAScene) {
+  CliRun r = run("info " + std::string(CANDELA_EXAMPLES) + "/tables.json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* s : {"meshes:", "triangles", "objects:", "materials:", "textures:", "lights:",
+                        "camera:", "bounds:", "table_left_top", "wood_dark"})
+    EXPECT_TRUE(has(r, s)) << s << "\n" << r.output;
+  r = run("info /nonexistent/scene.json");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(has(r, "/nonexistent/scene.json")) << r.output;
+  EXPECT_EQ(run("info").status, 2);
+}
+
+TEST(CliUser, DebugPixelTellsEachRenderersStory) {
+  const std::string scene = std::string(CANDELA_EXAMPLES) + "/whitted.json";
+  const std::string common = " --width 64 --height 36 --spp 1 -o " + temp("dbg.png").string();
+  // Pixel 33,20: the glass ball in front of the checker floor.
+  CliRun r = run("render " + scene + common + " --debug-pixel 33,20");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(has(r, "cover the pixel centre")) << r.output;
+  EXPECT_TRUE(has(r, "passed the depth test")) << r.output;
+  EXPECT_TRUE(has(r, "surface:   object")) << r.output;
+  r = run("render " + scene + common + " --renderer whitted --debug-pixel 33,20");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(has(r, "camera ray, weight 1: hit object")) << r.output;
+  EXPECT_TRUE(has(r, "refraction")) << r.output;
+  r = run("render " + scene + common + " --renderer path --debug-pixel 33,20");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(has(r, "sample 1: radiance")) << r.output;
+  EXPECT_TRUE(has(r, "[0] hit object")) << r.output;
+  EXPECT_EQ(run("render " + scene + common + " --debug-pixel 64,0").status, 1);
+  EXPECT_EQ(run("render " + scene + common + " --debug-pixel 3").status, 2);
 }
 
 TEST(CliUser, TheDocsOpenCvViewLoadsInAViewsFile) {

@@ -124,3 +124,35 @@ TEST(RenderApi, WritersPickTheFormatByExtensionOrRefuse) {
 
 }  // namespace
 }  // namespace candela::test
+
+namespace candela::test {
+namespace {
+
+// The (r, g, b) text after `key` in a debug_pixel story.
+std::string triple_after(const std::string& text, const std::string& key) {
+  const size_t k = text.find(key);
+  if (k == std::string::npos) return "missing " + key;
+  const size_t open = text.find('(', k), close = text.find(')', open);
+  return text.substr(open, close - open + 1);
+}
+
+// The story adds up: the mean of the replayed samples is the pixel the frame shows.
+TEST(RenderApi, DebugPixelReplaysThePixelTheFrameShows) {
+  const Scene s = boxes_scene();
+  for (Renderer r : {Renderer::Whitted, Renderer::Path}) {
+    RenderOptions o;
+    o.renderer = r;
+    o.spp = 3;
+    const std::string story = debug_pixel(s, o, 30, 35);
+    const char* key = r == Renderer::Whitted ? "the mean " : "mean of 3 samples ";
+    EXPECT_EQ(triple_after(story, key), triple_after(story, "pixel:     colour ")) << story;
+  }
+  RenderOptions o;
+  const std::string raster = debug_pixel(s, o, 30, 35);
+  EXPECT_NE(raster.find("passed the depth test"), std::string::npos) << raster;
+  EXPECT_THROW(debug_pixel(s, o, 80, 0), Exception);
+  EXPECT_THROW(debug_pixel(s, o, 0, -1), Exception);
+}
+
+}  // namespace
+}  // namespace candela::test
