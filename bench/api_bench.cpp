@@ -62,6 +62,7 @@ int run_api_bench(const BenchOptions& bo, bool views, bool memory) {
     if (views) {
       RenderOptions o = all_aovs(512, 512, threads);
       std::vector<double> ms;
+      double outside = 0;  // the call's time outside render()'s own clock (returning the Frame)
       for (int i = 0; i < 100; ++i) {
         o.camera = orbit_view(info, i);
         const auto t0 = std::chrono::steady_clock::now();
@@ -69,13 +70,14 @@ int run_api_bench(const BenchOptions& bo, bool views, bool memory) {
         ms.push_back(
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
                 .count());
+        outside += ms.back() - f.stats.ms_total;
       }
       const double mean = std::accumulate(ms.begin(), ms.end(), 0.0) / double(ms.size());
       std::sort(ms.begin(), ms.end());
       std::printf(
           "api-views: C++, bunny %zu triangles, 100 views 512x512, every AOV, %d threads: "
-          "median %.2f ms, mean %.2f ms per frame\n",
-          info.triangles, threads, ms[ms.size() / 2], mean);
+          "median %.2f ms, mean %.2f ms per frame; outside render() %.3f ms\n",
+          info.triangles, threads, ms[ms.size() / 2], mean, outside / 100);
     }
     if (memory) {
       const double before = peak_rss_mb();

@@ -26,16 +26,18 @@ def main():
     threads = int(sys.argv[2]) if len(sys.argv) > 2 else 0
     scene = candela.load(data + "/meshes/stanford-bunny.obj")
     info = scene.info()
-    ms = []
+    ms, outside = [], []
     for i in range(100):
         cam = orbit_view(info, i)
         t0 = time.perf_counter()
         frame = scene.render(width=512, height=512, aov="all", camera=cam, threads=threads)
         ms.append((time.perf_counter() - t0) * 1e3)
+        outside.append(ms[-1] - frame.milliseconds)  # the call's time outside candela::render
         del frame
     print(f"api-views: Python, bunny {info.triangles} triangles, 100 views 512x512, every AOV, "
           f"{threads} threads: median {statistics.median(ms):.2f} ms, "
-          f"mean {statistics.fmean(ms):.2f} ms per frame")
+          f"mean {statistics.fmean(ms):.2f} ms per frame; outside render() "
+          f"{statistics.fmean(outside):.3f} ms")
 
 
 if __name__ == "__main__":

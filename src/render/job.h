@@ -59,8 +59,8 @@ void allocate_aovs(const Job& job, Frame& frame);
 // Moves the rasterizer's AOV planes (and overdraw counts) into the frame, releasing each plane
 // as it goes; background depth and distance become +inf.
 void take_raster_aovs(raster::Framebuffer& fb, const Job& job, Frame& frame);
-// The colour planes into frame.color.
-void take_raster_color(const raster::Framebuffer& fb, Frame& frame);
+// The colour planes into frame.color; the colour, depth and sample planes are released.
+void take_raster_color(raster::Framebuffer& fb, Frame& frame);
 
 // The ray tracers' AOVs: one ray through each pixel centre into the prepared scene.
 void trace_aovs(const trace::TraceScene& scene, const trace::CameraRays& camera, const Job& job,

@@ -28,12 +28,14 @@ void tile_runs(const raster::Framebuffer& fb, F&& f) {
     }
 }
 
-// channels planes interleaved into out (allocated by allocate_aovs), then released.
+// channels planes interleaved into out (allocated here, so that only one AOV exists twice at a
+// time), then released.
 template <class T, class U>
 void take_planes(const raster::Framebuffer& fb, std::vector<T>* planes, int channels,
                  std::vector<U>& out, bool background_inf = false) {
   if (planes[0].empty()) return;
   const size_t c = size_t(channels), w = size_t(fb.width);
+  out.resize(size_t(fb.width) * size_t(fb.height) * c);
   tile_runs(fb, [&](int row, int x0, int n, size_t slot) {
     U* dst = &out[(size_t(row) * w + size_t(x0)) * c];
     for (size_t k = 0; k < c; ++k) {
@@ -95,7 +97,6 @@ void allocate_aovs(const Job& job, Frame& frame) {
 }
 
 void take_raster_aovs(raster::Framebuffer& fb, const Job& job, Frame& frame) {
-  allocate_aovs(job, frame);
   raster::AovBuffers& a = fb.aov;
   take_planes(fb, &a.depth, 1, frame.depth, true);
   take_planes(fb, &a.distance, 1, frame.distance, true);
@@ -110,7 +111,7 @@ void take_raster_aovs(raster::Framebuffer& fb, const Job& job, Frame& frame) {
   if (job.wants(Aov::Overdraw)) take_planes(fb, &fb.overdraw, 1, frame.overdraw);
 }
 
-void take_raster_color(const raster::Framebuffer& fb, Frame& frame) {
+void take_raster_color(raster::Framebuffer& fb, Frame& frame) {
   frame.color.resize(size_t(fb.width) * size_t(fb.height) * 3);
   const std::vector<float>* planes[3] = {&fb.r, &fb.g, &fb.b};
   tile_runs(fb, [&](int row, int x0, int n, size_t slot) {
@@ -118,6 +119,11 @@ void take_raster_color(const raster::Framebuffer& fb, Frame& frame) {
     for (int k = 0; k < 3; ++k)
       for (int i = 0; i < n; ++i) dst[size_t(i) * 3 + size_t(k)] = (*planes[k])[slot + size_t(i)];
   });
+  // Nothing needs the colour, depth and sample planes any more: free them before the AOVs'
+  // copies are made.
+  for (std::vector<float>* v :
+       {&fb.r, &fb.g, &fb.b, &fb.depth, &fb.sample_r, &fb.sample_g, &fb.sample_b, &fb.sample_depth})
+    std::vector<float>().swap(*v);
 }
 
 uint32_t raster_aov_bits(const Job& job) {

@@ -238,3 +238,17 @@ def test_example_scenes_load_and_describe_themselves():
     assert info.meshes > 0 and info.emissive_materials >= 1
     f = s.render("radiosity", width=32, height=32, aov=["object_id"], patch_area=0.02)
     assert f["object_id"].max() > 0
+
+
+def test_progress_true_prints_per_stage_without_tqdm(capsys, monkeypatch):
+    import builtins
+    real_import = builtins.__import__
+
+    def no_tqdm(name, *args, **kwargs):
+        if name == "tqdm":
+            raise ImportError("no tqdm here")
+        return real_import(name, *args, **kwargs)
+    monkeypatch.setattr(builtins, "__import__", no_tqdm)
+    boxes_scene().render("whitted", width=320, height=240, progress=True)
+    err = capsys.readouterr().err
+    assert "whitted: 100%" in err
