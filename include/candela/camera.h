@@ -46,7 +46,7 @@ struct CANDELA_API Camera {
 // for invalid cameras. What a dataset stores next to each rendered view.
 struct PinholeParameters {
   Matrix3 K, R;
-  Float3 t;
+  Float3 t{};
 };
 CANDELA_API PinholeParameters opencv_parameters(const Camera& camera, int width, int height);
 

@@ -63,19 +63,19 @@ struct ToneMapping {
 };
 
 struct FrameStats {
-  double ms_total = 0;  // the whole render call
-  uint32_t spp = 0;     // samples per pixel taken (progressive renders: as many as fitted)
-  std::string report;   // what every stage did, as `candela render --stats` prints it
+  double ms_total = 0;   // the whole render call
+  uint32_t spp = 0;      // samples per pixel taken (progressive renders: as many as fitted)
+  std::string report{};  // what every stage did, as `candela render --stats` prints it
 };
 
 struct CANDELA_API Frame {
   int width = 0, height = 0;
   Renderer renderer = Renderer::Raster;
-  ToneMapping tone;          // the render's, used by to_srgb8
-  std::vector<float> color;  // 3 per pixel, linear RGB
-  std::vector<float> depth, distance, normal, normal_view, mask, albedo, uv;
-  std::vector<uint32_t> object_id, triangle_id, material_id, overdraw;
-  FrameStats stats;
+  ToneMapping tone{};          // the render's, used by to_srgb8
+  std::vector<float> color{};  // 3 per pixel, linear RGB
+  std::vector<float> depth{}, distance{}, normal{}, normal_view{}, mask{}, albedo{}, uv{};
+  std::vector<uint32_t> object_id{}, triangle_id{}, material_id{}, overdraw{};
+  FrameStats stats{};
 
   bool has(Aov aov) const;
   // The AOV's values (empty when not rendered): floats for float AOVs, else empty, and the

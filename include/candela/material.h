@@ -39,8 +39,9 @@ struct Phong {
 
 struct MetalRoughness {
   float metallic = 0, roughness = 1;
-  TextureSlot metallic_roughness_texture;  // linear: B = metallic, G = roughness (times the above)
-  TextureSlot occlusion_texture;           // linear R: ambient occlusion
+  TextureSlot
+      metallic_roughness_texture{};  // linear: B = metallic, G = roughness (times the above)
+  TextureSlot occlusion_texture{};   // linear R: ambient occlusion
   float occlusion_strength = 1;
   // KHR_materials_transmission and _ior: the ray tracers refract through it.
   float transmission = 0;
@@ -48,18 +49,18 @@ struct MetalRoughness {
 };
 
 struct Material {
-  std::string name;
+  std::string name{};
   Float3 base_color{0.8f, 0.8f, 0.8f};
-  TextureSlot base_color_texture;  // multiplies base_color; its alpha multiplies opacity
+  TextureSlot base_color_texture{};  // multiplies base_color; its alpha multiplies opacity
   float opacity = 1;
   AlphaMode alpha_mode = AlphaMode::Opaque;
   float alpha_cutoff = 0.5f;  // Mask: surfaces with alpha below are absent
   Float3 emissive{0, 0, 0};   // radiance added after lighting; an area light for path/photon
-  TextureSlot emissive_texture;
-  TextureSlot normal_texture;  // tangent space
+  TextureSlot emissive_texture{};
+  TextureSlot normal_texture{};  // tangent space
   Shading shading = Shading::Phong;
   bool two_sided = false;  // never culled; back faces lit with the flipped normal
-  std::variant<Phong, MetalRoughness> model;
+  std::variant<Phong, MetalRoughness> model{};
   Scattering scattering = Scattering::Auto;
   // A 3D checkerboard in object space alternating base_color and checker_color (0: off).
   float checker_size = 0;

@@ -10,13 +10,13 @@
 namespace candela {
 
 struct MeshArrays {
-  std::span<const float> positions;   // 3 N
-  std::span<const uint32_t> indices;  // 3 M
-  std::span<const float> normals;     // 3 N or empty: face normals (flat shading)
-  std::span<const float> uvs;         // 2 N or empty
-  std::span<const float> colors;      // 3 N or 4 N (color_channels) or empty
+  std::span<const float> positions{};   // 3 N
+  std::span<const uint32_t> indices{};  // 3 M
+  std::span<const float> normals{};     // 3 N or empty: face normals (flat shading)
+  std::span<const float> uvs{};         // 2 N or empty
+  std::span<const float> colors{};      // 3 N or 4 N (color_channels) or empty
   int color_channels = 3;
-  std::string name;
+  std::string name{};
 };
 
 }  // namespace candela

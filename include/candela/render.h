@@ -36,7 +36,7 @@ struct RasterOptions {
   Rasterizer rasterizer = Rasterizer::Tiled;
   DepthFunc depth_func = DepthFunc::Less;
   HiddenSurface hidden_surface = HiddenSurface::ZBuffer;
-  std::optional<Shading> shading;  // overrides every material's
+  std::optional<Shading> shading{};  // overrides every material's
   Edges edges = Edges::None;
 };
 
@@ -59,33 +59,34 @@ struct PhotonOptions {
 struct RadiosityOptions {
   float max_patch_area = 0.0005f;  // world units^2
   int hemicube_res = 128;
-  float threshold = 0.05f;                   // stop below this fraction of the emitted power unshot
-  size_t max_shots = 0;                      // 0: 50 x the patch count
-  bool ambient = false;                      // add the ambient term (unshot energy) for display
-  std::string load_solution, save_solution;  // files of a solved radiosity (skip / keep the solve)
+  float threshold = 0.05f;  // stop below this fraction of the emitted power unshot
+  size_t max_shots = 0;     // 0: 50 x the patch count
+  bool ambient = false;     // add the ambient term (unshot energy) for display
+  std::string load_solution{},
+      save_solution{};  // files of a solved radiosity (skip / keep the solve)
 };
 
 struct RenderOptions {
   Renderer renderer = Renderer::Raster;
   int width = 0, height = 0;              // 0: the scene's size (an OpenCV camera's own image size)
-  std::optional<Camera> camera;           // unset: the scene's camera
+  std::optional<Camera> camera{};         // unset: the scene's camera
   int spp = 0;                            // samples per pixel; 0: 1 (whitted), 16 (path, photon)
   uint64_t seed = 0;                      // of the ray tracers' sample positions and paths
   int threads = 0;                        // 0: all cores; the picture is the same for any count
   Antialias antialias = Antialias::None;  // raster (the ray tracers sample with spp)
-  std::vector<Aov> aovs;
-  ToneMapping tone;          // of Frame::to_srgb8 (colour stays linear)
+  std::vector<Aov> aovs{};
+  ToneMapping tone{};        // of Frame::to_srgb8 (colour stays linear)
   int max_depth = -1;        // bounces; -1: 8 (whitted), 16 (path, photon)
   double time_budget_s = 0;  // path, photon: > 0 renders passes of spp until it runs out
-  ProgressCallback progress;
+  ProgressCallback progress{};
   // Path and photon with a time budget: called with the frame so far after a pass, at most
   // every preview_interval_s (e.g. to write the picture as it improves).
-  std::function<void(const Frame&)> preview;
+  std::function<void(const Frame&)> preview{};
   double preview_interval_s = 10;
-  RasterOptions raster;
-  TraceOptions trace;
-  PhotonOptions photon;
-  RadiosityOptions radiosity;
+  RasterOptions raster{};
+  TraceOptions trace{};
+  PhotonOptions photon{};
+  RadiosityOptions radiosity{};
 };
 
 CANDELA_API Frame render(const Scene& scene, const RenderOptions& options);

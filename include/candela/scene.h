@@ -20,35 +20,35 @@ namespace candela {
 struct LoadOptions {
   // glTF: the camera by name or index ("": the first one a node uses; none in the file: a
   // camera framing the scene).
-  std::string camera;
+  std::string camera{};
   // glTF: allow buffer and image URIs outside the file's folder.
   bool allow_outside_paths = false;
 };
 
 struct ObjectInfo {
   ObjectId id = 0;
-  std::string name;
+  std::string name{};
   MeshId mesh = 0;
   MaterialId material = kDefaultMaterial;
 };
 struct TextureInfo {
-  std::string name;
+  std::string name{};
   int width = 0, height = 0;
 };
 struct SceneInfo {
   size_t meshes = 0, triangles = 0, vertices = 0;
-  std::vector<ObjectInfo> objects;     // every drawn object (nodes with a mesh), in draw order
+  std::vector<ObjectInfo> objects{};   // every drawn object (nodes with a mesh), in draw order
   std::vector<std::string> materials;  // names, index = MaterialId - 1
-  std::vector<TextureInfo> textures;
+  std::vector<TextureInfo> textures{};
   size_t directional_lights = 0, point_lights = 0, spot_lights = 0;
   size_t emissive_materials = 0;  // area lights for path, photon and radiosity
   bool environment = false;       // uniform or map
-  Camera camera;
+  Camera camera{};
   int width = 0, height = 0;                        // the scene's image size
   Float3 bounds_min{0, 0, 0}, bounds_max{0, 0, 0};  // world bounds of every drawn mesh
   bool bounds_empty = true;
-  size_t faces_dropped = 0;           // faces with bad indices dropped on load
-  std::vector<std::string> warnings;  // what loading noticed (missing MTL, unknown keys, ...)
+  size_t faces_dropped = 0;             // faces with bad indices dropped on load
+  std::vector<std::string> warnings{};  // what loading noticed (missing MTL, unknown keys, ...)
 };
 
 class CANDELA_API Scene {

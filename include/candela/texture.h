@@ -14,10 +14,10 @@ namespace candela {
 
 struct ImageData {
   int width = 0, height = 0, channels = 0;  // channels 1..4
-  std::span<const uint8_t> u8;              // width * height * channels, or empty
-  std::span<const float> f32;               // or this one (exactly one of the two is set)
+  std::span<const uint8_t> u8{};            // width * height * channels, or empty
+  std::span<const float> f32{};             // or this one (exactly one of the two is set)
   bool srgb = true;                         // u8 colour data is sRGB-encoded
-  std::string name;                         // for messages and SceneInfo
+  std::string name{};                       // for messages and SceneInfo
 };
 
 enum class Wrap : uint8_t { Repeat, MirroredRepeat, Clamp };

@@ -122,12 +122,6 @@ TEST(RenderApi, WritersPickTheFormatByExtensionOrRefuse) {
   for (const std::string& p : files) EXPECT_TRUE(fs::exists(p)) << p;
 }
 
-}  // namespace
-}  // namespace candela::test
-
-namespace candela::test {
-namespace {
-
 // The (r, g, b) text after `key` in a debug_pixel story.
 std::string triple_after(const std::string& text, const std::string& key) {
   const size_t k = text.find(key);
@@ -152,6 +146,21 @@ TEST(RenderApi, DebugPixelReplaysThePixelTheFrameShows) {
   EXPECT_NE(raster.find("passed the depth test"), std::string::npos) << raster;
   EXPECT_THROW(debug_pixel(s, o, 80, 0), Exception);
   EXPECT_THROW(debug_pixel(s, o, 0, -1), Exception);
+}
+
+// The public structs take C++20 designated initializers without -Wextra's
+// missing-field-initializers (every class-type member has a default), as users write them.
+TEST(RenderApi, PublicStructsTakeDesignatedInitializers) {
+  const RenderOptions o{.width = 16, .height = 12, .aovs = {Aov::Depth}};
+  Material m{.name = "glossy", .base_color = {0.2f, 0.4f, 0.8f}};
+  m.model = Phong{.specular = 0.3f, .shininess = 40};
+  Scene s = square_scene();
+  s.set_material(2, m);
+  s.add_light(PointLight{.position = {2, 4, 3}});
+  const Frame f = render(s, o);
+  EXPECT_EQ(f.width, 16);
+  EXPECT_EQ(f.depth.size(), 16u * 12);
+  EXPECT_EQ(std::get<Phong>(m.model).shininess, 40);
 }
 
 }  // namespace
