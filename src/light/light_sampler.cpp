@@ -6,18 +6,24 @@
 
 #include "color/color_space.h"
 #include "light/bsdf.h"
+#include "shading/texture.h"
 #include "trace/accel/intersect_shapes.h"
 
 namespace candela::light {
 namespace {
 
-void add_triangle(AreaLight& a, Vec3 p0, Vec3 p1, Vec3 p2) {
+// Appends a triangle; false (nothing added) when it has no area.
+bool add_triangle(AreaLight& a, Vec3 p0, Vec3 p1, Vec3 p2) {
   const Vec3 e1 = p1 - p0, e2 = p2 - p0;
   const float area = 0.5f * length(cross(e1, e2));
-  if (!(area > 0)) return;
+  if (!(area > 0)) return false;
   a.v0.push_back(p0), a.e1.push_back(e1), a.e2.push_back(e2);
   a.area += area;
-  a.cdf.push_back(a.area);
+  return true;
+}
+
+float triangle_area(const AreaLight& a, size_t i) {
+  return 0.5f * length(cross(a.e1[i], a.e2[i]));
 }
 
 Vec3 sample_sphere(float u1, float u2) {
@@ -25,31 +31,162 @@ Vec3 sample_sphere(float u1, float u2) {
   return {r * std::cos(phi), r * std::sin(phi), z};
 }
 
-// A uniform point on area light a: position and unit normal.
-void sample_area_point(const AreaLight& a, float u1, float u2, Vec3& q, Vec3& n) {
+// Barycentric (b1, b2) of a uniform point of a triangle from (r, u2): r = 0 gives the first
+// corner (Turk 1990; pbrt-v3 section 13.6.5 with the square root on r).
+Vec2 uniform_triangle(float r, float u2) {
+  const float s = std::sqrt(r);
+  return {1 - s, u2 * s};
+}
+
+// Where a point sample_area_point chose lies, for the radiance there.
+struct AreaPoint {
+  Vec3 q, n;
+  size_t triangle = 0;  // index into a.v0 (triangles only)
+  float b1 = 0, b2 = 0;
+};
+
+// A point of area light a: uniform in area over shapes, by the power CDF over mesh triangles.
+AreaPoint sample_area_point(const AreaLight& a, float u1, float u2) {
+  AreaPoint p;
   if (a.sphere) {
-    n = sample_sphere(u1, u2);
-    q = a.center + n * a.radius;
-    return;
+    p.n = sample_sphere(u1, u2);
+    p.q = a.center + p.n * a.radius;
+    return p;
   }
   if (a.disk) {
     // An affine image of a uniform disk point is uniform on the ellipse: density 1 / area.
     const Vec2 d = sample_concentric_disk(u1, u2);
-    q = a.center + a.axis_u * d.x + a.axis_v * d.y;
-    n = a.normal;
-    return;
+    p.q = a.center + a.axis_u * d.x + a.axis_v * d.y;
+    p.n = a.normal;
+    return p;
   }
-  const float target = u1 * a.area;
+  const float total = a.cdf.back();
+  const float target = u1 * total;
   const size_t i =
       std::min(size_t(std::lower_bound(a.cdf.begin(), a.cdf.end(), target) - a.cdf.begin()),
                a.cdf.size() - 1);
   const float lo = i == 0 ? 0 : a.cdf[i - 1];
   const float span = a.cdf[i] - lo;
-  float r = span > 0 ? std::clamp((target - lo) / span, 0.0f, 1.0f) : 0.5f;  // reused coordinate
-  const float s = std::sqrt(r);
-  const float b1 = 1 - s, b2 = u2 * s;
-  q = a.v0[i] + a.e1[i] * b1 + a.e2[i] * b2;
-  n = normalize(cross(a.e1[i], a.e2[i]));
+  const float r = span > 0 ? std::clamp((target - lo) / span, 0.0f, 1.0f) : 0.5f;  // reused
+  const Vec2 b = uniform_triangle(r, u2);
+  p.triangle = i;
+  p.b1 = b.x, p.b2 = b.y;
+  p.q = a.v0[i] + a.e1[i] * b.x + a.e2[i] * b.y;
+  p.n = normalize(cross(a.e1[i], a.e2[i]));
+  return p;
+}
+
+// The emissive texture's value at uv (level 0: what a ray after a diffuse bounce sees).
+Color emissive_texel(const AreaLight& a, Vec2 uv) {
+  const scene::Texel t = shading::sample(
+      *a.texture, a.texture_ref, shading::apply_uv_transform(a.texture_ref.transform, uv), 0.0f);
+  return {t.r, t.g, t.b};
+}
+
+// uv of mesh triangle t at barycentrics (b1, b2) of its second and third corners.
+Vec2 mesh_uv(const scene::Mesh& m, size_t t, float b1, float b2) {
+  if (m.uvs.size() != m.positions.size()) return {};
+  const uint32_t* idx = &m.indices[3 * t];
+  return m.uvs[idx[0]] * (1 - b1 - b2) + m.uvs[idx[1]] * b1 + m.uvs[idx[2]] * b2;
+}
+
+// uv of the analytic shape's world point q with outward normal n (shape_surface's mapping, from
+// a ray that meets q along -n at t = 1).
+Vec2 shape_uv(const AreaLight& a, Vec3 q, Vec3 n) {
+  const Vec3 o = transform_point(a.object_from_world, q + n);
+  const Vec3 d = transform_vector(a.object_from_world, -n);
+  return trace::shape_surface(a.shape, o, d, 1).uv;
+}
+
+// The radiance the light emits at a sampled point (both sides alike; area_emission picks).
+Color radiance_at(const AreaLight& a, const AreaPoint& p) {
+  if (!a.texture) return a.radiance;
+  const Vec2 uv =
+      a.mesh ? mesh_uv(*a.mesh, a.mesh_triangle[p.triangle], p.b1, p.b2) : shape_uv(a, p.q, p.n);
+  return a.radiance * emissive_texel(a, uv);
+}
+
+// The mean luminance of a textured mesh triangle's emission: kTrianglePowerSamples lookups on
+// a stratified grid over the triangle, each at the mip level whose texels are as large as its
+// share of the triangle's uv footprint (so together they cover it).
+float triangle_mean_luminance(const AreaLight& a, size_t t) {
+  const scene::Mesh& m = *a.mesh;
+  const uint32_t* idx = &m.indices[3 * size_t(a.mesh_triangle[t])];
+  const auto uv_of = [&](uint32_t k) {
+    return m.uvs.size() == m.positions.size()
+               ? shading::apply_uv_transform(a.texture_ref.transform, m.uvs[k])
+               : shading::apply_uv_transform(a.texture_ref.transform, Vec2{});
+  };
+  const Vec2 t0 = uv_of(idx[0]), t1 = uv_of(idx[1]), t2 = uv_of(idx[2]);
+  const scene::MipLevel& l0 = a.texture->levels.front();
+  const float uv_area =
+      0.5f * std::fabs((t1.x - t0.x) * (t2.y - t0.y) - (t2.x - t0.x) * (t1.y - t0.y));
+  const float texels = uv_area * static_cast<float>(l0.width) * static_cast<float>(l0.height);
+  const float lod =
+      texels > kTrianglePowerSamples ? 0.5f * std::log2(texels / kTrianglePowerSamples) : 0.0f;
+  constexpr int kSide = 4;
+  static_assert(kSide * kSide == kTrianglePowerSamples);
+  float sum = 0;
+  for (int j = 0; j < kSide; ++j)
+    for (int i = 0; i < kSide; ++i) {
+      const Vec2 b = uniform_triangle((static_cast<float>(j) + 0.5f) / kSide,
+                                      (static_cast<float>(i) + 0.5f) / kSide);
+      const Vec2 uv = t0 * (1 - b.x - b.y) + t1 * b.x + t2 * b.y;
+      const scene::Texel e = shading::sample(*a.texture, a.texture_ref, uv, lod);
+      sum += color::luminance(a.radiance * Color{e.r, e.g, e.b});
+    }
+  const float mean = sum / kTrianglePowerSamples;
+  return std::isfinite(mean) ? std::max(mean, 0.0f) : 0.0f;
+}
+
+// The mean luminance of a textured shape's emission, from stratified uniform points.
+float shape_mean_luminance(const AreaLight& a) {
+  constexpr int kSide = 16;
+  static_assert(kSide * kSide == kShapePowerSamples);
+  float sum = 0;
+  for (int j = 0; j < kSide; ++j)
+    for (int i = 0; i < kSide; ++i)
+      sum += color::luminance(
+          radiance_at(a, sample_area_point(a, (static_cast<float>(j) + 0.5f) / kSide,
+                                           (static_cast<float>(i) + 0.5f) / kSide)));
+  const float mean = sum / kShapePowerSamples;
+  return std::isfinite(mean) ? std::max(mean, 0.0f) : 0.0f;
+}
+
+// The triangle CDF, densities and power of a light whose triangles are in place.
+void finish_area_light(AreaLight& a, size_t mesh_triangles) {
+  const float sides = a.two_sided ? 2.0f : 1.0f;
+  if (a.sphere || a.disk || !a.mesh) {  // shapes: uniform in area
+    a.cdf.clear();
+    float sum = 0;
+    for (size_t i = 0; i < a.v0.size(); ++i) a.cdf.push_back(sum += triangle_area(a, i));
+    const float mean = a.texture ? shape_mean_luminance(a) : color::luminance(a.radiance);
+    a.power = kPi * a.area * sides * mean;
+    return;
+  }
+  std::vector<float> weight(a.v0.size());
+  float brightest = 0;
+  for (size_t i = 0; i < a.v0.size(); ++i) {
+    weight[i] = a.texture ? triangle_mean_luminance(a, i) : color::luminance(a.radiance);
+    brightest = std::max(brightest, weight[i]);
+  }
+  float total = 0;
+  a.cdf.clear();
+  for (size_t i = 0; i < a.v0.size(); ++i) {
+    weight[i] = triangle_area(a, i) * std::max(weight[i], kTrianglePowerFloor * brightest);
+    a.cdf.push_back(total += weight[i]);
+  }
+  a.power = kPi * total * sides;
+  a.area_density.assign(mesh_triangles, 0.0f);
+  if (!(total > 0)) {  // black: sampled by area, so the densities stay defined
+    a.cdf.clear();
+    total = 0;
+    for (size_t i = 0; i < a.v0.size(); ++i) a.cdf.push_back(total += triangle_area(a, i));
+    for (size_t i = 0; i < a.v0.size(); ++i) a.area_density[a.mesh_triangle[i]] = 1 / a.area;
+    return;
+  }
+  for (size_t i = 0; i < a.v0.size(); ++i)
+    a.area_density[a.mesh_triangle[i]] = weight[i] / (total * triangle_area(a, i));
 }
 
 // The bounding sphere of the instances' world-space boxes (directional and environment photons
@@ -77,6 +214,15 @@ AreaLight make_area_light(const trace::TraceScene& s, uint32_t i) {
   a.instance = i;
   a.radiance = m.emissive;
   a.two_sided = m.two_sided;
+  if (m.emissive_texture.valid() && m.emissive_texture.texture < s.scene->textures.size()) {
+    const scene::Texture& tex = s.scene->textures[m.emissive_texture.texture];
+    if (!tex.levels.empty() && scene::level_ok(tex.levels[0])) {
+      a.texture = &tex;
+      a.texture_ref = m.emissive_texture;
+    }
+  }
+  a.shape = ti.shape;
+  a.object_from_world = ti.object_from_world;
   const Mat4& w = ti.world_from_object;
   if (ti.accel == trace::kNoHit && ti.shape.kind == scene::AnalyticKind::Sphere) {
     a.sphere = true;
@@ -99,12 +245,21 @@ AreaLight make_area_light(const trace::TraceScene& s, uint32_t i) {
     add_triangle(a, p00, p01, p11);
     add_triangle(a, p00, p11, p10);
   } else {
+    // A built-in box is sampled through its triangles but hit as a shape (no triangle index):
+    // shapes keep the uniform density and their own uv.
     const scene::Mesh& mesh = s.scene->meshes[ti.mesh];
-    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
-      add_triangle(a, transform_point(w, mesh.positions[mesh.indices[t]]),
-                   transform_point(w, mesh.positions[mesh.indices[t + 1]]),
-                   transform_point(w, mesh.positions[mesh.indices[t + 2]]));
+    if (ti.accel != trace::kNoHit) a.mesh = &mesh;
+    const size_t n = mesh.positions.size();
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+      const uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
+      if (i0 >= n || i1 >= n || i2 >= n) continue;  // the accel drops these too
+      if (add_triangle(a, transform_point(w, mesh.positions[i0]),
+                       transform_point(w, mesh.positions[i1]),
+                       transform_point(w, mesh.positions[i2])))
+        a.mesh_triangle.push_back(static_cast<uint32_t>(t / 3));
+    }
   }
+  finish_area_light(a, a.mesh ? a.mesh->triangle_count() : 0);
   return a;
 }
 
@@ -119,7 +274,7 @@ LightSet build_light_set(const trace::TraceScene& s, LightPick pick) {
     const scene::Material& m = s.scene->materials[s.instances[i].material];
     if (!(max_component(m.emissive) > 0)) continue;
     AreaLight a = make_area_light(s, i);
-    if (!(a.area > 0)) continue;
+    if (!(a.area > 0) || !std::isfinite(a.area)) continue;
     l.area_of_instance[i] = static_cast<uint32_t>(l.area.size());
     l.area.push_back(std::move(a));
   }
@@ -151,15 +306,8 @@ float light_power(const LightSet& l, size_t k) {
     }
   }
   k -= l.delta.size();
-  if (k < l.area.size()) {
-    const AreaLight& a = l.area[k];
-    return kPi * a.area * (a.two_sided ? 2.0f : 1.0f) * color::luminance(a.radiance);
-  }
+  if (k < l.area.size()) return l.area[k].power;
   return l.environment ? disk * color::luminance(l.environment->mean) : 0.0f;
-}
-
-Color area_emission(const AreaLight& a, Vec3 n, Vec3 w) {
-  return (a.two_sided || dot(n, w) > 0) ? a.radiance : Color{};
 }
 
 bool sample_light(const LightSet& l, Vec3 p, float u0, float u1, float u2, LightSample& out) {
@@ -207,27 +355,34 @@ bool sample_light(const LightSet& l, Vec3 p, float u0, float u1, float u2, Light
     return true;
   }
   const AreaLight& a = l.area[k - l.delta.size()];
-  sample_area_point(a, u1, u2, out.point, out.normal);
+  const AreaPoint ap = sample_area_point(a, u1, u2);
+  out.point = ap.q, out.normal = ap.n;
   const Vec3 to = out.point - p;
   const float d2 = dot(to, to);
   if (!(d2 > 0)) return false;
   out.dist = std::sqrt(d2);
   out.wi = to / out.dist;
   const float cos_l = std::fabs(dot(out.normal, out.wi));
-  out.li = area_emission(a, out.normal, -out.wi);
-  if (!(cos_l > 0) || !(max_component(out.li) > 0)) return false;
+  if (!(cos_l > 0) || !(a.two_sided || dot(out.normal, out.wi) < 0)) return false;
+  out.li = radiance_at(a, ap);
+  if (!(max_component(out.li) > 0)) return false;
   out.delta = false;
-  out.pdf = pick * d2 / (cos_l * a.area);
-  return true;
+  const float density =
+      a.area_density.empty() ? 1 / a.area : a.area_density[a.mesh_triangle[ap.triangle]];
+  out.pdf = pick * density * d2 / cos_l;
+  return out.pdf > 0;
 }
 
-float light_pdf(const LightSet& l, uint32_t index, Vec3 p, Vec3 q, Vec3 n) {
+float light_pdf(const LightSet& l, uint32_t index, uint32_t triangle, Vec3 p, Vec3 q, Vec3 n) {
   const AreaLight& a = l.area[index];
   const Vec3 to = q - p;
   const float d2 = dot(to, to);
   const float cos_l = std::fabs(dot(n, to)) / std::sqrt(d2);
   if (!(cos_l > 0) || !(a.area > 0)) return 0;
-  return pick_probability(l, l.delta.size() + index) * d2 / (cos_l * a.area);
+  float density = 1 / a.area;
+  if (!a.area_density.empty())
+    density = triangle < a.area_density.size() ? a.area_density[triangle] : 0.0f;
+  return pick_probability(l, l.delta.size() + index) * density * d2 / cos_l;
 }
 
 float environment_light_pdf(const LightSet& l, Vec3 w) {
@@ -292,7 +447,11 @@ EmittedPhoton emit_photon(const LightSet& l, float u0, float u1, float u2, float
     return e;
   }
   const AreaLight& a = l.area[k - l.delta.size()];
-  sample_area_point(a, u1, u2, e.p, e.n);
+  const AreaPoint ap = sample_area_point(a, u1, u2);
+  e.p = ap.q, e.n = ap.n;
+  const float density =
+      a.area_density.empty() ? 1 / a.area : a.area_density[a.mesh_triangle[ap.triangle]];
+  if (!(density > 0)) return e;
   float sides = 1;
   if (a.two_sided) {
     sides = 2;
@@ -302,7 +461,8 @@ EmittedPhoton emit_photon(const LightSet& l, float u0, float u1, float u2, float
       u3 = (u3 - 0.5f) * 2;
   }
   e.d = sample_cosine_hemisphere(e.n, u3, u4);
-  e.power = a.radiance * (kPi * a.area * sides * inv_pick);
+  // Flux L cos / (p(point) p(direction)) with p(direction) = cos / pi (pbrt-v3 section 16.1).
+  e.power = radiance_at(a, ap) * (kPi * sides / density * inv_pick);
   return e;
 }
 

@@ -66,11 +66,11 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray r
     const trace::SurfaceShading sh = trace::shade_surface(s, sp, ray.d, cone.at(h.distance));
     const Vec3 wo = -normalize(ray.d);
     if (const uint32_t a = g.lights.area_of_instance[hit.instance]; a != trace::kNoHit) {
-      const Color le = area_emission(g.lights.area[a], sp.ng, wo);
+      const Color le = area_emission(g.lights.area[a], sp.ng, wo, sh.emission);
       if (max_component(le) > 0) {
-        const float w =
-            specular ? 1.0f
-                     : power_heuristic(prev_pdf, light_pdf(g.lights, a, prev_p, sp.p, sp.ng));
+        const float w = specular ? 1.0f
+                                 : power_heuristic(prev_pdf, light_pdf(g.lights, a, hit.triangle,
+                                                                       prev_p, sp.p, sp.ng));
         L += beta * le * w;
       }
     }

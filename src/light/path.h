@@ -10,8 +10,9 @@
 // Surfaces come from find_surface (surface_shading.h): Mask cut-outs are skipped and a Blend
 // surface is passed with probability 1 - alpha, drawn from the sample's own stream. Textures are
 // filtered at the camera ray's cone while the path has only taken delta bounces, at level 0
-// after a diffuse or glossy bounce (its footprint is no longer a narrow cone). Emissive
-// textures are not applied to area lights: they emit the material's emissive colour.
+// after a diffuse or glossy bounce (its footprint is no longer a narrow cone). An emitter hit
+// gives its textured emission there (SurfaceShading::emission), weighted against the light
+// sample of that point on that triangle (light_pdf).
 #pragma once
 #include <cstdint>
 

@@ -125,7 +125,7 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
     const trace::SurfaceShading sh = trace::shade_surface(s, sp, ray.d, cone.at(h.distance));
     const Vec3 wo = -normalize(ray.d);
     if (const uint32_t a = g.lights.area_of_instance[h.hit.instance]; a != trace::kNoHit)
-      L += beta * area_emission(g.lights.area[a], sp.ng, wo);
+      L += beta * area_emission(g.lights.area[a], sp.ng, wo, sh.emission);
     const Bsdf b = make_bsdf(s.phong[sp.material], sh.spec, sh.base, sp.ng, sh.ns, wo);
     cone = trace::continue_cone(cone, h.distance);  // used only if a delta lobe continues the path
     if (b.black()) break;
