@@ -1,5 +1,6 @@
-// Lambert + normalized Phong + mirror + dielectric mixture BSDF (see bsdf.h). Lafortune and
-// Willems 1994 for the gloss lobe; pbrt-v3 sections 8.2 and 13.6 for Fresnel and sampling.
+// Lambert + normalized Phong + mirror + dielectric mixture BSDF, or the glTF BRDF (see bsdf.h).
+// Lafortune and Willems 1994 for the gloss lobe; pbrt-v3 sections 8.2 and 13.6 for Fresnel and
+// sampling.
 #include "light/bsdf.h"
 
 #include <algorithm>
@@ -96,7 +97,39 @@ Bsdf make_bsdf(const scene::PhongModel& m, const shading::SpecularTerms& st, Col
   return b;
 }
 
+Bsdf make_gltf_bsdf(Color base, float metallic, float roughness, Vec3 ng, Vec3 ns, Vec3 wo) {
+  Bsdf b;
+  const bool front = dot(ng, wo) >= 0;
+  b.ng = front ? ng : -ng;
+  b.n = front ? ns : -ns;
+  // The BRDF needs wo above n: where a normal map tilts n away from wo, the surface's own.
+  if (dot(b.n, b.ng) <= 0 || dot(b.n, wo) <= 0) b.n = b.ng;
+  b.gltf = true;
+  b.brdf = shading::gltf_brdf(clamp01(base), metallic, roughness);
+  b.diffuse = b.brdf.c_diff;
+  const float n_v = dot(b.n, wo);
+  if (!(n_v > 0)) return b;  // grazing: black (every p 0)
+  const float ps = shading::gltf_specular_probability(b.brdf, n_v);
+  b.p_diffuse = 1 - ps;
+  if (b.brdf.delta()) {
+    b.mirror = shading::schlick_fresnel(b.brdf.f0, n_v);
+    b.p_mirror = ps;
+  } else {
+    b.p_glossy = ps;
+  }
+  return b;
+}
+
+Bsdf surface_bsdf(const trace::TraceScene& s, const trace::SurfacePoint& sp,
+                  const trace::SurfaceShading& sh, Vec3 wo) {
+  const scene::MetalRoughnessModel* mr = s.scene->materials[sp.material].metal_roughness();
+  if (mr && !(mr->transmission > 0))
+    return make_gltf_bsdf(sh.base, sh.metallic, sh.roughness, sp.ng, sh.ns, wo);
+  return make_bsdf(s.phong[sp.material], sh.spec, sh.base, sp.ng, sh.ns, wo);
+}
+
 Color bsdf_eval(const Bsdf& b, Vec3 wo, Vec3 wi) {
+  if (b.gltf) return dot(wi, b.ng) > 0 ? shading::gltf_brdf_eval(b.brdf, b.n, wo, wi) : Color{};
   if (dot(wi, b.ng) <= 0 || dot(wi, b.n) <= 0) return {};
   Color f = b.diffuse * (1 / kPi);
   if (b.p_glossy > 0) {
@@ -107,6 +140,7 @@ Color bsdf_eval(const Bsdf& b, Vec3 wo, Vec3 wi) {
 }
 
 float bsdf_pdf(const Bsdf& b, Vec3 wo, Vec3 wi) {
+  if (b.gltf) return dot(wi, b.ng) > 0 ? shading::gltf_brdf_pdf(b.brdf, b.n, wo, wi) : 0.0f;
   const float cos_n = dot(wi, b.n);
   if (dot(wi, b.ng) <= 0 || cos_n <= 0) return 0;
   float pdf = b.p_diffuse * cos_n / kPi;
@@ -119,6 +153,14 @@ float bsdf_pdf(const Bsdf& b, Vec3 wo, Vec3 wi) {
 
 std::optional<BsdfSample> bsdf_sample(const Bsdf& b, Vec3 wo, float u, float u1, float u2) {
   BsdfSample s;
+  if (b.gltf) {
+    if (b.black()) return std::nullopt;
+    // gltf_brdf_sample takes its GGX lobe below p_specular; here it lies above p_diffuse.
+    const auto g = shading::gltf_brdf_sample(b.brdf, b.n, wo, 1 - u, u1, u2);
+    if (!g || dot(g->l, b.ng) <= 0) return std::nullopt;
+    s.wi = g->l, s.weight = g->weight, s.pdf = g->pdf, s.delta = g->delta;
+    return s;
+  }
   if (u < b.p_diffuse + b.p_glossy) {
     if (u < b.p_diffuse) {
       s.wi = sample_cosine_hemisphere(b.n, u1, u2);

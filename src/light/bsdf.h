@@ -8,12 +8,18 @@
 // Lobe albedos sum to at most 1 per channel, so every material conserves energy. One lobe is
 // picked with probability proportional to its albedo; the non-delta lobes share one mixture
 // density (so eval/pdf cover both). Directions are unit, world space, pointing away from p.
+// A glTF material (MetalRoughnessModel without transmission) is instead the glTF 2.0 BRDF
+// (shading/gltf_brdf.h): its diffuse lobe and GGX lobe are the two non-delta lobes, picked as
+// gltf_brdf_sample picks them; at roughness 0 the GGX lobe is the mirror lobe with albedo
+// F(n.wo). surface_bsdf picks which a hit gets.
 #pragma once
 #include <optional>
 
 #include "core/vec.h"
 #include "scene/scene.h"
+#include "shading/gltf_brdf.h"
 #include "shading/metal_roughness.h"
+#include "trace/surface_shading.h"
 
 namespace candela::light {
 
@@ -25,7 +31,9 @@ struct Bsdf {
   float eta = 1;  // n_incident / n_transmitted on wo's side (dielectric)
   float n_i = 1, n_t = 1.5f;
   float p_diffuse = 0, p_glossy = 0, p_mirror = 0, p_dielectric = 0;  // lobe selection, sum 1 or 0
-  bool has_smooth() const { return p_diffuse + p_glossy > 0; }        // any non-delta lobe
+  bool gltf = false;  // the lobes are brdf's (p_glossy: its GGX lobe, p_mirror at roughness 0)
+  shading::GltfBrdf brdf;
+  bool has_smooth() const { return p_diffuse + p_glossy > 0; }  // any non-delta lobe
   bool black() const { return p_diffuse + p_glossy + p_mirror + p_dielectric <= 0; }
 };
 
@@ -36,6 +44,13 @@ Bsdf make_bsdf(const scene::PhongModel& m, Color base, Vec3 ng, Vec3 ns, Vec3 wo
 // of the material's specular_color, ks, shininess and reflectivity.
 Bsdf make_bsdf(const scene::PhongModel& m, const shading::SpecularTerms& spec, Color base, Vec3 ng,
                Vec3 ns, Vec3 wo);
+
+// The glTF 2.0 BRDF of base colour, metallic and roughness at a point.
+Bsdf make_gltf_bsdf(Color base, float metallic, float roughness, Vec3 ng, Vec3 ns, Vec3 wo);
+// The BSDF of a hit: the glTF BRDF for a MetalRoughnessModel without transmission (with the
+// hit's metallic and roughness), else make_bsdf of the material's Phong terms.
+Bsdf surface_bsdf(const trace::TraceScene& s, const trace::SurfacePoint& sp,
+                  const trace::SurfaceShading& sh, Vec3 wo);
 
 // f(wo, wi) of the non-delta lobes (0 for transmission and for the delta lobes).
 Color bsdf_eval(const Bsdf& b, Vec3 wo, Vec3 wi);

@@ -75,7 +75,7 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray r
       }
     }
     if (depth >= settings.max_depth) break;
-    const Bsdf b = make_bsdf(s.phong[sp.material], sh.spec, sh.base, sp.ng, sh.ns, wo);
+    const Bsdf b = surface_bsdf(s, sp, sh, wo);
     if (b.black()) break;
     if (settings.nee && b.has_smooth()) L += beta * direct_light(g, sp, b, wo, rng, counts, true);
     const float ul = rng.next(), u1 = rng.next(), u2 = rng.next();

@@ -36,7 +36,7 @@ void trace_photons(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, 
       const trace::SurfacePoint sp = trace::surface_point(*g.trace, h.segment, h.hit);
       const trace::SurfaceShading sh = trace::shade_surface(*g.trace, sp, ray.d, 0);
       const Vec3 wo = -normalize(ray.d);
-      const Bsdf b = make_bsdf(g.trace->phong[sp.material], sh.spec, sh.base, sp.ng, sh.ns, wo);
+      const Bsdf b = surface_bsdf(*g.trace, sp, sh, wo);
       if (b.black()) break;
       if (b.has_smooth()) {
         if (!caustic || (bounce > 0 && specular_only)) out.push_back({sp.p, wo, power});
@@ -126,7 +126,7 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
     const Vec3 wo = -normalize(ray.d);
     if (const uint32_t a = g.lights.area_of_instance[h.hit.instance]; a != trace::kNoHit)
       L += beta * area_emission(g.lights.area[a], sp.ng, wo, sh.emission);
-    const Bsdf b = make_bsdf(s.phong[sp.material], sh.spec, sh.base, sp.ng, sh.ns, wo);
+    const Bsdf b = surface_bsdf(s, sp, sh, wo);
     cone = trace::continue_cone(cone, h.distance);  // used only if a delta lobe continues the path
     if (b.black()) break;
     if (b.has_smooth()) {
@@ -154,7 +154,7 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
             const trace::SurfacePoint gp = trace::surface_point(s, gh.segment, gh.hit);
             const trace::SurfaceShading gsh = trace::shade_surface(s, gp, gr.d, 0);
             const Vec3 gwo = -normalize(gr.d);
-            const Bsdf gb = make_bsdf(s.phong[gp.material], gsh.spec, gsh.base, gp.ng, gsh.ns, gwo);
+            const Bsdf gb = surface_bsdf(s, gp, gsh, gwo);
             if (gb.black()) break;
             if (gb.has_smooth()) {
               here += w * photon_estimate(maps.global, ps, maps.radius, gb, gp.p, gwo) *

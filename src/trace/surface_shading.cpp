@@ -78,8 +78,8 @@ SurfaceShading shade_textured(const TraceScene& s, const SurfacePoint& sp, Vec3 
       // glTF: B = metallic, G = roughness, times the factors; F0 from the textured base colour.
       const scene::Texel t =
           lookup(*tex, mr->metallic_roughness_texture, sp, cos, cone_width, nullptr);
-      out.spec =
-          shading::metal_roughness_specular(out.base, mr->metallic * t.b, mr->roughness * t.g);
+      out.metallic = mr->metallic * t.b, out.roughness = mr->roughness * t.g;
+      out.spec = shading::metal_roughness_specular(out.base, out.metallic, out.roughness);
     }
     if (const scene::Texture* tex = texture_of(sc, mr->occlusion_texture))
       out.occlusion = shading::occlusion_factor(

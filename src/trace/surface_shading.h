@@ -35,6 +35,9 @@ struct SurfaceShading {
   // The material's specular terms, or under a metal-roughness texture the texel's
   // (shading/metal_roughness.h, base colour = `base` above); every integrator reads these.
   shading::SpecularTerms spec;
+  // A MetalRoughnessModel's metallic and roughness here (factors times the texture's B and G),
+  // for the integrators that shade it by the glTF BRDF (shading/gltf_brdf.h).
+  float metallic = 0, roughness = 1;
   float occlusion = 1;  // the occlusion texture's ambient factor (Whitted's ambient term only)
 };
 
@@ -48,6 +51,8 @@ inline SurfaceShading untextured_shading(const scene::Material& m, const scene::
   out.ns = sp.ns;
   out.emission = m.emissive;
   out.spec = shading::specular_terms(phong);
+  if (const scene::MetalRoughnessModel* mr = m.metal_roughness())
+    out.metallic = mr->metallic, out.roughness = mr->roughness;
   return out;
 }
 

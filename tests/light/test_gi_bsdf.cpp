@@ -112,3 +112,45 @@ TEST(GiBsdf, AutoMixtureStaysBelowOne) {
     EXPECT_GT(a.x, 0.75f);  // the normalized Phong lobe loses what falls below the horizon
   }
 }
+
+// A glTF material through the path tracer's Bsdf: the sampled albedo equals the uniform
+// estimate of eval (rough) and the glTF BRDF's own sampler's (shading/gltf_brdf.h), the lobe
+// picks keep the path tracer's order (smooth lobes first), and at roughness 0 the delta lobe is
+// the mirror of albedo F(n.wo) beside the diffuse lobe.
+TEST(GiBsdf, GltfBrdfThroughTheBsdf) {
+  const Color base{0.8f, 0.5f, 0.3f};
+  for (Vec3 wo : kWos)
+    for (float metallic : {0.0f, 0.5f, 1.0f}) {
+      const Bsdf b = make_gltf_bsdf(base, metallic, 0.6f, kN, kN, wo);
+      ASSERT_TRUE(b.gltf);
+      EXPECT_FALSE(b.black());
+      EXPECT_NEAR(b.p_diffuse + b.p_glossy, 1, 1e-6f);
+      const Color a = albedo(b, wo), u = albedo_uniform(b, wo);
+      const shading::GltfBrdf g = shading::gltf_brdf(base, metallic, 0.6f);
+      SampleRng rng = SampleRng::make(1, 2, 3, 4);
+      Color own;
+      for (int i = 0; i < kSamples; ++i)
+        if (auto s = shading::gltf_brdf_sample(g, kN, wo, rng.next(), rng.next(), rng.next()))
+          own += s->weight / float(kSamples);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(a[c], u[c], 0.03f) << metallic;
+        EXPECT_NEAR(a[c], own[c], 0.03f) << metallic;
+        EXPECT_LE(a[c], 1.0f);
+      }
+    }
+  const Vec3 wo = kWos[1];
+  const Bsdf mirror = make_gltf_bsdf(base, 0, 0, kN, kN, wo);
+  EXPECT_GT(mirror.p_mirror, 0);
+  EXPECT_NEAR(mirror.p_diffuse + mirror.p_mirror, 1, 1e-6f);
+  const Color f = shading::schlick_fresnel({0.04f, 0.04f, 0.04f}, wo.z);
+  EXPECT_NEAR(mirror.mirror.x, f.x, 1e-6f);
+  // Below p_diffuse the diffuse lobe (not delta), above it the mirror (weight F / p_mirror).
+  const auto d = bsdf_sample(mirror, wo, 0.5f * mirror.p_diffuse, 0.3f, 0.6f);
+  ASSERT_TRUE(d);
+  EXPECT_FALSE(d->delta);
+  const auto m = bsdf_sample(mirror, wo, mirror.p_diffuse + 0.5f * mirror.p_mirror, 0.3f, 0.6f);
+  ASSERT_TRUE(m);
+  EXPECT_TRUE(m->delta);
+  EXPECT_NEAR(length(m->wi - Vec3{-wo.x, -wo.y, wo.z}), 0, 1e-6f);
+  EXPECT_NEAR(m->weight.x * mirror.p_mirror, f.x, 1e-6f);
+}
