@@ -145,4 +145,18 @@ std::optional<GltfSample> gltf_brdf_sample(const GltfBrdf& b, Vec3 n, Vec3 v, fl
   return s;
 }
 
+Color gltf_shade(const GltfBrdf& b, Color base, float occlusion, Vec3 p, Vec3 n, Vec3 v,
+                 std::span<const ShadingLight> lights, Color ambient) {
+  Color result = ambient * occlusion * base;
+  for (const ShadingLight& light : lights) {
+    Vec3 l;
+    float scale;
+    if (!light_incidence(light, p, l, scale)) continue;
+    const float n_l = dot(n, l);
+    if (n_l <= 0) continue;
+    result += gltf_brdf_eval(b, n, v, l) * light.radiance * (n_l * scale);
+  }
+  return result;
+}
+
 }  // namespace candela::shading

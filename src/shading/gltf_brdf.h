@@ -26,6 +26,7 @@
 #include <optional>
 
 #include "core/vec.h"
+#include "shading/phong.h"
 
 namespace candela::shading {
 
@@ -68,5 +69,14 @@ struct GltfSample {
 // u_lobe picks the lobe, (u1, u2) the direction; empty when the direction falls below n.
 std::optional<GltfSample> gltf_brdf_sample(const GltfBrdf& b, Vec3 n, Vec3 v, float u_lobe,
                                            float u1, float u2);
+
+// Direct lighting by the glTF BRDF for the rasterizer and Whitted: radiance toward v at p
+// (normal n, facing v) from punctual lights, as KHR_lights_punctual defines it: the sum of
+// f(v, l) (n.l) times each light's colour x intensity (attenuated and cone-faded as for Phong,
+// shading/phong.h: light_incidence). The environment is approximated by the scene's uniform
+// ambient light as the Phong mapping lit it (ka = 1): ambient x occlusion x base colour (a
+// metal's albedo under uniform light when no energy is lost, a dielectric's to within F0).
+Color gltf_shade(const GltfBrdf& b, Color base, float occlusion, Vec3 p, Vec3 n, Vec3 v,
+                 std::span<const ShadingLight> lights, Color ambient);
 
 }  // namespace candela::shading

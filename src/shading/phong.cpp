@@ -46,25 +46,9 @@ namespace {
                                               Color ambient) {
   Color result = ambient * base * ka;
   for (const ShadingLight& light : lights) {
-    Vec3 l = light.to_light;
-    float scale = 1;
-    if (light.kind != ShadingLight::Kind::Directional) {
-      const Vec3 d = light.position - p;
-      const float dist = length(d);
-      if (dist <= 0) continue;
-      l = d / dist;
-      const scene::Attenuation& a = light.attenuation;
-      const float denom = a.constant + a.linear * dist + a.quadratic * dist * dist;
-      scale = denom > 0 ? 1.0f / denom : 1.0f;
-      if (light.kind == ShadingLight::Kind::Spot) {
-        const float c = dot(-l, light.spot_axis);
-        if (c <= light.cos_outer) continue;
-        if (c < light.cos_inner) {
-          const float t = (c - light.cos_outer) / (light.cos_inner - light.cos_outer);
-          scale *= t * t * (3 - 2 * t);  // smoothstep between the cones
-        }
-      }
-    }
+    Vec3 l;
+    float scale;
+    if (!light_incidence(light, p, l, scale)) continue;
     const float n_dot_l = dot(n, l);
     if (n_dot_l <= 0) continue;
     Color c = base * (kd * n_dot_l);

@@ -31,6 +31,30 @@ struct ShadingLight {
 std::vector<ShadingLight> prepare_lights(std::span<const scene::Light> lights,
                                          const Mat4& space_from_world);
 
+// The unit direction l from p toward `light` and the factor its radiance arrives with
+// (attenuation, spot cone); false where it does not reach p.
+inline bool light_incidence(const ShadingLight& light, Vec3 p, Vec3& l, float& scale) {
+  l = light.to_light;
+  scale = 1;
+  if (light.kind == ShadingLight::Kind::Directional) return true;
+  const Vec3 d = light.position - p;
+  const float dist = length(d);
+  if (dist <= 0) return false;
+  l = d / dist;
+  const scene::Attenuation& a = light.attenuation;
+  const float denom = a.constant + a.linear * dist + a.quadratic * dist * dist;
+  scale = denom > 0 ? 1.0f / denom : 1.0f;
+  if (light.kind == ShadingLight::Kind::Spot) {
+    const float c = dot(-l, light.spot_axis);
+    if (c <= light.cos_outer) return false;
+    if (c < light.cos_inner) {
+      const float t = (c - light.cos_outer) / (light.cos_inner - light.cos_outer);
+      scale *= t * t * (3 - 2 * t);  // smoothstep between the cones
+    }
+  }
+  return true;
+}
+
 // Radiance leaving point p with unit normal n toward the unit direction v (toward the eye) for
 // a surface of base colour `base`. Normals facing away from v are used as given: callers of
 // two-sided materials flip them first.

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "shading/gltf_brdf.h"
 #include "trace/optics.h"
 #include "trace/ray_offset.h"
 #include "trace/surface_shading.h"
@@ -77,9 +78,13 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
     std::vector<shading::ShadingLight>& lights = scratch.visible[static_cast<size_t>(depth)];
     visible_lights(s, sp, ng, ns, lights, counts);
     const Color ambient = s.scene->ambient_light;
-    if (kt < 1)
+    if (m.metal_roughness() && !(kt > 0)) {  // glTF: its own BRDF (transmission: Phong's)
+      result = shading::gltf_shade(shading::gltf_brdf(base, sh.metallic, sh.roughness), base,
+                                   sh.occlusion, sp.p, ns, v, lights, ambient);
+    } else if (kt < 1) {
       result =
           shading::phong(ph, sh.spec, sh.occlusion, base, sp.p, ns, v, lights, ambient) * (1 - kt);
+    }
     if (kt > 0 && sh.spec.ks > 0) {  // glass keeps its highlights
       scene::PhongModel spec = ph;
       spec.ka = 0, spec.kd = 0;

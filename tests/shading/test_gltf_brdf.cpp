@@ -220,5 +220,24 @@ TEST(GltfBrdf, SampledDirectionsFollowThePdf) {
     }
 }
 
+// Direct lighting: a point light 2 above p with quadratic attenuation (1 / (1 + d^2) = 1 / 5)
+// and a light behind the surface (no contribution), plus ambient x occlusion x base.
+TEST(GltfShade, PunctualLightsByTheBrdfPlusAmbient) {
+  scene::PointLight point;
+  point.position = {0, 0, 2};
+  point.color = {1, 0.5f, 0.25f};
+  point.intensity = 4;
+  point.attenuation = {1, 0, 1};
+  const std::vector<scene::Light> lights{point, scene::DirectionalLight{{0, 0, 1}, {1, 1, 1}, 3}};
+  const auto prepared = prepare_lights(lights, Mat4{});
+  const Color base{0.6f, 0.4f, 0.2f};
+  const GltfBrdf b = gltf_brdf(base, 0.3f, 0.5f);
+  const Vec3 p{0, 0, 0}, v = direction(0.8f, 0.5f), l{0, 0, 1};
+  const Color ambient{0.1f, 0.2f, 0.3f};
+  const Color got = gltf_shade(b, base, 0.5f, p, kN, v, prepared, ambient);
+  const Color want = ambient * base * 0.5f + gltf_brdf_eval(b, kN, v, l) * point.color * (4.0f / 5);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(got[i], want[i], 1e-6f);
+}
+
 }  // namespace
 }  // namespace candela::shading

@@ -49,7 +49,7 @@ TEST(GltfTrace, DamagedHelmetMatchesItsWhittedGoldenImage) {
   TraceImage direct_img;
   ASSERT_TRUE(render_trace(*sc, direct, 256, 192, direct_img).ok());
   const test::ImageDiff look = test::compare(to_srgb8(direct_img), *raster);
-  // The same look as the rasterizer's golden (4x MSAA, no shadows): measured 4.3% of pixels off
+  // The same look as the rasterizer's golden (4x MSAA, no shadows): measured 2.2% of pixels off
   // by more than 8, on silhouettes (1 sample against 4) and in the ray tracer's shadows; a
   // missing, flipped or mis-filtered texture puts most of the helmet off.
   EXPECT_LE(look.large_fraction, 0.08);

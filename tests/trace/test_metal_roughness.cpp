@@ -1,10 +1,10 @@
 // glTF metallicRoughnessTexture and occlusionTexture in both renderers (shading/metal_roughness.h,
 // raster/fragment/output.cpp, trace/surface_shading.cpp): on a quad whose left half is
 // metallic = 1, roughness = 0 and right half metallic = 0, roughness = 1, the Whitted renderer
-// mirrors a red wall on the left only and the rasterizer's highlight shows on the left only;
-// each half renders exactly like an untextured material whose specular terms come from the
-// factors at those values; an occlusion texel of 0.25 at strength 1 under ambient light alone
-// gives 0.25 x the ambient colour in both renderers.
+// mirrors a red wall on the left only, and the rasterizer shades each half by the glTF BRDF
+// (shading/gltf_brdf.h) as computed by hand; each half renders exactly like an untextured
+// material of the factors at those values; an occlusion texel of 0.25 at strength 1 under ambient
+// light alone gives 0.25 x the ambient colour in both renderers.
 #include <gtest/gtest.h>
 
 #include "raster/pipeline.h"
@@ -163,23 +163,19 @@ TEST(MetalRoughnessTexture, WhittedMirrorsOnTheMetallicHalfOnly) {
   expect_near(img.at(kRight, kMid), whitted(rubber).at(kRight, kMid), 1e-5f);
 }
 
-TEST(MetalRoughnessTexture, RasterHighlightOnTheMetallicHalfOnly) {
-  // Light and view both along the normal: N.H = 1, the highlight at its peak ks everywhere.
+TEST(MetalRoughnessTexture, RasterShadesEachHalfByTheGltfBrdf) {
+  // Light and view both along the normal: l = v = h = n, so F = F0, D = 1 / (pi alpha^2) and
+  // V = 1 / 4, by hand.
   scene::Scene sc = ortho_scene({0, 0, -1});
   add(sc, quad(1, 0), textured(sc));
   const raster::Framebuffer fb = rasterize(sc);
-  scene::Scene diffuse = ortho_scene({0, 0, -1});
-  scene::Material plain;  // the metal-roughness mapping's diffuse part alone: ka = kd = 1
-  plain.color = kBase;
-  plain.phong()->ks = 0;
-  add(diffuse, quad(1, 0), plain);
-  const raster::Framebuffer dfb = rasterize(diffuse);
-  // Metal: specular_color * ks = F0 = base on top of the diffuse colour.
-  expect_near(raster_at(fb, kLeft, kMid) - raster_at(dfb, kLeft, kMid), kBase, 1e-5f);
-  const float rubber_ks = shading::metal_roughness_specular(kBase, 0, 1).ks;
-  expect_near(raster_at(fb, kRight, kMid) - raster_at(dfb, kRight, kMid),
-              Color{1, 1, 1} * rubber_ks, 1e-5f);
-  EXPECT_LT(rubber_ks, 0.02f);
+  const Color ambient = sc.ambient_light * kBase;
+  // Metal, roughness 0: a mirror reflects no punctual light and a metal has no diffuse part.
+  expect_near(raster_at(fb, kLeft, kMid), ambient, 1e-5f);
+  // Dielectric, roughness 1: (1 - 0.04) base / pi + 0.04 (1 / pi) (1 / 4).
+  expect_near(raster_at(fb, kRight, kMid),
+              ambient + kBase * (0.96f / kPi) + Color{1, 1, 1} * (0.01f / kPi), 1e-5f);
+  // Each half renders like the material built from its texel's factors.
   for (const auto& [x, mr] :
        {std::pair{kLeft, from_factors(1, 0)}, std::pair{kRight, from_factors(0, 1)}}) {
     scene::Scene f = ortho_scene({0, 0, -1});

@@ -122,7 +122,22 @@ struct PixelWriter {
           interp.derivatives(x, l.position + k, var[l.position + k], dp_dx[k], dp_dy[k]);
         n = perturb_normal(n, dp_dx, dp_dy, t.dx, t.dy, {texel.r, texel.g, texel.b});
       }
-      if (draw.metallic_roughness_texture || draw.occlusion_texture) {
+      if (draw.metal_roughness && !(draw.metal_roughness->transmission > 0)) {
+        // glTF: its own BRDF per pixel, metallic and roughness times the texture's B and G.
+        const scene::MetalRoughnessModel& mr = *draw.metal_roughness;
+        float metallic = mr.metallic, roughness = mr.roughness, ao = 1;
+        if (draw.metallic_roughness_texture) {
+          const scene::Texel t = sample_texture(*draw.metallic_roughness_texture,
+                                                mr.metallic_roughness_texture, x, var);
+          metallic *= t.b, roughness *= t.g;
+        }
+        if (draw.occlusion_texture)
+          ao = shading::occlusion_factor(
+              sample_texture(*draw.occlusion_texture, mr.occlusion_texture, x, var).r,
+              mr.occlusion_strength);
+        c = shade_gltf_fragment(draw, var, shading::gltf_brdf(base, metallic, roughness), base, n,
+                                ao, ctx.lights, ctx.ambient);
+      } else if (draw.metallic_roughness_texture || draw.occlusion_texture) {
         const scene::MetalRoughnessModel& mr = *draw.metal_roughness;
         shading::SpecularTerms spec = shading::specular_terms(draw.phong);
         float ao = 1;

@@ -2,7 +2,8 @@
 // colour-carrying modes return the interpolated colour; Phong renormalises the interpolated
 // normal and evaluates the Phong model per pixel, with the material's specular terms or, under
 // a metal-roughness texture, the per-fragment ones (shading/metal_roughness.h), and the ambient
-// term times the occlusion texture's factor. Also the face colour of flat shading.
+// term times the occlusion texture's factor; a glTF material (MetalRoughnessModel without
+// transmission) by the glTF BRDF instead. Also the face colour of flat shading.
 #pragma once
 #include <algorithm>
 #include <cmath>
@@ -10,6 +11,7 @@
 
 #include "raster/draw_state.h"
 #include "raster/geometry/vertex_transform.h"
+#include "shading/gltf_brdf.h"
 #include "shading/normal_map.h"
 #include "shading/phong.h"
 
@@ -56,6 +58,16 @@ inline Color shade_phong_fragment(const DrawState& d, const float* var, Color ba
   const Vec3 p{var[l.position], var[l.position + 1], var[l.position + 2]};
   return shading::phong(d.phong, spec, occlusion, base, p, n, view_direction(p, d.orthographic),
                         lights, ambient);
+}
+
+// Per-pixel glTF BRDF (shading/gltf_brdf.h: gltf_shade) at the interpolated position.
+inline Color shade_gltf_fragment(const DrawState& d, const float* var, const shading::GltfBrdf& b,
+                                 Color base, Vec3 n, float occlusion,
+                                 std::span<const shading::ShadingLight> lights, Color ambient) {
+  const VaryingLayout& l = d.layout;
+  const Vec3 p{var[l.position], var[l.position + 1], var[l.position + 2]};
+  return shading::gltf_shade(b, base, occlusion, p, n, view_direction(p, d.orthographic), lights,
+                             ambient);
 }
 
 // One normal per face (from the view-space corners), lit at the centroid. The normal faces the
