@@ -1,12 +1,12 @@
 // glTF assets through the path tracer and the photon mapper, at 128x96 (the DamagedHelmet's
 // emissiveFactor is [1,1,1] with an emissive texture):
 // - against the raster golden image (tests/golden/damaged_helmet.png, 256x192), both averaged
-//   in linear light over blocks of 8x8 golden pixels: the renderers shade differently (the
-//   rasterizer's Phong terms and unnormalised default light, global illumination of that light
-//   and of the emitters here), so the bounds are on what both share, where the emissive
-//   texture shows: no block is near white (an emitter drawn uniformly paints the helmet white),
-//   and the block luminances correlate (Pearson r >= 0.5; 0.64 path, 0.63 photon when this was
-//   written);
+//   in linear light over blocks of 8x8 golden pixels: both shade by the glTF BRDF, but the
+//   rasterizer has direct light and a uniform ambient term only, the GI renderers shadows and
+//   interreflection, so the bounds are on what both share, where the emissive texture shows:
+//   no block is near white (an emitter drawn uniformly paints the helmet white), and the block
+//   luminances correlate (Pearson r >= 0.6; 0.69 path and photon when this was written, 0.64
+//   while the rasterizer still approximated the BRDF by Phong lobes);
 // - against their own goldens (damaged_helmet_path.png, damaged_helmet_photon.png: fixed seeds,
 //   so the same picture for any thread count) within the golden tolerances of the raster one.
 // Skipped with a message when ../shared/data is absent.
@@ -77,7 +77,7 @@ void check_helmet(light::GiMethod method, const std::string& golden_name) {
   const double n = double(a.size());
   const double r = (sab - sa * sb / n) / std::sqrt((saa - sa * sa / n) * (sbb - sb * sb / n));
   EXPECT_EQ(white, 0);
-  EXPECT_GE(r, 0.5);
+  EXPECT_GE(r, 0.6);
   const std::string golden = std::string(CANDELA_GOLDEN) + "/" + golden_name;
   if (test::updating_golden()) {
     ASSERT_TRUE(io::write_png(golden, image));
