@@ -80,11 +80,11 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray r
       e->material = sp.material;
     }
     if (const uint32_t a = g.lights.area_of_instance[hit.instance]; a != trace::kNoHit) {
-      const Color le = area_emission(g.lights.area[a], sp.ng, wo);
+      const Color le = area_emission(g.lights.area[a], sp.ng, wo, sh.emission);
       if (max_component(le) > 0) {
-        const float w =
-            specular ? 1.0f
-                     : power_heuristic(prev_pdf, light_pdf(g.lights, a, prev_p, sp.p, sp.ng));
+        const float w = specular ? 1.0f
+                                 : power_heuristic(prev_pdf, light_pdf(g.lights, a, hit.triangle,
+                                                                       prev_p, sp.p, sp.ng));
         L += beta * le * w;
         if (e) e->emitted = beta * le * w;
       }
@@ -93,7 +93,7 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray r
       end("max depth");
       break;
     }
-    const Bsdf b = make_bsdf(s.phong[sp.material], sh.spec, sh.base, sp.ng, sh.ns, wo);
+    const Bsdf b = surface_bsdf(s, sp, sh, wo);
     if (b.black()) {
       end("black BSDF");
       break;
