@@ -75,6 +75,9 @@ struct CANDELA_API Frame {
   std::vector<float> color{};  // 3 per pixel, linear RGB
   std::vector<float> depth{}, distance{}, normal{}, normal_view{}, mask{}, albedo{}, uv{};
   std::vector<uint32_t> object_id{}, triangle_id{}, material_id{}, overdraw{};
+  // The rasterizer with raster.keep_window_depth: its z-buffer, 1 per pixel, top row first
+  // (window depth in [0, 1), 1 where nothing was drawn; multisampled: the pixel centre's).
+  std::vector<float> window_depth{};
   FrameStats stats{};
 
   bool has(Aov aov) const;

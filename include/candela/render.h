@@ -12,6 +12,7 @@
 #include <candela/progress.h>
 #include <candela/scene.h>
 
+#include <array>
 #include <functional>
 #include <optional>
 #include <string>
@@ -38,6 +39,9 @@ struct RasterOptions {
   HiddenSurface hidden_surface = HiddenSurface::ZBuffer;
   std::optional<Shading> shading{};  // overrides every material's
   Edges edges = Edges::None;
+  // Keep the z-buffer in Frame::window_depth, for z-compositing pictures of parts of a scene
+  // (sort-last, candela/distributed.h): the values the depth test compared.
+  bool keep_window_depth = false;
 };
 
 // The ray tracers (whitted, path, photon).
@@ -90,6 +94,24 @@ struct RenderOptions {
 };
 
 CANDELA_API Frame render(const Scene& scene, const RenderOptions& options);
+
+// A rectangle of a picture's pixels: column x, row y from the top, width x height.
+struct PixelRect {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+// The picture of render(scene, options) a rectangle at a time, the scene prepared once: next()
+// gives the next rectangle (nullopt: no more), done(rect, tile) receives its colour as a Frame of
+// the rectangle's size, each pixel the value render() gives it (path and photon: at a fixed spp;
+// the ray tracers trace only the rectangle's pixels, the rasterizer and radiosity render the
+// whole picture once and hand out parts of it). For spreading one frame over processes
+// (candela/distributed.h). Colour only: throws candela::Exception for AOVs, a time budget, or a
+// rectangle outside the picture.
+CANDELA_API FrameStats render_tiles(const Scene& scene, const RenderOptions& options,
+                                    const std::function<std::optional<PixelRect>()>& next,
+                                    const std::function<void(const PixelRect&, Frame&)>& done);
+// The picture's size for these options (the options', the OpenCV camera's or the scene's).
+CANDELA_API std::array<int, 2> render_size(const Scene& scene, const RenderOptions& options);
 
 // Names ("spp", "antialias", "raster.cull", "photon", ...) of the options set away from their
 // defaults that `options.renderer` does not use.

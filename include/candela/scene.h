@@ -92,6 +92,14 @@ class CANDELA_API Scene {
 
   SceneInfo info() const;
 
+  // Sort-last rendering (candela/distributed.h): the triangles of every draw (a mesh as a node
+  // places it; a shared node once per path to it), in the order the renderers submit them; and
+  // a scene that draws only draws [first, end) of that order, each with its own transform and
+  // material, with the same lights, materials, textures, camera and settings. Meshes that no
+  // kept draw uses are left out (their ids stay, empty), so the copy holds only its share.
+  std::vector<size_t> draw_triangles() const;
+  Scene draws(size_t first, size_t end) const;
+
   struct Impl;  // src/render
   const Impl& impl() const { return *impl_; }
 

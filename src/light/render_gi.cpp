@@ -104,15 +104,19 @@ Color gi_sample(const GiFrame& f, const GiSettings& settings, const trace::Camer
 
 PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t count,
                           GiAccumulator& acc, parallel::Executor& executor) {
-  const int width = f.width, height = f.height;
-  if (acc.width != width || acc.height != height || acc.sum.size() != size_t(width) * height) {
-    acc.width = width, acc.height = height, acc.samples = 0;
-    acc.sum.assign(size_t(width) * height, Color{});
-    acc.sum_sq.assign(size_t(width) * height, 0.0);
+  const int height = f.height;
+  const trace::PixelWindow win =
+      settings.window.value_or(trace::PixelWindow{0, 0, f.width, f.height});
+  const int width = win.width;
+  if (acc.width != width || acc.height != win.height ||
+      acc.sum.size() != size_t(width) * win.height) {
+    acc.width = width, acc.height = win.height, acc.samples = 0;
+    acc.sum.assign(size_t(width) * win.height, Color{});
+    acc.sum_sq.assign(size_t(width) * win.height, 0.0);
   }
   const uint32_t first = acc.samples;
   const int tiles_x = (width + trace::kTraceTile - 1) / trace::kTraceTile;
-  const int tiles_y = (height + trace::kTraceTile - 1) / trace::kTraceTile;
+  const int tiles_y = (win.height + trace::kTraceTile - 1) / trace::kTraceTile;
   const size_t tiles = size_t(tiles_x) * tiles_y;
   std::vector<PathCounts> tile_counts(tiles);
   std::atomic<size_t> done{0};
@@ -123,10 +127,10 @@ PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t
       PathCounts& counts = tile_counts[t];
       const int x0 = static_cast<int>(t % tiles_x) * trace::kTraceTile;
       const int r0 = static_cast<int>(t / tiles_x) * trace::kTraceTile;
-      for (int row = r0; row < std::min(r0 + trace::kTraceTile, height); ++row) {
-        const int y = height - 1 - row;
+      for (int row = r0; row < std::min(r0 + trace::kTraceTile, win.height); ++row) {
+        const int y = height - 1 - (win.row + row);
         for (int x = x0; x < std::min(x0 + trace::kTraceTile, width); ++x) {
-          const uint32_t ux = static_cast<uint32_t>(x), uy = static_cast<uint32_t>(y);
+          const uint32_t ux = static_cast<uint32_t>(win.x + x), uy = static_cast<uint32_t>(y);
           Color sum;
           double sum_sq = 0;
           for (uint32_t i = 0; i < count; ++i) {

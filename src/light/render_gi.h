@@ -8,6 +8,7 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "core/progress.h"
@@ -45,6 +46,9 @@ struct GiSettings {
   // the photon maps); can cancel, after which a pass skips its remaining tiles.
   Progress* progress = nullptr;
   const scene::Camera* camera = nullptr;  // when set, traced from instead of scene.camera
+  // When set, a pass samples only these pixels of the frame (inside it); the accumulator is the
+  // window's size.
+  std::optional<trace::PixelWindow> window{};
 };
 
 struct GiAccumulator {

@@ -7,14 +7,18 @@
 #include <candela/render.h>
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <string>
 
 #include "core/progress.h"
+#include "light/render_gi.h"
 #include "parallel/parallel_for.h"
 #include "raster/framebuffer.h"
 #include "raster/pipeline.h"
 #include "scene/scene.h"
 #include "trace/camera_rays.h"
+#include "trace/render.h"
 #include "trace/trace_scene.h"
 
 namespace candela::api {
@@ -40,6 +44,16 @@ void render_raster(const Job& job, Frame& frame);
 void render_whitted(const Job& job, Frame& frame);
 void render_path_or_photon(const Job& job, Frame& frame);
 void render_radiosity(const Job& job, Frame& frame);
+
+// render_tiles (candela/render.h): the ray tracers trace only each rectangle's pixels, from a
+// scene prepared once; check_rect throws for a rectangle outside the job's picture.
+using TileSource = std::function<std::optional<PixelRect>()>;
+using TileSink = std::function<void(const PixelRect&, Frame&)>;
+void render_tiles_traced(const Job& job, const TileSource& next, const TileSink& done,
+                         FrameStats& stats);
+void check_rect(const PixelRect& rect, const Job& job);
+trace::TraceSettings whitted_settings(const Job& job);
+light::GiSettings gi_settings(const Job& job);
 
 // The internal result of a library call that may have been cancelled: Cancelled when the
 // progress sink was, the error as an Exception otherwise.

@@ -172,6 +172,10 @@ void render_raster(const Job& job, Frame& frame) {
       take_checked(ssaa > 1 ? raster::render_supersampled(job.scene, settings, ssaa, fb)
                             : raster::render(job.scene, settings, fb),
                    job, "raster");
+  if (job.options.raster.keep_window_depth) {
+    std::vector<float>* depth = &fb.depth;
+    take_planes(fb, depth, 1, frame.window_depth);
+  }
   take_raster_color(fb, frame);
   take_raster_aovs(fb, job, frame);
   frame.stats.spp = uint32_t(msaa * ssaa * ssaa);

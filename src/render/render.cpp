@@ -2,6 +2,7 @@
 // AOVs, progress), dispatch to the renderer, time it.
 #include <candela/render.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/fixed.h"
@@ -87,6 +88,7 @@ std::vector<std::string> unused_options(const RenderOptions& o) {
   add(!raster, ra.hidden_surface != d.raster.hidden_surface, "raster.hidden_surface");
   add(!raster, ra.shading.has_value(), "raster.shading");
   add(!raster, ra.edges != d.raster.edges, "raster.edges");
+  add(!raster, ra.keep_window_depth, "raster.keep_window_depth");
   const TraceOptions& t = o.trace;
   add(!rays, t.filter != d.trace.filter, "trace.filter");
   add(!whitted, t.min_weight != d.trace.min_weight, "trace.min_weight");
@@ -171,6 +173,57 @@ Frame render(const Scene& scene, const RenderOptions& options) {
   }
   frame.stats.ms_total = total.milliseconds();
   return frame;
+}
+
+namespace api {
+
+void check_rect(const PixelRect& r, const Job& job) {
+  if (r.x < 0 || r.y < 0 || r.width < 1 || r.height < 1 || r.x + r.width > job.width ||
+      r.y + r.height > job.height)
+    raise("tile " + std::to_string(r.width) + "x" + std::to_string(r.height) + " at (" +
+          std::to_string(r.x) + ", " + std::to_string(r.y) + ") lies outside the " +
+          std::to_string(job.width) + "x" + std::to_string(job.height) + " picture");
+}
+
+}  // namespace api
+
+std::array<int, 2> render_size(const Scene& scene, const RenderOptions& options) {
+  const api::Job job = api::resolve(scene, options, nullptr);
+  return {job.width, job.height};
+}
+
+FrameStats render_tiles(const Scene& scene, const RenderOptions& options,
+                        const std::function<std::optional<PixelRect>()>& next,
+                        const std::function<void(const PixelRect&, Frame&)>& done) {
+  if (!options.aovs.empty()) raise("tiles: colour only (render AOVs with render())");
+  if (options.time_budget_s > 0) raise("tiles: a time budget needs render()");
+  Stopwatch total;
+  Progress progress(options.progress);
+  const api::Job job = api::resolve(scene, options, options.progress ? &progress : nullptr);
+  FrameStats stats;
+  if (options.renderer == Renderer::Whitted || options.renderer == Renderer::Path ||
+      options.renderer == Renderer::Photon) {
+    api::render_tiles_traced(job, next, done, stats);
+  } else {
+    // The rasterizer and radiosity draw the whole picture at once; the tiles are parts of it.
+    const Frame whole = render(scene, options);
+    Frame tile;
+    tile.renderer = whole.renderer, tile.tone = whole.tone;
+    while (const std::optional<PixelRect> r = next()) {
+      api::check_rect(*r, job);
+      tile.width = r->width, tile.height = r->height;
+      tile.color.resize(size_t(r->width) * size_t(r->height) * 3);
+      for (int row = 0; row < r->height; ++row) {
+        const float* src =
+            &whole.color[(size_t(r->y + row) * size_t(job.width) + size_t(r->x)) * 3];
+        std::copy(src, src + size_t(r->width) * 3, &tile.color[size_t(row) * size_t(r->width) * 3]);
+      }
+      done(*r, tile);
+    }
+    stats.spp = whole.stats.spp;
+  }
+  stats.ms_total = total.milliseconds();
+  return stats;
 }
 
 }  // namespace candela

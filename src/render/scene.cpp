@@ -54,6 +54,43 @@ Scene Scene::load(const std::string& path, const LoadOptions& options) {
   return s;
 }
 
+std::vector<size_t> Scene::draw_triangles() const {
+  const scene::Scene& s = impl_->scene;
+  std::vector<size_t> out;
+  for (const scene::Instance& inst : scene::flatten(s).instances)
+    out.push_back(s.meshes[inst.mesh].triangle_count());
+  return out;
+}
+
+Scene Scene::draws(size_t first, size_t end) const {
+  const scene::Scene& s = impl_->scene;
+  const std::vector<scene::Instance> all = scene::flatten(s).instances;
+  if (first > end || end > all.size())
+    raise("draws " + std::to_string(first) + " to " + std::to_string(end) + ": the scene has " +
+          std::to_string(all.size()) + " draws");
+  Scene out;
+  scene::Scene& d = out.impl_->scene;
+  d.image = s.image, d.camera = s.camera, d.ambient_light = s.ambient_light;
+  d.lights = s.lights, d.materials = s.materials, d.textures = s.textures;
+  d.environment = s.environment, d.environment_map = s.environment_map;
+  d.meshes.resize(s.meshes.size());
+  // Each kept draw becomes a root node placed by its world transform: flattening it gives the
+  // same instance (the root's world matrix is its local one, unmultiplied).
+  for (size_t i = first; i < end; ++i) {
+    const scene::Instance& inst = all[i];
+    if (d.meshes[inst.mesh].triangle_count() == 0) d.meshes[inst.mesh] = s.meshes[inst.mesh];
+    scene::Node n;
+    n.name = s.nodes[inst.node].name;
+    n.local = inst.world_from_object;
+    n.mesh = inst.mesh;
+    n.material = inst.material;
+    d.roots.push_back(scene::NodeId(d.nodes.size()));
+    d.nodes.push_back(std::move(n));
+  }
+  out.impl_->warnings = impl_->warnings;
+  return out;
+}
+
 Scene Scene::demo() {
   Scene s;
   s.impl_->scene = scene::make_demo_scene();

@@ -39,7 +39,7 @@ void put_color(const std::vector<Color>& pixels, uint32_t samples, Frame& frame)
 
 }  // namespace
 
-void render_whitted(const Job& job, Frame& frame) {
+trace::TraceSettings whitted_settings(const Job& job) {
   const RenderOptions& o = job.options;
   trace::TraceSettings s;
   s.threads = o.threads;
@@ -55,6 +55,12 @@ void render_whitted(const Job& job, Frame& frame) {
   if (s.spp > trace::kMaxSpp) raise("spp must be between 1 and " + std::to_string(trace::kMaxSpp));
   if (s.max_depth > trace::kMaxTraceDepth)
     raise("max_depth must be between 0 and " + std::to_string(trace::kMaxTraceDepth));
+  return s;
+}
+
+void render_whitted(const Job& job, Frame& frame) {
+  const RenderOptions& o = job.options;
+  const trace::TraceSettings s = whitted_settings(job);
   const trace::CameraRays camera = take(trace::make_camera_rays(job.camera, job.width, job.height));
   parallel::Executor executor(s.threads);
   Stopwatch build;
@@ -74,7 +80,7 @@ void render_whitted(const Job& job, Frame& frame) {
   frame.stats.report = whitted_report(stats, o.trace.accel);
 }
 
-void render_path_or_photon(const Job& job, Frame& frame) {
+light::GiSettings gi_settings(const Job& job) {
   const RenderOptions& o = job.options;
   light::GiSettings g;
   g.method = o.renderer == Renderer::Photon ? light::GiMethod::Photon : light::GiMethod::Path;
@@ -98,6 +104,12 @@ void render_path_or_photon(const Job& job, Frame& frame) {
     raise(
         "photon: photon counts and gather rays must not be negative, k_nearest at least 1, "
         "max_radius not negative");
+  return g;
+}
+
+void render_path_or_photon(const Job& job, Frame& frame) {
+  const RenderOptions& o = job.options;
+  const light::GiSettings g = gi_settings(job);
   parallel::Executor executor(g.threads);
   const std::unique_ptr<light::GiFrame> prepared = take_checked(
       light::prepare_gi(job.scene, g, job.width, job.height, executor), job, "photons");
@@ -143,6 +155,48 @@ void render_path_or_photon(const Job& job, Frame& frame) {
   frame.stats.report = gi_report(st);
   if (job.aovs) trace_aovs(f.trace, f.camera, job, executor, frame);
   if (cancelled(job.progress)) throw Cancelled("aovs");
+}
+
+void render_tiles_traced(const Job& job, const TileSource& next, const TileSink& done,
+                         FrameStats& stats) {
+  Frame tile;
+  tile.renderer = job.options.renderer;
+  tile.tone = job.options.tone;
+  const auto window_of = [&](const PixelRect& r) {
+    check_rect(r, job);
+    tile.width = r.width, tile.height = r.height;
+    return trace::PixelWindow{r.x, r.y, r.width, r.height};
+  };
+  if (job.options.renderer == Renderer::Whitted) {
+    trace::TraceSettings s = whitted_settings(job);
+    parallel::Executor executor(s.threads);
+    const trace::TraceScene ts =
+        take(trace::build_trace_scene(job.scene, s.accel, s.tessellate, executor));
+    while (const std::optional<PixelRect> r = next()) {
+      s.window = window_of(*r);
+      trace::TraceImage image;
+      take_checked(trace::render_trace(ts, s, job.width, job.height, image, executor), job,
+                   "whitted");
+      put_color(image.pixels, 1, tile);
+      done(*r, tile);
+    }
+    stats.spp = uint32_t(s.spp);
+    return;
+  }
+  light::GiSettings g = gi_settings(job);
+  parallel::Executor executor(g.threads);
+  const std::unique_ptr<light::GiFrame> prepared = take_checked(
+      light::prepare_gi(job.scene, g, job.width, job.height, executor), job, "photons");
+  const char* stage = g.method == light::GiMethod::Photon ? "photon" : "path";
+  while (const std::optional<PixelRect> r = next()) {
+    g.window = window_of(*r);
+    light::GiAccumulator acc;
+    light::render_gi_pass(*prepared, g, uint32_t(g.spp), acc, executor);
+    if (cancelled(job.progress)) throw Cancelled(stage);
+    put_color(acc.sum, acc.samples, tile);
+    done(*r, tile);
+  }
+  stats.spp = uint32_t(g.spp);
 }
 
 }  // namespace candela::api

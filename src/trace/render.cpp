@@ -23,6 +23,12 @@ Result<bool> check_settings(const TraceSettings& settings, int width, int height
     return Error{"", 0, "--spp must be between 1 and " + std::to_string(kMaxSpp)};
   if (settings.max_depth < 0 || settings.max_depth > kMaxTraceDepth)
     return Error{"", 0, "--max-depth must be between 0 and " + std::to_string(kMaxTraceDepth)};
+  if (const auto& w = settings.window;
+      w && (w->x < 0 || w->row < 0 || w->width < 1 || w->height < 1 || w->x + w->width > width ||
+            w->row + w->height > height))
+    return Error{"", 0,
+                 "the pixel window lies outside the " + std::to_string(width) + "x" +
+                     std::to_string(height) + " frame"};
   return true;
 }
 
@@ -69,11 +75,12 @@ Result<TraceStats> render_trace(const TraceScene& ts, const TraceSettings& setti
   if (!camera) return camera.error();
   TraceStats stats;
   stats.threads = executor.threads();
-  image.width = width;
-  image.height = height;
-  image.pixels.assign(size_t(width) * height, Color{});
-  const int tiles_x = (width + kTraceTile - 1) / kTraceTile;
-  const int tiles_y = (height + kTraceTile - 1) / kTraceTile;
+  const PixelWindow win = settings.window.value_or(PixelWindow{0, 0, width, height});
+  image.width = win.width;
+  image.height = win.height;
+  image.pixels.assign(size_t(win.width) * win.height, Color{});
+  const int tiles_x = (win.width + kTraceTile - 1) / kTraceTile;
+  const int tiles_y = (win.height + kTraceTile - 1) / kTraceTile;
   const size_t tiles = size_t(tiles_x) * tiles_y;
   std::vector<RayCounts> tile_counts(tiles);
   const WhittedSettings ws{settings.max_depth, settings.min_weight};
@@ -88,11 +95,11 @@ Result<TraceStats> render_trace(const TraceScene& ts, const TraceSettings& setti
       RayCounts& counts = tile_counts[t];
       const int x0 = static_cast<int>(t % tiles_x) * kTraceTile;
       const int r0 = static_cast<int>(t / tiles_x) * kTraceTile;
-      for (int row = r0; row < std::min(r0 + kTraceTile, height); ++row) {
-        const int y = height - 1 - row;  // window y is up, rows run down
-        for (int x = x0; x < std::min(x0 + kTraceTile, width); ++x)
-          image.pixels[size_t(row) * width + x] =
-              trace_pixel(ts, *camera, cone, settings, ws, x, y, counts, scratch) * inv_spp;
+      for (int row = r0; row < std::min(r0 + kTraceTile, win.height); ++row) {
+        const int y = height - 1 - (win.row + row);  // window y is up, rows run down
+        for (int x = x0; x < std::min(x0 + kTraceTile, win.width); ++x)
+          image.pixels[size_t(row) * win.width + x] =
+              trace_pixel(ts, *camera, cone, settings, ws, win.x + x, y, counts, scratch) * inv_spp;
       }
       report(settings.progress, double(++done) / double(tiles), "whitted");
     }

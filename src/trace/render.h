@@ -6,6 +6,7 @@
 // (sampling/pixel_samples.h).
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "core/image.h"
@@ -23,6 +24,13 @@ namespace candela::trace {
 constexpr int kTraceTile = 16;
 constexpr int kMaxSpp = 4096;
 
+// A rectangle of a frame's pixels (column x, row from the top), for rendering part of a frame:
+// its pixels are those the whole frame has there (each pixel's samples depend on its position
+// in the frame only).
+struct PixelWindow {
+  int x = 0, row = 0, width = 0, height = 0;
+};
+
 struct TraceSettings {
   int threads = 0;  // 0: all cores
   int spp = 1;
@@ -34,6 +42,8 @@ struct TraceSettings {
   bool tessellate = false;                // intersect the triangles of spheres, planes and cubes
   Progress* progress = nullptr;           // told the fraction of tiles done; can cancel
   const scene::Camera* camera = nullptr;  // when set, traced from instead of scene.camera
+  // When set, only these pixels (inside the frame) are traced; the image is the window's size.
+  std::optional<PixelWindow> window{};
 };
 
 struct TraceImage {
