@@ -60,8 +60,9 @@ endif()
 # layering, and tests/check_includes.py fails when a file includes a header of a library its
 # target does not link. The graph is written to layers.txt for that check.
 set(CANDELA_LAYERS "")
+# PUBLIC_CLIENT: a library built on the public API only (<candela/...>, like the CLI).
 function(candela_library name)
-  cmake_parse_arguments(ARG "" "" "DEPS;PRIVATE_DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "PUBLIC_CLIENT" "" "DEPS;PRIVATE_DEPS" ${ARGN})
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/${name}/*.cpp)
   add_library(candela_${name} STATIC ${srcs})
   target_include_directories(candela_${name} PUBLIC ${CMAKE_SOURCE_DIR}/src)
@@ -73,6 +74,9 @@ function(candela_library name)
     endif()
   endforeach()
   string(REPLACE ";" " " deps "${deps}")
+  if(ARG_PUBLIC_CLIENT)
+    set(deps "@public")
+  endif()
   set(CANDELA_LAYERS "${CANDELA_LAYERS}src/${name} ${deps}\n" PARENT_SCOPE)
 endfunction()
 
@@ -121,6 +125,21 @@ add_executable(candela_cli ${app_srcs})
 set_target_properties(candela_cli PROPERTIES OUTPUT_NAME candela
                       INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 target_link_libraries(candela_cli PRIVATE candela::candela CLI11::CLI11)
+
+# Rendering across processes with MPI (src/distributed, docs/distributed.md): optional, on when
+# an MPI is found (Debian: libopenmpi-dev); a client of the public API, linked by the CLI.
+find_package(MPI COMPONENTS CXX QUIET)
+option(CANDELA_MPI "Render across processes with MPI (mpirun candela render ...)" ${MPI_CXX_FOUND})
+if(CANDELA_MPI)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "CANDELA_MPI is on but no MPI was found (Debian: libopenmpi-dev)")
+  endif()
+  find_package(Threads REQUIRED)
+  candela_library(distributed PUBLIC_CLIENT DEPS candela::candela MPI::MPI_CXX Threads::Threads)
+  target_link_libraries(candela_cli PRIVATE candela_distributed)
+  target_compile_definitions(candela_cli PRIVATE CANDELA_HAVE_MPI=1)
+  find_program(CANDELA_MPIEXEC NAMES mpirun mpiexec)
+endif()
 set(CANDELA_LAYERS "${CANDELA_LAYERS}apps/candela @public\ninclude/candela @public\n")
 
 include(cmake/install.cmake)

@@ -9,7 +9,8 @@ install(TARGETS candela EXPORT candelaTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/include/candela DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
-        FILES_MATCHING PATTERN "*.h")
+        FILES_MATCHING PATTERN "*.h"
+        PATTERN "distributed.h" EXCLUDE)  # libcandela_distributed is not installed yet
 install(FILES ${CMAKE_BINARY_DIR}/include/candela/version.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/candela)
 install(TARGETS candela_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -6,7 +6,9 @@ packages=(cmake ninja-build g++ pkg-config libtbb-dev libstb-dev libtinyobjloade
           nlohmann-json3-dev libcli11-dev libpugixml-dev libgtest-dev libgmock-dev libbenchmark-dev
           libtinygltf-dev libtinyexr-dev zlib1g-dev libhwy-dev python3
           # the Python module (python/) and its tests
-          python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest)
+          python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
+          # rendering across processes (src/distributed, mpirun in the tests); optional
+          libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

@@ -53,6 +53,20 @@ add_test(NAME Layers.EveryIncludeIsOfALinkedLibrary
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_includes.py
                  ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/layers.txt)
 
+# Rendering across processes under mpirun (tests/distributed): skipped (status 77) when candela
+# is built without MPI.
+set(candela_mpirun none)
+if(CANDELA_MPI AND CANDELA_MPIEXEC)
+  set(candela_mpirun ${CANDELA_MPIEXEC})
+endif()
+foreach(mode views tiles data faults)
+  add_test(NAME Distributed.${mode}
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/distributed/check_distributed.py
+                   $<TARGET_FILE:candela_cli> ${candela_mpirun} ${CMAKE_SOURCE_DIR}/examples ${mode})
+  set_tests_properties(Distributed.${mode} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+                       RUN_SERIAL TRUE)
+endforeach()
+
 # The installed package: cmake --install into a temporary prefix, a program built against it
 # (CMake and pkg-config), the installed CLI and Python module, no build-machine paths.
 add_test(NAME Install.APackageOutsideTheTreeBuildsAndRenders

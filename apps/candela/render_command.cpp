@@ -97,6 +97,24 @@ std::string flag_of(const std::string& api) {
 
 }  // namespace
 
+Scene load_scene(const RenderCommand& c) {
+  if (c.scene_path.empty()) return Scene::demo();
+  LoadOptions lo;
+  lo.camera = c.camera;
+  lo.allow_outside_paths = c.allow_outside_paths;
+  return Scene::load(c.scene_path, lo);
+}
+
+std::vector<std::optional<Camera>> load_cameras(const RenderCommand& c, const SceneInfo& info) {
+  std::vector<std::optional<Camera>> cameras{std::nullopt};
+  if (c.views_path.empty()) return cameras;
+  const RenderOptions& o = c.options;
+  const int w = o.width > 0 ? o.width : info.width, h = o.height > 0 ? o.height : info.height;
+  cameras.clear();
+  for (const Camera& cam : load_views(c.views_path, float(w) / float(h))) cameras.push_back(cam);
+  return cameras;
+}
+
 CLI::App* add_render_command(CLI::App& app, RenderCommand& c) {
   RenderOptions& o = c.options;
   auto* r = app.add_subcommand(
@@ -154,6 +172,12 @@ CLI::App* add_render_command(CLI::App& app, RenderCommand& c) {
             {"floyd-steinberg", Dither::FloydSteinberg},
             {"fs", Dither::FloydSteinberg, false}},
            "display: 8-bit quantisation (ordered: Bayer)", "none");
+  r->add_option("--distribute", c.distribute,
+                "under mpirun (docs/distributed.md): views (each rank renders whole views, the "
+                "default with --views), tiles (one frame's tiles across the ranks, gathered "
+                "to rank 0; the default without --views) or data (raster: each rank draws its "
+                "share of the meshes, z-composited by binary swap); one process renders as usual");
+  add_int(*r, "--tile-size", c.tile_size, 8, 4096, "--distribute tiles: tile side in pixels");
   add_raster_options(*r, o);
   add_trace_options(*r, o);
   add_gi_options(*r, c);
@@ -197,6 +221,11 @@ int run_render(RenderCommand c) {
   o.aovs = aovs;
   if (!c.depth_path.empty()) o.aovs.push_back(Aov::Depth);
 
+  if (const int status = run_render_distributed(c, aovs); status >= 0) return status;
+  if (!c.distribute.empty() && c.distribute != "views" && c.distribute != "tiles" &&
+      c.distribute != "data")
+    return usage("--distribute: expected views, tiles or data, got \"" + c.distribute + "\"");
+
   for (const std::string& name : unused_options(o))
     std::fprintf(stderr, "candela: warning: %s does not apply to --renderer %s (ignored)\n",
                  flag_of(name).c_str(), renderer_name(o.renderer));
@@ -205,26 +234,11 @@ int run_render(RenderCommand c) {
                  renderer_name(o.renderer));
 
   try {
-    Scene scene;
-    if (c.scene_path.empty()) {
-      scene = Scene::demo();
-    } else {
-      LoadOptions lo;
-      lo.camera = c.camera;
-      lo.allow_outside_paths = c.allow_outside_paths;
-      scene = Scene::load(c.scene_path, lo);
-    }
+    const Scene scene = load_scene(c);
     const SceneInfo info = scene.info();
     for (const std::string& w : info.warnings)
       std::fprintf(stderr, "candela: warning: %s\n", w.c_str());
-
-    std::vector<std::optional<Camera>> cameras{std::nullopt};
-    if (!c.views_path.empty()) {
-      const int w = o.width > 0 ? o.width : info.width, h = o.height > 0 ? o.height : info.height;
-      cameras.clear();
-      for (const Camera& cam : load_views(c.views_path, float(w) / float(h)))
-        cameras.push_back(cam);
-    }
+    const std::vector<std::optional<Camera>> cameras = load_cameras(c, info);
     if (!c.debug_pixel.empty()) return run_debug_pixel(scene, o, c.debug_pixel);
 
     ProgressPrinter printer;

@@ -30,11 +30,21 @@ struct RenderCommand {
   double write_every_s = 10;  // progressive: image writes this often
   std::string hdr_path;       // --hdr: linear colour as EXR
   std::string debug_pixel;    // --debug-pixel x,y
+  std::string distribute;     // under mpirun: views or tiles (default: views with --views)
+  int tile_size = 64;         // --distribute tiles
   RenderOptions options;
 };
 
 CLI::App* add_render_command(CLI::App& app, RenderCommand& c);
 int run_render(RenderCommand c);
+
+// The scene of the command (its file or the demo) and the cameras of its views file (one unset
+// camera without one). Throw candela::Exception naming the file.
+Scene load_scene(const RenderCommand& c);
+std::vector<std::optional<Camera>> load_cameras(const RenderCommand& c, const SceneInfo& info);
+// Under mpirun (distributed_render.cpp): the views or the tiles of the command across the ranks.
+// Returns the exit status; -1 when candela was built without MPI or not started by mpirun.
+int run_render_distributed(RenderCommand& c, const std::vector<Aov>& aovs);
 
 // The per-renderer option groups (one file each).
 void add_raster_options(CLI::App& render, RenderOptions& o);
