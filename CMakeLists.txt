@@ -139,6 +139,9 @@ if(CANDELA_MPI)
   target_link_libraries(candela_cli PRIVATE candela_distributed)
   target_compile_definitions(candela_cli PRIVATE CANDELA_HAVE_MPI=1)
   find_program(CANDELA_MPIEXEC NAMES mpirun mpiexec)
+else()
+  # Not built, but its files stay held to the public API by the layering check.
+  set(CANDELA_LAYERS "${CANDELA_LAYERS}src/distributed @public\n")
 endif()
 set(CANDELA_LAYERS "${CANDELA_LAYERS}apps/candela @public\ninclude/candela @public\n")
 
