@@ -26,9 +26,10 @@ demo: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# Address and undefined-behaviour sanitizers over the whole test suite.
+# Address and undefined-behaviour sanitizers over the whole test suite. Without MPI: OpenMPI's
+# own allocations at exit read as leaks to LeakSanitizer (the MPI tests run in `make test`).
 $(BUILD_ASAN)/build.ninja: | deps
-	cmake -S . -B $(BUILD_ASAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCANDELA_SANITIZE=ON -DCANDELA_BENCH=OFF -DCANDELA_WERROR=$(WERROR)
+	cmake -S . -B $(BUILD_ASAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCANDELA_SANITIZE=ON -DCANDELA_BENCH=OFF -DCANDELA_MPI=OFF -DCANDELA_WERROR=$(WERROR)
 
 sanitize: deps $(BUILD_ASAN)/build.ninja
 	cmake --build $(BUILD_ASAN) -j $(JOBS)
