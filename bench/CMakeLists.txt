@@ -4,7 +4,9 @@
 find_package(benchmark REQUIRED)
 file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(candela-bench ${bench_srcs})
-target_link_libraries(candela-bench PRIVATE candela_raster candela_light candela_io CLI11::CLI11)
+target_link_libraries(candela-bench PRIVATE candela_raster candela_light candela_io candela_render
+                                            CLI11::CLI11)
+install(TARGETS candela-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})  # `candela bench` runs it
 file(GLOB stage_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/stages/*.cpp)
 add_executable(bench_stages ${stage_srcs})
 target_link_libraries(bench_stages PRIVATE candela_raster candela_io benchmark::benchmark_main)
@@ -20,4 +22,4 @@ if(OSMESA_INCLUDE_DIR AND OSMESA_LIBRARY)
 else()
   message(STATUS "OSMesa not found: candela-llvmpipe (bench --vs-llvmpipe) is not built")
 endif()
-set(CANDELA_LAYERS "${CANDELA_LAYERS}bench raster light io\nbench/stages raster io draw2d\nbench/llvmpipe io\n" PARENT_SCOPE)
+set(CANDELA_LAYERS "${CANDELA_LAYERS}bench raster light io render\nbench/stages raster io draw2d\nbench/llvmpipe io\n" PARENT_SCOPE)

@@ -58,6 +58,7 @@ Result<Framebuffer> make_framebuffer(int width, int height, bool count_overdraw,
       if (aovs & kAovUv) a.uv[c].resize(n);
     if (aovs & kAovObjectId) a.object_id.resize(n);
     if (aovs & kAovMaterialId) a.material_id.resize(n);
+    if (aovs & kAovTriangleId) a.triangle_id.resize(n);
   } catch (const std::bad_alloc&) {
     return Error{"", 0,
                  "image buffers of " + std::to_string(width) + "x" + std::to_string(height) +
@@ -83,7 +84,7 @@ void clear_slots(Framebuffer& fb, size_t begin, size_t end, Color background, fl
   fill(fb.sample_b, s, background.z), fill(fb.sample_depth, s, depth);
   AovBuffers& a = fb.aov;
   fill(a.depth, 1, 0.0f), fill(a.distance, 1, 0.0f), fill(a.mask, 1, 0.0f);
-  fill(a.object_id, 1, 0u), fill(a.material_id, 1, 0u);
+  fill(a.object_id, 1, 0u), fill(a.material_id, 1, 0u), fill(a.triangle_id, 1, 0u);
   for (int c = 0; c < 3; ++c)
     fill(a.normal_world[c], 1, 0.0f), fill(a.normal_view[c], 1, 0.0f), fill(a.albedo[c], 1, 0.0f);
   fill(a.uv[0], 1, 0.0f), fill(a.uv[1], 1, 0.0f);

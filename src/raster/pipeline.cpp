@@ -4,11 +4,11 @@
 // (as llvmpipe flushes its scene); then every tile, on any thread, applies the triangles of
 // the waiting chunks in chunk order, which is submission order. So the picture does not depend
 // on the thread count. Sorted triangles (painter's algorithm, blending) are collected in
-// submission order and drawn at the end, back to front.
+// submission order and drawn at the end, back to front. The debug pixel's covering triangles
+// are gathered per chunk and appended in chunk order too.
 #include "raster/pipeline.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <numeric>
 #include <span>
 #include <utility>
@@ -101,6 +101,10 @@ class FrameRenderer {
       for (size_t k = 0; k < wave; ++k) {
         GeometryChunk& c = mem_.chunks[waiting_ + k];
         add_geometry_counts(stats_, c.stats);
+        // Chunk order is submission order: the same list for any thread count.
+        if (settings_.debug)
+          settings_.debug->covering.insert(settings_.debug->covering.end(), c.covering.begin(),
+                                           c.covering.end());
         waiting_setups_ += c.setups.size();
         // Sorted later, in submission order.
         mem_.sorted.deferred.insert(mem_.sorted.deferred.end(), c.deferred.begin(),
@@ -254,7 +258,7 @@ scene::ShadingMode shading_for(const scene::Material& m, const scene::Mesh& mesh
 
 // What the fragment stages share for the whole frame: targets, lights, depth rule, AOV rays.
 void init_fragment_context(FragmentContext& ctx, const scene::Scene& scene,
-                           const scene::CameraMatrices& cam,
+                           const scene::CameraMatrices& cam, bool orthographic,
                            std::span<const shading::ShadingLight> lights, bool painter,
                            DepthFunc depth_func, Framebuffer& fb) {
   ctx.fb = &fb;
@@ -263,8 +267,7 @@ void init_fragment_context(FragmentContext& ctx, const scene::Scene& scene,
   ctx.depth_func = painter ? DepthFunc::Always : depth_func;
   ctx.depth_write = !painter;
   ctx.world_from_view = inverse(cam.view_from_world).value_or(Mat4{});
-  ctx.view_ray_scale = {1.0f / cam.clip_from_view.m[0][0], 1.0f / cam.clip_from_view.m[1][1]};
-  ctx.orthographic = scene.camera.projection == scene::Projection::Orthographic;
+  ctx.view_rays = scene::make_view_rays(cam.clip_from_view, orthographic);
 }
 
 // Stage 2, object culling: false when the instance's bounding sphere lies outside the frustum
@@ -288,7 +291,7 @@ bool instance_visible(const Frustum& frustum, const scene::Instance& inst, const
 // The draw of one instance: material, shading frequency, textures and the varying layout that
 // its shading and the wanted AOVs need.
 DrawState make_draw(const scene::Scene& scene, const scene::Instance& inst, const scene::Mesh& mesh,
-                    const RasterSettings& settings, uint32_t aovs) {
+                    const RasterSettings& settings, uint32_t aovs, bool orthographic) {
   DrawState draw;
   draw.material = &scene.materials[inst.material];
   draw.phong = shading::phong_model(*draw.material);
@@ -320,7 +323,7 @@ DrawState make_draw(const scene::Scene& scene, const scene::Instance& inst, cons
   draw.num_varyings = draw.layout.count;
   draw.blend = draw.material->alpha_mode == scene::AlphaMode::Blend;
   draw.mask = draw.material->alpha_mode == scene::AlphaMode::Mask;
-  draw.orthographic = scene.camera.projection == scene::Projection::Orthographic;
+  draw.orthographic = orthographic;
   draw.node = inst.node;
   return draw;
 }
@@ -341,21 +344,6 @@ void transform_instance(const scene::Mesh& mesh, const scene::Instance& inst,
   transform_vertices(mesh, vin, executor, tv);
 }
 
-// Prints how far a long render has got, at most twice a second.
-struct Progress {
-  bool enabled = false;
-  Stopwatch clock;
-  double next = 1.0;
-  void instance(size_t index, size_t count) {
-    if (!enabled || clock.seconds() <= next) return;
-    std::fprintf(stderr, "\rraster: instance %zu / %zu", index, count);
-    next = clock.seconds() + 0.5;
-  }
-  void done() const {
-    if (enabled && clock.seconds() > 1.0) std::fprintf(stderr, "\rraster: done%30s\n", "");
-  }
-};
-
 }  // namespace
 
 Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& settings,
@@ -364,7 +352,8 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   FrameMemory& mem = memory ? *memory : local_memory;
   Stopwatch total;
   RasterStats stats;
-  const auto cam = scene::camera_matrices(scene.camera, float(fb.width) / float(fb.height));
+  const scene::Camera& camera = settings.camera ? *settings.camera : scene.camera;
+  const auto cam = scene::camera_matrices(camera, float(fb.width) / float(fb.height));
   if (!cam) return cam.error();
   if (scene.materials.empty())
     return Error{"", 0, "scene has no materials (index 0 is the default)"};
@@ -383,21 +372,22 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   const scene::FlattenResult flat = scene::flatten(scene);
   const Frustum frustum = frustum_planes(cam->clip_from_world);
   const Viewport viewport{fb.width, fb.height};
+  const bool ortho = camera.projection == scene::Projection::Orthographic;
 
   std::vector<DrawState> draws;
   draws.reserve(flat.instances.size());  // storage reserved: ctx.draws stays valid
   FrameRenderer frame(settings, fb, executor, stats, mem, scene.image.background);
-  init_fragment_context(frame.ctx, scene, *cam, lights, frame.painter(), settings.depth_func, fb);
+  init_fragment_context(frame.ctx, scene, *cam, ortho, lights, frame.painter(), settings.depth_func,
+                        fb);
   const bool exact_depth = (fb.aov.enabled & (kAovDepth | kAovDistance)) != 0;
-  Progress progress;
-  progress.enabled = settings.progress;
   for (size_t inst_index = 0; inst_index < flat.instances.size(); ++inst_index) {
-    progress.instance(inst_index, flat.instances.size());
     const scene::Instance& inst = flat.instances[inst_index];
+    if (!report(settings.progress, double(inst_index) / double(flat.instances.size()), "raster"))
+      return Error{"", 0, "cancelled"};
     const scene::Mesh& mesh = scene.meshes[inst.mesh];
     if (!instance_visible(frustum, inst, mesh, stats)) continue;
     const DrawState& draw =
-        draws.emplace_back(make_draw(scene, inst, mesh, settings, fb.aov.enabled));
+        draws.emplace_back(make_draw(scene, inst, mesh, settings, fb.aov.enabled, ortho));
     const auto draw_index = static_cast<uint32_t>(draws.size() - 1);
     frame.ctx.draws = draws;
 
@@ -415,6 +405,7 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
     in.painter = frame.painter();
     in.exact_depth = exact_depth;
     in.margin = fb.samples > 1 ? 1 : 0;
+    in.debug = settings.debug;
     frame.draw(in);
     stats.ms_geometry += sw_geometry.milliseconds() - (stats.ms_raster - raster_before);
   }
@@ -425,7 +416,7 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
         draw_wireframe(scene, *cam, fb, true, settings.edge_color, settings.line_clip);
     stats.edges_drawn = w.edges, stats.edge_pixels = w.pixels;
   }
-  progress.done();
+  report(settings.progress, 1.0, "raster");
   stats.ms_total = total.milliseconds();
   return stats;
 }

@@ -2,11 +2,15 @@
 // depth is the analytic view depth, normals are unit and face the camera, and the mask covers
 // exactly the drawn pixels. Depth and distance match ray-plane intersection within 4e-6
 // relative (a few float ULP): they come from each pixel ray against the triangle's view-space
-// plane, not from attributes of the snapped triangle.
+// plane, not from attributes of the snapped triangle. Triangle ids and the debug pixel's list
+// of covering triangles come from the parallel geometry stage chunk by chunk, merged in chunk
+// order: the same for 1-3 threads as for the scanline reference.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
+#include "raster/geometry/assemble.h"
 #include "raster/pipeline.h"
 #include "scene/camera.h"
 #include "scene/shapes.h"
@@ -94,6 +98,62 @@ TEST(Aov, NormalsAreUnitAndFaceTheCamera) {
     const Vec3 n{fb->aov.normal_view[0][i], fb->aov.normal_view[1][i], fb->aov.normal_view[2][i]};
     ASSERT_NEAR(length(n), 1.0f, 1e-4f);
     ASSERT_GT(n.z, -0.2f);  // interpolated normals at the silhouette may tilt slightly away
+  }
+}
+
+TEST(Aov, TriangleIdsAndDebugPixelAreTheSameForAnyThreadCount) {
+  // Two spheres of 16k triangles each (8 chunks), the small one in front of the large one.
+  scene::Scene sc;
+  sc.materials = {scene::Material{}};
+  sc.meshes = {scene::make_uv_sphere(1, 128, 64)};
+  ASSERT_GT(sc.meshes[0].triangle_count(), 4 * kChunkTriangles);
+  sc.nodes.push_back({"front", {}, 0, 0, {}});
+  sc.nodes.push_back({"back", translate({0, 0, -3}) * scale({2, 2, 2}), 0, 0, {}});
+  sc.roots = {0, 1};
+  sc.lights.push_back(scene::DirectionalLight{});
+  sc.camera.eye = {0, 0, 5};
+  constexpr int kW = 97, kH = 73, kX = 52, kY = 39;  // off the axis, inside both
+  const auto render_with = [&](RasterSettings rs, DebugPixel& debug) {
+    auto fb = make_framebuffer(kW, kH, false, kAovTriangleId | kAovObjectId);
+    EXPECT_TRUE(fb.ok());
+    debug = DebugPixel{kX, kY, {}};
+    rs.debug = &debug;
+    EXPECT_TRUE(render(sc, rs, *fb).ok());
+    return std::move(fb).value();
+  };
+  RasterSettings rs;
+  rs.rasterizer = RasterizerKind::Scanline;
+  DebugPixel ref_debug;
+  const Framebuffer ref = render_with(rs, ref_debug);
+  // The debug pixel: one front face of each sphere, in submission order; the nearer names the
+  // pixel's triangle id.
+  ASSERT_EQ(ref_debug.covering.size(), 2u);
+  const CoveringTriangle& front = ref_debug.covering[0];
+  EXPECT_EQ(front.node, 0u);
+  EXPECT_EQ(ref_debug.covering[1].node, 1u);
+  EXPECT_LT(front.window_z, ref_debug.covering[1].window_z);
+  EXPECT_TRUE(front.front_facing && ref_debug.covering[1].front_facing);
+  EXPECT_EQ(ref.aov.object_id[ref.index(kX, kY)], 1u);
+  EXPECT_EQ(ref.aov.triangle_id[ref.index(kX, kY)], front.primitive + 1);
+  // Ids from many chunks, each only where its object is.
+  const uint32_t most = *std::max_element(ref.aov.triangle_id.begin(), ref.aov.triangle_id.end());
+  EXPECT_GT(most, 2 * kChunkTriangles);
+  for (size_t i = 0; i < ref.aov.triangle_id.size(); ++i)
+    ASSERT_EQ(ref.aov.triangle_id[i] != 0, ref.aov.object_id[i] != 0) << i;
+  rs.rasterizer = RasterizerKind::Tiled;
+  for (int threads : {1, 2, 3}) {
+    rs.threads = threads;
+    DebugPixel debug;
+    const Framebuffer fb = render_with(rs, debug);
+    EXPECT_TRUE(fb.aov.triangle_id == ref.aov.triangle_id) << threads << " threads";
+    ASSERT_EQ(debug.covering.size(), ref_debug.covering.size()) << threads << " threads";
+    for (size_t k = 0; k < debug.covering.size(); ++k) {
+      const CoveringTriangle &a = debug.covering[k], &b = ref_debug.covering[k];
+      EXPECT_TRUE(a.node == b.node && a.material == b.material && a.primitive == b.primitive &&
+                  a.window_z == b.window_z && a.front_facing == b.front_facing &&
+                  a.blended == b.blended)
+          << threads << " threads, entry " << k;
+    }
   }
 }
 

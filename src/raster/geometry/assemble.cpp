@@ -12,8 +12,9 @@ namespace candela::raster {
 namespace {
 
 // Culls, orients, sets up one window-space triangle (corners and their varyings) into out.
-void emit(const AssemblyInput& in, const WindowPos& a, const float* va, const WindowPos& b,
-          const float* vb, const WindowPos& c, const float* vc, GeometryChunk& out) {
+void emit(const AssemblyInput& in, uint32_t primitive, const WindowPos& a, const float* va,
+          const WindowPos& b, const float* vb, const WindowPos& c, const float* vc,
+          GeometryChunk& out) {
   RasterStats& stats = out.stats;
   const DrawState& draw = in.draw;
   const FaceResult face = classify_face(a, b, c, in.cull, in.front_face, draw.material->two_sided);
@@ -38,6 +39,7 @@ void emit(const AssemblyInput& in, const WindowPos& a, const float* va, const Wi
     return;
   }
   t.draw = in.draw_index;
+  t.primitive = primitive;
   if (const int at = draw.layout.position; at >= 0 && in.exact_depth) {
     const auto p = [&](const float* v) { return Vec3{v[at], v[at + 1], v[at + 2]}; };
     const Vec3 n = normalize(cross(p(vb) - p(va), p(vc) - p(va)));
@@ -46,6 +48,10 @@ void emit(const AssemblyInput& in, const WindowPos& a, const float* va, const Wi
   }
   t.front_facing = face == FaceResult::Front;
   ++stats.triangles_rasterized;
+  if (in.debug && covers(t, in.debug->x, in.debug->y))
+    out.covering.push_back({draw.node, draw.material_index, primitive,
+                            eval_plane(t.z, t, in.debug->x, in.debug->y), t.front_facing,
+                            draw.blend});
   if (deferred) out.deferred_keys.push_back(a.z + b.z + c.z);
 }
 
@@ -55,6 +61,7 @@ void assemble_chunk(const AssemblyInput& in, size_t first, size_t last, Geometry
   out.setups.clear();
   out.deferred.clear();
   out.deferred_keys.clear();
+  out.covering.clear();
   out.stats = RasterStats{};
   RasterStats& stats = out.stats;
   const TransformedVertices& tv = in.tv;
@@ -68,6 +75,7 @@ void assemble_chunk(const AssemblyInput& in, size_t first, size_t last, Geometry
   float face_var[3][kMaxVaryings];  // flat shading: the corners' varyings with the face colour
   for (size_t tri = first; tri < last; ++tri) {
     ++stats.triangles_submitted;
+    const auto primitive = static_cast<uint32_t>(tri);
     const uint32_t i[3] = {indices[3 * tri], indices[3 * tri + 1], indices[3 * tri + 2]};
     if (i[0] >= nvert || i[1] >= nvert || i[2] >= nvert || !is_finite(tv.clip[i[0]]) ||
         !is_finite(tv.clip[i[1]]) || !is_finite(tv.clip[i[2]])) {
@@ -97,7 +105,8 @@ void assemble_chunk(const AssemblyInput& in, size_t first, size_t last, Geometry
       }
     }
     if ((oc[0] | oc[1] | oc[2]) == 0) {
-      emit(in, tv.window[i[0]], var[0], tv.window[i[1]], var[1], tv.window[i[2]], var[2], out);
+      emit(in, primitive, tv.window[i[0]], var[0], tv.window[i[1]], var[1], tv.window[i[2]], var[2],
+           out);
       continue;
     }
     ++stats.triangles_clipped;
@@ -119,7 +128,7 @@ void assemble_chunk(const AssemblyInput& in, size_t first, size_t last, Geometry
     }
     stats.triangles_from_clipping += static_cast<size_t>(poly.count - 2);
     for (int k = 1; k + 1 < poly.count; ++k)
-      emit(in, win[0], win[0].var, win[k], win[k].var, win[k + 1], win[k + 1].var, out);
+      emit(in, primitive, win[0], win[0].var, win[k], win[k].var, win[k + 1], win[k + 1].var, out);
   }
   stats.tile_bins += bin_triangles(out.setups, in.tiles_x, in.tiles_y, out.bins);
 }

@@ -5,8 +5,8 @@
 // In: the draw's transformed vertices and a range of its triangles. Out: a GeometryChunk with
 // the set-up triangles in submission order, binned; triangles that wait to be sorted (all of
 // them under the painter's algorithm, blended ones otherwise) apart, with their sort keys; and
-// the stage counters. A chunk depends only on its own range, so chunks run on any thread in
-// any order and the frame is the same.
+// the stage counters; with a debug pixel, the chunk's triangles covering it. A chunk depends only
+// on its own range, so chunks run on any thread in any order and the frame is the same.
 #pragma once
 #include <span>
 #include <vector>
@@ -26,9 +26,10 @@ constexpr size_t kChunkTriangles = 2048;
 struct GeometryChunk {
   std::vector<TriangleSetup> setups;  // binned, in submission order
   TileBins bins;
-  std::vector<TriangleSetup> deferred;  // to be sorted back to front before binning
-  std::vector<float> deferred_keys;     // their depth keys (sum of the corners' window z)
-  RasterStats stats;                    // the geometry counters of this chunk only
+  std::vector<TriangleSetup> deferred;     // to be sorted back to front before binning
+  std::vector<float> deferred_keys;        // their depth keys (sum of the corners' window z)
+  RasterStats stats;                       // the geometry counters of this chunk only
+  std::vector<CoveringTriangle> covering;  // set-up triangles covering the debug pixel, in order
 };
 
 struct AssemblyInput {
@@ -42,9 +43,10 @@ struct AssemblyInput {
   int tiles_x = 0, tiles_y = 0;
   CullMode cull = CullMode::Back;
   FrontFace front_face = FrontFace::CounterClockwise;
-  bool painter = false;      // everything deferred (sorted), nothing binned here
-  bool exact_depth = false;  // the depth or distance AOV: keep each triangle's view plane
-  int margin = 0;            // bounding-box margin in pixels (1 for multisampling)
+  bool painter = false;               // everything deferred (sorted), nothing binned here
+  bool exact_depth = false;           // the depth or distance AOV: keep each triangle's view plane
+  int margin = 0;                     // bounding-box margin in pixels (1 for multisampling)
+  const DebugPixel* debug = nullptr;  // when set, the pixel whose covering triangles are listed
 };
 
 // Triangles [first, last) (indices of triangles, not of the index buffer) into out, which is
