@@ -34,7 +34,11 @@ sanitize: deps $(BUILD_ASAN)/build.ninja
 	cmake --build $(BUILD_ASAN) -j $(JOBS)
 	cd $(BUILD_ASAN) && ctest --output-on-failure -j $(JOBS)
 
+# Embree, the ray tracer's benchmark peer, is optional: installed here, found by CMake when present.
 bench: build
+	@bash scripts/install-deps.sh libembree-dev || echo "bench: Embree not installed; the ray tracer runs without its peer" >&2
+	cmake $(BUILD) > /dev/null
+	cmake --build $(BUILD) -j $(JOBS)
 	$(BUILD)/candela bench
 
 clean:

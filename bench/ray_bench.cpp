@@ -12,10 +12,17 @@
 namespace candela::bench {
 namespace {
 
-struct BenchCamera {
-  Vec3 eye, fwd, right, up;
-  float tx, ty;
-};
+// An orthonormal basis around unit n (Duff et al. 2017, "Building an orthonormal basis,
+// revisited").
+void basis(Vec3 n, Vec3& b1, Vec3& b2) {
+  const float sign = std::copysign(1.0f, n.z);
+  const float a = -1.0f / (sign + n.z);
+  const float b = n.x * n.y * a;
+  b1 = {1 + sign * n.x * n.x * a, sign * b, -sign * n.x};
+  b2 = {b, sign + n.y * n.y * a, -n.y};
+}
+
+}  // namespace
 
 BenchCamera bench_camera(const Bounds3& b) {
   BenchCamera c;
@@ -33,17 +40,26 @@ BenchCamera bench_camera(const Bounds3& b) {
   return c;
 }
 
-// An orthonormal basis around unit n (Duff et al. 2017, "Building an orthonormal basis,
-// revisited").
-void basis(Vec3 n, Vec3& b1, Vec3& b2) {
-  const float sign = std::copysign(1.0f, n.z);
-  const float a = -1.0f / (sign + n.z);
-  const float b = n.x * n.y * a;
-  b1 = {1 + sign * n.x * n.x * a, sign * b, -sign * n.x};
-  b2 = {b, sign + n.y * n.y * a, -n.y};
+Vec3 primary_direction(const BenchCamera& c, int x, int y) {
+  const float sy = (1 - 2 * (static_cast<float>(y) + 0.5f) / kBenchHeight) * c.ty;
+  const float sx = (2 * (static_cast<float>(x) + 0.5f) / kBenchWidth - 1) * c.tx;
+  return normalize(c.fwd + c.right * sx + c.up * sy);
 }
 
-}  // namespace
+Vec3 incoherent_direction(Vec3 n, uint32_t x, uint32_t y, uint32_t k) {
+  Vec3 b1, b2;
+  basis(n, b1, b2);
+  SampleRng rng = SampleRng::make(x, y, k, 1);
+  // Cosine-weighted hemisphere by Malley's method: a uniform disc point lifted up.
+  const float r = std::sqrt(rng.next()), phi = 2 * kPi * rng.next();
+  const float dx = r * std::cos(phi), dy = r * std::sin(phi);
+  return b1 * dx + b2 * dy + n * std::sqrt(std::max(0.0f, 1 - dx * dx - dy * dy));
+}
+
+AoRange ao_range(const Bounds3& b) {
+  const float diag = length(b.diagonal());
+  return {1e-4f * diag, 0.1f * diag};
+}
 
 RayBenchResult bench_primary(const trace::MeshAccel& m, parallel::Executor& ex, PrimaryHits* hits) {
   const BenchCamera c = bench_camera(m.bounds);
@@ -56,10 +72,8 @@ RayBenchResult bench_primary(const trace::MeshAccel& m, parallel::Executor& ex, 
   ex.parallel_for(kBenchHeight, 4, [&](size_t y0, size_t y1) {
     for (size_t y = y0; y < y1; ++y) {
       uint32_t n = 0;
-      const float sy = (1 - 2 * (static_cast<float>(y) + 0.5f) / kBenchHeight) * c.ty;
       for (int x = 0; x < kBenchWidth; ++x) {
-        const float sx = (2 * (static_cast<float>(x) + 0.5f) / kBenchWidth - 1) * c.tx;
-        const Vec3 d = normalize(c.fwd + c.right * sx + c.up * sy);
+        const Vec3 d = primary_direction(c, x, static_cast<int>(y));
         trace::MeshHit h;
         if (!trace::intersect_mesh(m, trace::make_mesh_ray(c.eye, d), h)) continue;
         ++n;
@@ -82,10 +96,34 @@ RayBenchResult bench_primary(const trace::MeshAccel& m, parallel::Executor& ex, 
   return r;
 }
 
+RayBenchResult bench_primary_coherent(const trace::MeshAccel& m, parallel::Executor& ex) {
+  constexpr int kTile = 4;
+  constexpr int rows = kBenchHeight / kTile;
+  const BenchCamera c = bench_camera(m.bounds);
+  std::vector<uint32_t> row_hits(rows, 0);
+  Stopwatch sw;
+  ex.parallel_for(rows, 1, [&](size_t r0, size_t r1) {
+    for (size_t r = r0; r < r1; ++r) {
+      uint32_t n = 0;
+      for (int x0 = 0; x0 < kBenchWidth; x0 += kTile)
+        for (int k = 0; k < kTile * kTile; ++k) {
+          const int x = x0 + k % kTile, y = static_cast<int>(r) * kTile + k / kTile;
+          trace::MeshHit h;
+          n += trace::intersect_mesh(m, trace::make_mesh_ray(c.eye, primary_direction(c, x, y)), h);
+        }
+      row_hits[r] = n;
+    }
+  });
+  RayBenchResult out;
+  out.ms = sw.milliseconds();
+  out.rays = uint64_t(kBenchWidth) * kBenchHeight;
+  for (uint32_t n : row_hits) out.hits += n;
+  return out;
+}
+
 RayBenchResult bench_incoherent(const trace::MeshAccel& m, const PrimaryHits& hits,
                                 parallel::Executor& ex) {
-  const float diag = length(m.bounds.diagonal());
-  const float t_lo = 1e-4f * diag, t_hi = 0.1f * diag;
+  const AoRange range = ao_range(m.bounds);
   std::vector<uint64_t> row_rays(kBenchHeight, 0), row_hits(kBenchHeight, 0);
   Stopwatch sw;
   ex.parallel_for(kBenchHeight, 4, [&](size_t y0, size_t y1) {
@@ -95,17 +133,12 @@ RayBenchResult bench_incoherent(const trace::MeshAccel& m, const PrimaryHits& hi
         const size_t i = y * kBenchWidth + size_t(x);
         const Vec3 n = hits.n[i];
         if (n.x == 0 && n.y == 0 && n.z == 0) continue;
-        Vec3 b1, b2;
-        basis(n, b1, b2);
         for (uint32_t k = 0; k < kIncoherentPerHit; ++k) {
-          SampleRng rng = SampleRng::make(static_cast<uint32_t>(x), static_cast<uint32_t>(y), k, 1);
-          // Cosine-weighted hemisphere by Malley's method: a uniform disc point lifted up.
-          const float r = std::sqrt(rng.next()), phi = 2 * kPi * rng.next();
-          const float dx = r * std::cos(phi), dy = r * std::sin(phi);
-          const Vec3 d = b1 * dx + b2 * dy + n * std::sqrt(std::max(0.0f, 1 - dx * dx - dy * dy));
+          const Vec3 d =
+              incoherent_direction(n, static_cast<uint32_t>(x), static_cast<uint32_t>(y), k);
           ++rays;
-          hit +=
-              trace::occluded_mesh(m, trace::make_mesh_ray(hits.p[i] + d * t_lo, d), t_hi - t_lo);
+          hit += trace::occluded_mesh(m, trace::make_mesh_ray(hits.p[i] + d * range.t_lo, d),
+                                      range.t_hi - range.t_lo);
         }
       }
       row_rays[y] = rays;

@@ -29,6 +29,22 @@ struct PrimaryHits {
   std::vector<Vec3> p, n;  // per pixel; n zero where the ray missed
 };
 
+// The camera above, for any tracer (the peers in bench/ trace the same rays).
+struct BenchCamera {
+  Vec3 eye, fwd, right, up;
+  float tx, ty;
+};
+BenchCamera bench_camera(const Bounds3& mesh_bounds);
+// Unit direction of pixel (x, y), y = 0 the top row.
+Vec3 primary_direction(const BenchCamera& c, int x, int y);
+// Incoherent ray k of pixel (x, y) about the hit's geometric normal n (facing the camera); the
+// ray starts at p + d t_lo and reaches t_hi - t_lo (ao_range).
+Vec3 incoherent_direction(Vec3 n, uint32_t x, uint32_t y, uint32_t k);
+struct AoRange {
+  float t_lo, t_hi;
+};
+AoRange ao_range(const Bounds3& mesh_bounds);
+
 struct RayBenchResult {
   uint64_t rays = 0, hits = 0;
   double ms = 0;
@@ -37,6 +53,9 @@ struct RayBenchResult {
 
 // Traces the primary rays; fills `hits` when given (untimed bookkeeping is cheap: two stores).
 RayBenchResult bench_primary(const trace::MeshAccel& m, parallel::Executor& ex, PrimaryHits* hits);
+// The same rays in 4x4-pixel tiles (Embree's rtcIntersect16 packets), traced as coherent
+// packets where the tracer has them.
+RayBenchResult bench_primary_coherent(const trace::MeshAccel& m, parallel::Executor& ex);
 RayBenchResult bench_incoherent(const trace::MeshAccel& m, const PrimaryHits& hits,
                                 parallel::Executor& ex);
 
