@@ -71,7 +71,9 @@ candela_library(shading DEPS candela_scene)
 candela_library(color DEPS candela_core)
 candela_library(draw2d DEPS candela_scene candela_color)
 candela_library(raster DEPS candela_shading candela_color candela_parallel candela_draw2d)
-candela_library(trace DEPS candela_shading candela_color candela_parallel)
+candela_library(trace DEPS candela_shading candela_color candela_parallel candela_simd)
+# Bit-identical hits on every SIMD target: no multiply-add the source does not ask for.
+target_compile_options(candela_trace PUBLIC -ffp-contract=off)
 candela_library(light DEPS candela_trace candela_raster)
 candela_library(io DEPS candela_scene
                 PRIVATE_DEPS nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader PkgConfig::STB

@@ -79,8 +79,8 @@ RayBenchResult bench_primary(const trace::MeshAccel& m, parallel::Executor& ex, 
         ++n;
         if (hits) {
           const size_t i = y * kBenchWidth + size_t(x);
-          const Vec3* v = &m.vertices[3 * size_t(h.slot)];
-          Vec3 ng = normalize(cross(v[1] - v[0], v[2] - v[0]));
+          const Vec3 v0 = m.vertex(h.slot, 0), v1 = m.vertex(h.slot, 1), v2 = m.vertex(h.slot, 2);
+          Vec3 ng = normalize(cross(v1 - v0, v2 - v0));
           if (dot(ng, d) > 0) ng = -ng;
           hits->p[i] = c.eye + d * h.tri.t;
           hits->n[i] = ng;

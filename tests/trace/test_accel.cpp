@@ -1,15 +1,18 @@
 // Acceleration structures: BVH, uniform grid and brute force return identical nearest hits
-// (t and triangle) and identical any-hit answers; the BVH's nodes are 32 bytes, its depth is
-// bounded and its build is the same for any thread count; degenerate and NaN triangles are left
-// out and counted; instances share one build and transform rays into object space.
+// (t and triangle) and identical any-hit answers on every SIMD target; the binary BVH's nodes
+// are 32 bytes, its depth is bounded and its build (and the wide BVH made from it) is the same
+// for any thread count; the wide slab test matches its scalar twin; degenerate and NaN triangles
+// are left out and counted; instances share one build and transform rays into object space.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <bit>
+#include <cstring>
 #include <random>
 
 #include "parallel/parallel_for.h"
 #include "scene/shapes.h"
+#include "simd/targets.h"
 #include "trace/accel/mesh_accel.h"
 #include "trace/trace_scene.h"
 
@@ -70,11 +73,15 @@ TEST(Bvh, NodesAre32Bytes) {
 }
 
 TEST(Accel, BvhGridAndBruteForceAgreeOnATorus) {
+  for (const simd::Target& t : simd::available_targets()) {
+    simd::ScopedTarget force(t);
+    SCOPED_TRACE(t.name);
 #if defined(__SANITIZE_ADDRESS__)  // ~10x slower: fewer rays
-  compare_structures(scene::make_torus(1, 0.3f, 48, 24), 4000, 1, 1);
+    compare_structures(scene::make_torus(1, 0.3f, 48, 24), 4000, 1, 1);
 #else
-  compare_structures(scene::make_torus(1, 0.3f, 48, 24), 20000, 1, 1);
+    compare_structures(scene::make_torus(1, 0.3f, 48, 24), 20000, 1, 1);
 #endif
+  }
 }
 
 // The issue asks for 100,000 rays; here BVH and grid are compared on 20,000 and brute force
@@ -84,94 +91,150 @@ TEST(Accel, BvhGridAndBruteForceAgreeOnTheBunny) {
   sc.materials.push_back({});
   const std::string path = std::string(CANDELA_SHARED_DATA) + "/meshes/stanford-bunny.obj";
   if (!load_obj_for_test(sc, path)) GTEST_SKIP() << path << " not present";
+  for (const simd::Target& t : simd::available_targets()) {
+    simd::ScopedTarget force(t);
+    SCOPED_TRACE(t.name);
 #if defined(__SANITIZE_ADDRESS__)
-  compare_structures(sc.meshes[0], 2000, 2, 100);
+    compare_structures(sc.meshes[0], 2000, 2, 100);
 #else
-  compare_structures(sc.meshes[0], 20000, 2, 20);
+    compare_structures(sc.meshes[0], 20000, 2, 20);
 #endif
+  }
 }
 
+// 131,072 triangles: more than kParallelBinPrimitives, so the top levels bin and partition in
+// chunks and subtrees are tasks.
 TEST(Bvh, SameTreeForAnyThreadCountAndBoundedDepth) {
-  const scene::Mesh mesh = scene::make_uv_sphere(1, 256, 128);  // 65,024 triangles
+  const scene::Mesh mesh = scene::make_uv_sphere(1, 512, 129);
+  ASSERT_GT(mesh.triangle_count(), kParallelBinPrimitives);
   parallel::Executor one(1), three(3);
   const MeshAccel a = build_mesh_accel(mesh, AccelKind::Bvh, one);
   const MeshAccel b = build_mesh_accel(mesh, AccelKind::Bvh, three);
   ASSERT_EQ(a.bvh.nodes.size(), b.bvh.nodes.size());
   for (size_t i = 0; i < a.bvh.nodes.size(); ++i) {
-    ASSERT_EQ(a.bvh.nodes[i].offset, b.bvh.nodes[i].offset);
-    ASSERT_EQ(a.bvh.nodes[i].count, b.bvh.nodes[i].count);
-    ASSERT_EQ(a.bvh.nodes[i].lo, b.bvh.nodes[i].lo);
+    ASSERT_EQ(std::memcmp(&a.bvh.nodes[i], &b.bvh.nodes[i], sizeof(WideNode)), 0) << "node " << i;
   }
+  ASSERT_EQ(a.blocks.size(), b.blocks.size());
+  EXPECT_EQ(std::memcmp(a.blocks.data(), b.blocks.data(), a.blocks.size() * sizeof(Triangle4)), 0);
   EXPECT_EQ(a.triangles, b.triangles);
+  EXPECT_EQ(a.build.sah_cost, b.build.sah_cost);
   EXPECT_LE(a.build.max_depth, size_t(kMaxBvhDepth));
   EXPECT_EQ(a.build.leaves * 2 - 1, a.build.nodes);
   EXPECT_GT(a.build.sah_cost, 1.0);
+  // The binary tree itself, for the top level over instances.
+  std::vector<Bounds3> boxes;
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+    Bounds3 box;
+    for (int k = 0; k < 3; ++k) box.extend(mesh.positions[mesh.indices[3 * t + k]]);
+    boxes.push_back(box);
+  }
+  const Bvh ba = build_bvh(boxes, one), bb = build_bvh(boxes, three);
+  ASSERT_EQ(ba.nodes.size(), bb.nodes.size());
+  EXPECT_EQ(std::memcmp(ba.nodes.data(), bb.nodes.data(), ba.nodes.size() * sizeof(BvhNode)), 0);
+  EXPECT_EQ(ba.order, bb.order);
 }
 
-TEST(Bvh, WideNodesHoldEveryLeafOnce) {
-  EXPECT_EQ(sizeof(WideNode), 128u);
+TEST(Bvh, WideNodesHoldEveryTriangleOnce) {
+  EXPECT_EQ(sizeof(WideNode), 256u);
   parallel::Executor ex(1);
-  const MeshAccel a = build_mesh_accel(scene::make_uv_sphere(1, 32, 16), AccelKind::Bvh, ex);
-  EXPECT_EQ(a.coords.size(), 9 * a.size());
-  // Every binary leaf is a leaf slot of exactly one wide node, so the slots cover every triangle
-  // once, each in its own blocks; each wide node but the root replaces at least one binary
-  // interior node.
-  size_t leaves = 0, triangles = 0;
-  std::vector<int> block_owners(a.wide.triangles.size(), 0);
-  for (const WideNode& n : a.wide.nodes)
+  const scene::Mesh sphere = scene::make_uv_sphere(1, 32, 16);
+  const MeshAccel a = build_mesh_accel(sphere, AccelKind::Bvh, ex);
+  ASSERT_EQ(a.triangles.size(), 4 * a.blocks.size());
+  // Every leaf slot owns its blocks alone, the leaves together own every block, and their lanes
+  // name every kept triangle (each leaf's padding repeats one of its own).
+  std::vector<int> block_owners(a.blocks.size(), 0);
+  std::vector<int> seen(sphere.triangle_count(), 0);
+  size_t leaves = 0;
+  for (const WideNode& n : a.bvh.nodes)
     for (int c = 0; c < kWideBvhWidth; ++c) {
-      if (!(n.leaves >> c & 1)) continue;
-      ASSERT_TRUE(n.used >> c & 1);
+      if (!(n.used >> c & 1) || !is_leaf_ref(n.child[c])) continue;
       ++leaves;
-      triangles += n.count[c];
-      for (uint32_t b = 0; b < triangle4_blocks(n.count[c]); ++b) ++block_owners.at(n.child[c] + b);
+      std::vector<uint32_t> own;
+      for (uint32_t b = 0; b < leaf_block_count(n.child[c]); ++b) {
+        const uint32_t block = leaf_first_block(n.child[c]) + b;
+        ++block_owners.at(block);
+        for (int l = 0; l < 4; ++l) own.push_back(a.triangles[4 * block + l]);
+      }
+      std::sort(own.begin(), own.end());
+      own.erase(std::unique(own.begin(), own.end()), own.end());
+      for (uint32_t t : own) ++seen.at(t);
     }
-  EXPECT_EQ(leaves, a.build.leaves);
-  EXPECT_EQ(triangles, a.size());
   EXPECT_EQ(std::count(block_owners.begin(), block_owners.end(), 1),
             std::ptrdiff_t(block_owners.size()));
-  EXPECT_LT(a.wide.nodes.size(), a.build.nodes - a.build.leaves);
-  // A single triangle is a root leaf: no wide nodes, and it is still hit.
+  EXPECT_EQ(size_t(std::count(seen.begin(), seen.end(), 1)), a.size());
+  EXPECT_LT(a.bvh.nodes.size(), leaves);
+  // The blocks hold the mesh's own vertices.
+  for (uint32_t slot = 0; slot < a.triangles.size(); ++slot)
+    for (int k = 0; k < 3; ++k)
+      ASSERT_EQ(a.vertex(slot, k), sphere.positions[sphere.indices[3 * a.triangles[slot] + k]]);
+  // A single triangle is node 0's only child, and it is still hit.
   scene::Mesh one;
   one.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
   one.indices = {0, 1, 2};
   const MeshAccel b = build_mesh_accel(one, AccelKind::Bvh, ex);
-  EXPECT_TRUE(b.wide.nodes.empty());
-  EXPECT_EQ(b.wide.root_count, 1u);
+  ASSERT_EQ(b.bvh.nodes.size(), 1u);
+  EXPECT_EQ(b.bvh.nodes[0].used, 1u);
   MeshHit h;
   EXPECT_TRUE(intersect_mesh(b, make_mesh_ray({0.2f, 0.2f, 1}, {0, 0, -1}), h));
   EXPECT_TRUE(occluded_mesh(b, make_mesh_ray({0.2f, 0.2f, 1}, {0, 0, -1}), 2));
   EXPECT_FALSE(occluded_mesh(b, make_mesh_ray({0.2f, 0.2f, 1}, {0, 0, -1}), 0.5f));
 }
 
-// The SSE slab test of four boxes and its scalar twin (hit_box per slot) give the same mask,
-// also for axis-parallel rays (infinite reciprocals) and origins on slab planes (NaN products).
-TEST(Bvh, WideSlabTestMatchesScalarTwin) {
+// The SIMD slab test of eight boxes and its scalar twin give the same mask and entry distances
+// on every target (with the target's own multiply-add rounding), also for axis-parallel rays
+// (an untested axis), origins on slab planes and huge offsets; and the test is conservative:
+// any slot whose box a point of the ray (sampled densely) lies in is hit.
+TEST(Bvh, WideSlabTestMatchesScalarTwinOnEveryTarget) {
   parallel::Executor ex(1);
   const MeshAccel a = build_mesh_accel(scene::make_torus(1, 0.3f, 48, 24), AccelKind::Bvh, ex);
-  ASSERT_FALSE(a.wide.nodes.empty());
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<float> u(-1.5f, 1.5f);
-  size_t hits = 0;
-  for (int i = 0; i < 20000; ++i) {
-    const WideNode& n = a.wide.nodes[size_t(i) % a.wide.nodes.size()];
-    Vec3 o{u(rng), u(rng), u(rng)};
-    Vec3 d = random_unit(rng);
-    if (i % 4 == 0) {  // towards slot 0's box, which then is hit
-      const Vec3 c{(n.b[0] + n.b[4]) / 2, (n.b[8] + n.b[12]) / 2, (n.b[16] + n.b[20]) / 2};
-      d = normalize(c - o);
+  ASSERT_GT(a.bvh.nodes.size(), 1u);
+  for (const simd::Target& target : simd::available_targets()) {
+    simd::ScopedTarget force(target);
+    const AccelKernels& k = accel_kernels();
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-1.5f, 1.5f);
+    size_t hits = 0;
+    for (int i = 0; i < 20000; ++i) {
+      const WideNode& n = a.bvh.nodes[size_t(i) % a.bvh.nodes.size()];
+      Vec3 o{u(rng), u(rng), u(rng)};
+      Vec3 d = random_unit(rng);
+      if (i % 4 == 0) {  // towards slot 0's box
+        const Vec3 c{(n.b[0][0] + n.b[1][0]) / 2, (n.b[2][0] + n.b[3][0]) / 2,
+                     (n.b[4][0] + n.b[5][0]) / 2};
+        d = normalize(c - o);
+      }
+      if (i % 4 == 1) d = Vec3{0, 0, 0}, d[i % 3] = (i & 8) ? 1.0f : -1.0f;  // axis-parallel
+      if (i % 4 == 2) o[i % 3] = n.b[2 * (i % 3)][i % kWideBvhWidth];        // on a slab plane
+      if (i % 8 == 3) d.x = -0.0f;
+      if (i % 16 == 5) o = o + Vec3{1e4f, -1e4f, 1e4f};
+      const WideRay wr = make_wide_ray(o, d);
+      const float t_max = (i % 3 == 0) ? kInfinity : 2.0f;
+      alignas(32) float tn[kWideBvhWidth], tn_scalar[kWideBvhWidth];
+      const unsigned wide = k.hit_wide(n, wr, t_max, tn);
+      ASSERT_EQ(wide, hit_wide_scalar(n, wr, t_max, k.fused, tn_scalar)) << target.name << " " << i;
+      for (int c = 0; c < kWideBvhWidth; ++c)
+        if (wide >> c & 1) {
+          ASSERT_EQ(tn[c], tn_scalar[c]) << target.name << " " << i;
+        }
+      hits += std::popcount(wide);
+      if (i % 16 == 5) continue;
+      for (int c = 0; c < kWideBvhWidth; ++c) {
+        if (!(n.used >> c & 1)) continue;
+        for (int s = 0; s <= 256; ++s) {  // points of the ray inside box c must mean a hit
+          const float t = (t_max == kInfinity ? 4.0f : t_max) * s / 256;
+          const Vec3 p = o + d * t;
+          bool inside = true;
+          for (int ax = 0; ax < 3; ++ax)
+            inside = inside && p[ax] >= n.b[2 * ax][c] && p[ax] <= n.b[2 * ax + 1][c];
+          if (inside) {
+            ASSERT_TRUE(wide >> c & 1) << target.name << " ray " << i << " slot " << c;
+            break;
+          }
+        }
+      }
     }
-    if (i % 4 == 1) d = Vec3{0, 0, 0}, d[i % 3] = (i & 8) ? 1.0f : -1.0f;  // axis-parallel
-    if (i % 4 == 2) o[i % 3] = n.b[8 * (i % 3)];                           // on a slab plane
-    if (i % 8 == 3) d.x = -0.0f;
-    const BoxRay br = make_box_ray(o, d);
-    const float t_max = (i % 3 == 0) ? kInfinity : 2.0f;
-    __m128 tn;
-    const unsigned wide = hit_wide(n, make_wide_ray(br), t_max, tn);
-    ASSERT_EQ(wide, hit_wide_scalar(n, br, t_max)) << "ray " << i;
-    hits += std::popcount(wide);
+    EXPECT_GT(hits, 1000u) << target.name;
   }
-  EXPECT_GT(hits, 1000u);
 }
 
 TEST(Bvh, ManyIdenticalTrianglesStayShallow) {

@@ -1,7 +1,7 @@
 // Ray-triangle watertightness and the analytic shapes. Closed tessellated meshes (sphere,
 // torus, cube) must stop every ray from inside, including rays aimed exactly at shared vertices
-// and edge midpoints; spheres are hit from outside and inside and by tangent rays; planes and
-// boxes return the expected t.
+// and edge midpoints, on every SIMD target; spheres are hit from outside and inside and by
+// tangent rays; planes and boxes return the expected t.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -9,6 +9,7 @@
 
 #include "parallel/parallel_for.h"
 #include "scene/shapes.h"
+#include "simd/targets.h"
 #include "trace/accel/intersect_shapes.h"
 #include "trace/accel/intersect_triangle4.h"
 #include "trace/accel/mesh_accel.h"
@@ -21,7 +22,7 @@ Vec3 random_unit(std::mt19937& rng);                                // test_util
 
 namespace {
 
-// Both queries: the nearest-hit walk and the any-hit walk (4-wide nodes, four triangles a test).
+// Both queries: the nearest-hit walk and the any-hit walk (8-wide nodes, four triangles a test).
 bool hits(const MeshAccel& m, Vec3 o, Vec3 d) {
   MeshHit h;
   const MeshRay r = make_mesh_ray(o, d);
@@ -33,82 +34,87 @@ bool hits(const MeshAccel& m, Vec3 o, Vec3 d) {
 
 TEST(Watertight, RaysAtSharedVerticesAndEdgesNeverEscape) {
   parallel::Executor ex(1);
-  for (const scene::Mesh& mesh : {scene::make_uv_sphere(1, 24, 12),
-                                  scene::make_torus(1, 0.4f, 24, 12), scene::make_cube(2)}) {
-    const MeshAccel m = build_mesh_accel(mesh, AccelKind::Bvh, ex);
-    // From a point inside toward every vertex and every edge midpoint, exactly.
-    const Vec3 inside = mesh.name == "torus" ? Vec3{1, 0, 0} : Vec3{0, 0, 0};
-    size_t tested = 0;
-    for (size_t t = 0; t < mesh.triangle_count(); ++t) {
-      for (int k = 0; k < 3; ++k) {
-        const Vec3 a = mesh.positions[mesh.indices[3 * t + k]];
-        const Vec3 b = mesh.positions[mesh.indices[3 * t + (k + 1) % 3]];
-        for (const Vec3 target : {a, (a + b) * 0.5f}) {
-          const Vec3 d = target - inside;
-          if (mesh.name == "torus" && std::fabs(target.z) > 0.3f) continue;  // other tube side
-          ASSERT_TRUE(hits(m, inside, d))
-              << mesh.name << " triangle " << t << " corner " << k << " target " << target.x << ","
-              << target.y << "," << target.z;
-          ++tested;
+  for (const simd::Target& isa : simd::available_targets())
+    for (const scene::Mesh& mesh : {scene::make_uv_sphere(1, 24, 12),
+                                    scene::make_torus(1, 0.4f, 24, 12), scene::make_cube(2)}) {
+      simd::ScopedTarget force(isa);
+      const MeshAccel m = build_mesh_accel(mesh, AccelKind::Bvh, ex);
+      // From a point inside toward every vertex and every edge midpoint, exactly.
+      const Vec3 inside = mesh.name == "torus" ? Vec3{1, 0, 0} : Vec3{0, 0, 0};
+      size_t tested = 0;
+      for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+        for (int k = 0; k < 3; ++k) {
+          const Vec3 a = mesh.positions[mesh.indices[3 * t + k]];
+          const Vec3 b = mesh.positions[mesh.indices[3 * t + (k + 1) % 3]];
+          for (const Vec3 target : {a, (a + b) * 0.5f}) {
+            const Vec3 d = target - inside;
+            if (mesh.name == "torus" && std::fabs(target.z) > 0.3f) continue;  // other tube side
+            ASSERT_TRUE(hits(m, inside, d))
+                << isa.name << " " << mesh.name << " triangle " << t << " corner " << k
+                << " target " << target.x << "," << target.y << "," << target.z;
+            ++tested;
+          }
         }
       }
+      EXPECT_GE(tested, 72u);  // the cube: 12 triangles, 3 corners and 3 midpoints each
     }
-    EXPECT_GE(tested, 72u);  // the cube: 12 triangles, 3 corners and 3 midpoints each
-  }
 }
 
-// The four-lane triangle test and its scalar twin agree lane by lane: on random rays and on rays
-// aimed exactly at the shared vertices and edge midpoints of a cube (the double fallback).
-TEST(Triangle4, LanesMatchTheScalarTest) {
-  const scene::Mesh cube = scene::make_cube(2);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<float> u(-0.9f, 0.9f);
-  size_t hit_lanes = 0, rays = 0;
-  for (size_t first = 0; first + 4 <= cube.triangle_count(); first += 4) {
-    Triangle4 q;
-    for (int lane = 0; lane < 4; ++lane)
-      for (int v = 0; v < 3; ++v)
-        for (int a = 0; a < 3; ++a)
-          q.p[v][a][lane] = cube.positions[cube.indices[3 * (first + lane) + v]][a];
-    const auto check = [&](Vec3 o, Vec3 d, float t_max) {
-      const TriangleRay r = make_triangle_ray(o, d);
-      const unsigned mask = intersect_triangle4(r, q, t_max);
-      for (int lane = 0; lane < 4; ++lane) {
-        float p[9];
-        triangle4_lane(q, lane, p);
-        TriangleHit h;
-        ASSERT_EQ(bool(mask >> lane & 1), intersect_triangle(r, p, t_max, h)) << "lane " << lane;
-      }
-      hit_lanes += std::popcount(mask);
-      ++rays;
-    };
-    for (int i = 0; i < 2000; ++i)
-      check({u(rng), u(rng), u(rng)}, random_unit(rng), i % 2 ? 1.5f : kInfinity);
-    for (int lane = 0; lane < 4; ++lane)
-      for (int v = 0; v < 3; ++v) {
-        const Vec3 a{q.p[v][0][lane], q.p[v][1][lane], q.p[v][2][lane]};
-        const Vec3 b{q.p[(v + 1) % 3][0][lane], q.p[(v + 1) % 3][1][lane],
-                     q.p[(v + 1) % 3][2][lane]};
-        for (const Vec3 target : {a, (a + b) * 0.5f})
-          check({0.1f, 0.2f, 0.3f}, target - Vec3{0.1f, 0.2f, 0.3f}, kInfinity);
-      }
+// The four-lane triangle test and its scalar twin agree lane by lane on every target: on random
+// rays and on rays aimed exactly at the shared vertices and edge midpoints of a cube (the double
+// fallback).
+TEST(Triangle4, LanesMatchTheScalarTestOnEveryTarget) {
+  for (const simd::Target& target : simd::available_targets()) {
+    simd::ScopedTarget force(target);
+    const AccelKernels& kernels = accel_kernels();
+    const scene::Mesh cube = scene::make_cube(2);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(-0.9f, 0.9f);
+    size_t hit_lanes = 0, rays = 0;
+    for (size_t first = 0; first + 4 <= cube.triangle_count(); first += 4) {
+      Triangle4 q;
+      for (int lane = 0; lane < 4; ++lane)
+        for (int v = 0; v < 3; ++v)
+          for (int a = 0; a < 3; ++a)
+            q.p[v][a][lane] = cube.positions[cube.indices[3 * (first + lane) + v]][a];
+      const auto check = [&](Vec3 o, Vec3 d, float t_max) {
+        const TriangleRay r = make_triangle_ray(o, d);
+        const unsigned mask = kernels.triangle4_any(r, q, t_max);
+        ASSERT_EQ(mask, triangle4_any_scalar(r, q, t_max)) << target.name;
+        hit_lanes += std::popcount(mask);
+        ++rays;
+      };
+      for (int i = 0; i < 2000; ++i)
+        check({u(rng), u(rng), u(rng)}, random_unit(rng), i % 2 ? 1.5f : kInfinity);
+      for (int lane = 0; lane < 4; ++lane)
+        for (int v = 0; v < 3; ++v) {
+          const Vec3 a{q.p[v][0][lane], q.p[v][1][lane], q.p[v][2][lane]};
+          const Vec3 b{q.p[(v + 1) % 3][0][lane], q.p[(v + 1) % 3][1][lane],
+                       q.p[(v + 1) % 3][2][lane]};
+          for (const Vec3 target : {a, (a + b) * 0.5f})
+            check({0.1f, 0.2f, 0.3f}, target - Vec3{0.1f, 0.2f, 0.3f}, kInfinity);
+        }
+    }
+    EXPECT_GT(hit_lanes, rays / 4);
   }
-  EXPECT_GT(hit_lanes, rays / 4);
 }
 
 // 200,000 seeded random rays (the "millions", scaled to run in well under a second;
 // the release build takes about 0.1 s) from random points inside a closed sphere all hit it.
 TEST(Watertight, RandomRaysFromInsideAClosedSphereAllHit) {
   parallel::Executor ex(1);
-  const MeshAccel m = build_mesh_accel(scene::make_uv_sphere(1, 64, 32), AccelKind::Bvh, ex);
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<float> u(-0.5f, 0.5f);
-  size_t escaped = 0;
-  for (int i = 0; i < 200000; ++i) {
-    const Vec3 o{u(rng), u(rng), u(rng)};
-    escaped += !hits(m, o, random_unit(rng));
+  for (const simd::Target& target : simd::available_targets()) {
+    simd::ScopedTarget force(target);
+    const MeshAccel m = build_mesh_accel(scene::make_uv_sphere(1, 64, 32), AccelKind::Bvh, ex);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-0.5f, 0.5f);
+    size_t escaped = 0;
+    for (int i = 0; i < 200000; ++i) {
+      const Vec3 o{u(rng), u(rng), u(rng)};
+      escaped += !hits(m, o, random_unit(rng));
+    }
+    EXPECT_EQ(escaped, 0u) << target.name;
   }
-  EXPECT_EQ(escaped, 0u);
 }
 
 TEST(Watertight, RandomRaysFromInsideTheBunnyAllHitWhereItIsClosed) {
@@ -119,18 +125,21 @@ TEST(Watertight, RandomRaysFromInsideTheBunnyAllHitWhereItIsClosed) {
   const std::string path = std::string(CANDELA_SHARED_DATA) + "/meshes/stanford-bunny.obj";
   if (!load_obj_for_test(sc, path)) GTEST_SKIP() << path << " not present";
   parallel::Executor ex(2);
-  const MeshAccel m = build_mesh_accel(sc.meshes[0], AccelKind::Bvh, ex);
-  const Vec3 inside{-0.02f, 0.11f, 0.0f};
-  std::mt19937 rng(11);
-  size_t escaped = 0, tested = 0;
-  for (int i = 0; i < 50000; ++i) {
-    Vec3 d = random_unit(rng);
-    if (d.y < 0.3f) continue;
-    ++tested;
-    escaped += !hits(m, inside, d);
+  for (const simd::Target& target : simd::available_targets()) {
+    simd::ScopedTarget force(target);
+    const MeshAccel m = build_mesh_accel(sc.meshes[0], AccelKind::Bvh, ex);
+    const Vec3 inside{-0.02f, 0.11f, 0.0f};
+    std::mt19937 rng(11);
+    size_t escaped = 0, tested = 0;
+    for (int i = 0; i < 50000; ++i) {
+      Vec3 d = random_unit(rng);
+      if (d.y < 0.3f) continue;
+      ++tested;
+      escaped += !hits(m, inside, d);
+    }
+    EXPECT_GT(tested, 10000u);
+    EXPECT_EQ(escaped, 0u) << target.name;
   }
-  EXPECT_GT(tested, 10000u);
-  EXPECT_EQ(escaped, 0u);
 }
 
 TEST(Sphere, OutsideInsideAndTangent) {

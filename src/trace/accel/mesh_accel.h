@@ -1,23 +1,23 @@
 // One mesh prepared for ray queries in its object space, built once however many instances use
 // it. In: a scene::Mesh and the structure to use. Out: the mesh's valid triangles (finite
-// vertices, indices in range, non-zero area; the rest are dropped and counted) as vertex
-// triples in the structure's order, with their original triangle indices, and a BVH, a uniform
-// grid or nothing (brute force); any-hit queries walk the BVH collapsed to 4-wide nodes
-// (wide_bvh.h) with their own copy of the triangles in blocks of four; every structure reads
-// the triangles from one packed array (nine floats each, in leaf order).
-// Nearest-hit queries break ties in t by the smaller triangle
-// index, so all three structures return the same (t, triangle) for every ray.
+// vertices, indices in range, non-zero area; the rest are dropped and counted), stored once, in
+// blocks of four as structure of arrays (Triangle4) with each lane's original triangle index,
+// and an 8-wide BVH over them (wide_bvh.h; blocks in leaf order, each leaf its own blocks), a
+// uniform grid (blocks in input order, the grid's items name lanes) or nothing (brute force over
+// the blocks in input order). Nearest-hit queries break ties in t by the smaller triangle index,
+// and every structure runs the same triangle test, so all three return the same (t, triangle)
+// for every ray, on every SIMD target.
 #pragma once
 #include <cstdint>
 #include <vector>
 
 #include "parallel/parallel_for.h"
 #include "scene/scene.h"
-#include "trace/accel/bvh.h"
 #include "trace/accel/bvh_build.h"
 #include "trace/accel/grid.h"
-#include "trace/accel/intersect_triangle.h"
+#include "trace/accel/intersect_triangle4.h"
 #include "trace/accel/wide_bvh.h"
+#include "trace/accel/wide_traverse.h"
 
 namespace candela::trace {
 
@@ -25,37 +25,54 @@ enum class AccelKind : uint8_t { Bvh, Grid, None };
 
 struct MeshAccel {
   AccelKind kind = AccelKind::Bvh;
-  std::vector<Vec3> vertices;       // three per kept triangle
-  std::vector<float> coords;        // the same vertices packed, nine floats per triangle
-  std::vector<uint32_t> triangles;  // original triangle index of each kept triangle
-  Bvh bvh;
-  WideBvh wide;  // bvh as 4-wide nodes, which any-hit queries walk
-  Grid grid;
+  std::vector<Triangle4> blocks;    // every kept triangle once (plus the padding lanes)
+  std::vector<uint32_t> triangles;  // original triangle index of each lane, four a block
+  WideBvh bvh;                      // nodes (its lanes are spent filling the blocks)
+  Grid grid;                        // its items are lanes
   BvhBuildStats build;
   Bounds3 bounds;
-  size_t dropped_invalid = 0;     // NaN/inf vertex or index out of range
-  size_t dropped_degenerate = 0;  // zero area
-  size_t size() const { return triangles.size(); }
+  size_t kept = 0;
+  size_t dropped_invalid = 0;             // NaN/inf vertex or index out of range
+  size_t dropped_degenerate = 0;          // zero area
+  const AccelKernels* kernels = nullptr;  // the SIMD target current at build time
+  size_t size() const { return kept; }
+  uint32_t block_count() const { return static_cast<uint32_t>(blocks.size()); }
+  // Vertex k of the triangle in lane `slot` (block slot / 4, lane slot % 4).
+  Vec3 vertex(uint32_t slot, int k) const {
+    return triangle4_vertex(blocks[slot / 4], static_cast<int>(slot % 4), k);
+  }
+  // Bytes held: nodes, blocks, lane indices and grid.
+  size_t bytes() const;
 };
 
 MeshAccel build_mesh_accel(const scene::Mesh& mesh, AccelKind kind, parallel::Executor& executor);
 
 // An object-space ray prepared for both box and triangle tests.
 struct MeshRay {
-  BoxRay node;  // for the 32-byte nodes (and, widened, the 4-wide ones)
+  WideRay box;
   TriangleRay tri;
   Vec3 o, d;
 };
 inline MeshRay make_mesh_ray(Vec3 o, Vec3 d) {
-  const BoxRay b = make_box_ray(o, d);
-  return {b, make_triangle_ray(o, d), o, d};
+  return {make_wide_ray(o, d), make_triangle_ray(o, d), o, d};
 }
 
 struct MeshHit {
   TriangleHit tri;             // tri.t is the bound on input
   uint32_t triangle = kNoHit;  // original index; ties at equal t go to the smaller one
-  uint32_t slot = kNoHit;      // its position in MeshAccel::vertices / 3
+  uint32_t slot = kNoHit;      // its lane (MeshAccel::vertex)
 };
+
+// The rule every structure applies to a triangle that the test (with bound nextafter(hit.tri.t))
+// hits: it becomes the hit when it is nearer, or as near with a smaller index.
+[[gnu::always_inline]] inline bool take_hit(const TriangleHit& h, uint32_t triangle, uint32_t slot,
+                                            MeshHit& hit) {
+  if (!(h.t < hit.tri.t || (h.t == hit.tri.t && triangle < hit.triangle))) return false;
+  hit.tri = h;
+  hit.triangle = triangle;
+  hit.slot = slot;
+  return true;
+}
 
 // Lowers hit to the nearest triangle with t < hit.tri.t (or equal t and a smaller index);
 // returns whether it did.

@@ -1,96 +1,127 @@
-// A 4-wide BVH for any-hit traversal, collapsed from a built binary Bvh (bvh.h; the collapse of
-// Wald, Benthin and Boulos 2008, "Getting rid of packets", and Dammertz et al. 2008, "Shallow
-// bounding volume hierarchies"). In: a Bvh. Out: WideNodes, depth-first, each holding the boxes
-// of up to four children as structure of arrays, so one SSE slab test covers all four; a child
-// is another WideNode or a leaf: its triangles, copied in leaf order into blocks of four
-// (Triangle4, intersect_triangle4.h), named by the first block and the triangle count. A root
-// that is itself a leaf has no nodes, only root_count. Collapse rule: open the interior child of
-// largest surface area until the node has four children or only leaves. The slab test is pbrt's
-// (t_far widened by 1 + 2 gamma(3), bvh.h) with, lane by lane, the same float operations as
-// hit_box, so the wide tree culls no box the ray meets and every structure keeps returning the same
-// hits. SSE2 is part of x86-64, so the kernel needs no fallback there; hit_wide_scalar is its
-// scalar twin, which the tests compare it with.
+// The 8-wide BVH every mesh query walks (nearest hit, any hit, packets), collapsed from a built
+// binary Bvh (bvh_build.h; the collapse of Wald, Benthin and Boulos 2008, "Getting rid of
+// packets", and Dammertz et al. 2008, "Shallow bounding volume hierarchies"). In: a Bvh. Out:
+// WideNodes, depth-first, each holding the boxes of up to eight children as structure of arrays,
+// so one SIMD slab test covers all eight (wide_traverse.cpp); a child is another WideNode or a
+// leaf: 1 to 8 blocks of four triangles (Triangle4), named by the first block and the block
+// count. The collapse names each lane's primitive (its position in the Bvh's order; a leaf's last
+// block repeats its last primitive in the unused lanes, which changes no answer); the owner fills
+// the blocks. Collapse rule: open the interior child of largest surface area until the node has
+// eight children or only leaves. A root that is a leaf is node 0's only child.
+//
+// The slab test (make_wide_ray, hit_wide_scalar) is conservative by construction: per axis
+// t = b * inv_d + offset in one multiply-add (fused where the target has FMA), where the near
+// offset is -o * inv_d lowered, and the far offset raised, by 4u |o * inv_d| (u = 2^-24): that
+// covers the rounding of o * inv_d, of the offset and of an unfused product, so the computed near
+// distance is at most the exact one times (1 + gamma(3)) and the far distance at least the exact
+// one times (1 - gamma(3)); the test t_near <= min(t_far, t_max) * (1 + 2 gamma(4)) therefore
+// never culls a box the ray meets for some t in [0, t_max], fused or not. An axis along which
+// the direction is tiny (|d_a| below 2^-40 of the largest component, or o * inv_d not finite)
+// is not tested at all (offsets -inf and +inf, inv_d 0), which is conservative too. So the walk
+// culls nothing a triangle test would hit, on every ISA: every structure returns the same hits.
 #pragma once
-#include <emmintrin.h>
-
+#include <cmath>
 #include <cstdint>
-#include <span>
 #include <vector>
 
 #include "trace/accel/bvh.h"
-#include "trace/accel/intersect_triangle4.h"
 
 namespace candela::trace {
 
-constexpr int kWideBvhWidth = 4;
+constexpr int kWideBvhWidth = 8;
+constexpr uint32_t kLeafRef = 1u << 31;
+constexpr int kLeafBlocksShift = 28;  // bits 28..30 of a leaf reference: its blocks - 1
+constexpr uint32_t kLeafFirstMask = (1u << kLeafBlocksShift) - 1;
+constexpr uint32_t kMaxLeafBlocks = 8;
 
 struct alignas(64) WideNode {
-  float b[24];          // b[8 axis + 4 side + lane]: side 0 the low plane, 1 the high plane
-  uint32_t child[4];    // interior child: its WideNode; leaf child: its first Triangle4
-  uint16_t count[4];    // 0 for an interior child, else the leaf's primitive count
-  uint32_t used = 0;    // bit c: slot c holds a child (empty slots have empty boxes too)
-  uint32_t leaves = 0;  // bit c: slot c is a leaf
+  // b[2 axis + side][slot]: side 0 the low plane, 1 the high plane; an empty slot has the empty
+  // box (+inf, -inf) and no bit in `used`.
+  float b[6][kWideBvhWidth];
+  uint32_t child[kWideBvhWidth];  // an interior child's node index, or a leaf reference
+  uint32_t used = 0;              // bit c: slot c holds a child
+  uint32_t pad[7] = {};
 };
-static_assert(sizeof(WideNode) == 128, "wide nodes are two cache lines");
+static_assert(sizeof(WideNode) == 256, "wide nodes are four cache lines");
 
-struct WideBvh {
-  std::vector<WideNode> nodes;       // nodes[0] holds the root's children; empty for a root leaf
-  std::vector<Triangle4> triangles;  // the leaves' triangles, ceil(count / 4) blocks a leaf
-  uint32_t root_count = 0;           // primitives of a root that is a leaf (from 0)
-};
-
-// coords: nine floats per primitive, in the Bvh's order.
-WideBvh make_wide_bvh(const Bvh& bvh, std::span<const float> coords);
-
+constexpr bool is_leaf_ref(uint32_t ref) {
+  return (ref & kLeafRef) != 0;
+}
+constexpr uint32_t leaf_first_block(uint32_t ref) {
+  return ref & kLeafFirstMask;
+}
+constexpr uint32_t leaf_block_count(uint32_t ref) {
+  return ((ref >> kLeafBlocksShift) & 7u) + 1;
+}
+constexpr uint32_t make_leaf_ref(uint32_t first_block, uint32_t blocks) {
+  return kLeafRef | ((blocks - 1) << kLeafBlocksShift) | first_block;
+}
 constexpr uint32_t triangle4_blocks(uint32_t count) {
   return (count + 3) / 4;
 }
 
-// A ray prepared for the wide slab test: origin and reciprocal direction in all four lanes, and
-// per axis the offset in WideNode::b of the near and the far planes (the low plane for a
-// positive direction).
-struct WideRay {
-  __m128 o[3], inv_d[3];
-  uint8_t near[3], far[3];
+struct WideBvh {
+  std::vector<WideNode> nodes;  // nodes[0] is the root; empty when there are no primitives
+  // Per lane of every leaf block, in block order, four a block: the primitive's position in the
+  // Bvh's order.
+  std::vector<uint32_t> lanes;
+  size_t blocks() const { return lanes.size() / 4; }
 };
-inline WideRay make_wide_ray(const BoxRay& r) {
-  WideRay w;
+
+// The Bvh's leaves must hold at most 4 kMaxLeafBlocks primitives.
+WideBvh make_wide_bvh(const Bvh& bvh);
+
+// A ray prepared for the wide slab test (see above). near/far: per axis, the offset in floats
+// into WideNode::b of the near and the far planes' rows (the low plane for a positive direction).
+struct WideRay {
+  float inv_d[3], near_offset[3], far_offset[3];
+  uint32_t near[3], far[3];
+};
+
+constexpr float kWideBoxWiden = 1 + 2 * gamma(4);
+
+inline WideRay make_wide_ray(Vec3 o, Vec3 d) {
+  WideRay r;
+  const float largest = std::fmax(std::fabs(d.x), std::fmax(std::fabs(d.y), std::fabs(d.z)));
   for (int a = 0; a < 3; ++a) {
-    w.o[a] = _mm_set1_ps(r.o[a]);
-    w.inv_d[a] = _mm_set1_ps(r.inv_d[a]);
-    w.near[a] = static_cast<uint8_t>(8 * a + 4 * r.neg[a]);
-    w.far[a] = static_cast<uint8_t>(8 * a + 4 - 4 * r.neg[a]);
+    const bool neg = std::signbit(d[a]);
+    r.near[a] = static_cast<uint32_t>((2 * a + (neg ? 1 : 0)) * kWideBvhWidth);
+    r.far[a] = static_cast<uint32_t>((2 * a + (neg ? 0 : 1)) * kWideBvhWidth);
+    const float inv = 1.0f / d[a];
+    const float oi = o[a] * inv;
+    if (!(std::fabs(d[a]) >= largest * 0x1p-40f) || !std::isfinite(oi)) {
+      r.inv_d[a] = 0, r.near_offset[a] = -kInfinity, r.far_offset[a] = kInfinity;
+      continue;
+    }
+    const float slack = std::fabs(oi) * (4 * 0x1p-24f);
+    r.inv_d[a] = inv;
+    r.near_offset[a] = -oi - slack;
+    r.far_offset[a] = -oi + slack;
   }
-  return w;
+  return r;
 }
 
-// Slab tests of the four children for t in [0, t_max]: bit c of the result says child c is hit,
-// lane c of tn is its entry distance. max_ps(t, acc) is t > acc ? t : acc, min_ps likewise, so
-// a NaN (0 * inf: origin on a slab plane of a parallel ray) leaves the interval as is, as in
-// hit_box.
-[[gnu::always_inline]] inline unsigned hit_wide(const WideNode& n, const WideRay& r, float t_max,
-                                                __m128& tn) {
-  const __m128 widen = _mm_set1_ps(1 + 2 * gamma(3));
-  __m128 t0 = _mm_setzero_ps(), t1 = _mm_set1_ps(t_max);
-  for (int a = 0; a < 3; ++a) {
-    const __m128 near = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(n.b + r.near[a]), r.o[a]), r.inv_d[a]);
-    const __m128 far =
-        _mm_mul_ps(_mm_mul_ps(_mm_sub_ps(_mm_load_ps(n.b + r.far[a]), r.o[a]), r.inv_d[a]), widen);
-    t0 = _mm_max_ps(near, t0);
-    t1 = _mm_min_ps(far, t1);
-  }
-  tn = t0;
-  return static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(t0, t1))) & n.used;
-}
-
-// The scalar twin of hit_wide: hit_box on each used slot.
-inline unsigned hit_wide_scalar(const WideNode& n, const BoxRay& r, float t_max) {
+// The scalar twin of the SIMD slab test: bit c says slot c is hit, tn[c] its entry distance.
+// fused: a * b + c rounded once (the targets with FMA), else twice.
+inline unsigned hit_wide_scalar(const WideNode& n, const WideRay& r, float t_max, bool fused,
+                                float tn[kWideBvhWidth]) {
+  const float* b = &n.b[0][0];
+  const auto madd = [&](float x, float y, float z) {
+    return fused ? std::fma(x, y, z) : x * y + z;
+  };
   unsigned mask = 0;
   for (int c = 0; c < kWideBvhWidth; ++c) {
-    const Vec3 lo{n.b[c], n.b[8 + c], n.b[16 + c]}, hi{n.b[4 + c], n.b[12 + c], n.b[20 + c]};
-    if ((n.used >> c & 1) && hit_box(lo, hi, r, t_max)) mask |= 1u << c;
+    float t0 = 0, t1 = t_max;
+    for (int a = 0; a < 3; ++a) {
+      const float near = madd(b[r.near[a] + c], r.inv_d[a], r.near_offset[a]);
+      const float far = madd(b[r.far[a] + c], r.inv_d[a], r.far_offset[a]);
+      t0 = near > t0 ? near : t0;
+      t1 = far < t1 ? far : t1;
+    }
+    tn[c] = t0;
+    if (t0 <= t1 * kWideBoxWiden) mask |= 1u << c;
   }
-  return mask;
+  return mask & n.used;
 }
 
 }  // namespace candela::trace
