@@ -3,6 +3,7 @@
 // world and object space by not renormalising the transformed direction). There is no t_min:
 // secondary rays start from origins offset past the hit point's error bound (ray_offset.h).
 #pragma once
+#include <bit>
 #include <cstdint>
 #include <limits>
 
@@ -24,6 +25,20 @@ struct Ray {
 constexpr float gamma(int n) {
   constexpr float u = std::numeric_limits<float>::epsilon() * 0.5f;
   return (n * u) / (1 - n * u);
+}
+
+// std::nextafter(x, +inf) without the call into libm (it sits in the hit loops): the next float
+// above x; +inf and NaN stay as they are.
+inline float next_float_up(float x) {
+  if (!(x < std::numeric_limits<float>::infinity())) return x;
+  if (x == 0) return std::numeric_limits<float>::denorm_min();  // from +0 and -0
+  const uint32_t b = std::bit_cast<uint32_t>(x);
+  return std::bit_cast<float>(x > 0 ? b + 1 : b - 1);
+}
+
+// std::nextafter(x, -inf) likewise.
+inline float next_float_down(float x) {
+  return -next_float_up(-x);
 }
 
 inline Vec3 abs(Vec3 v) {

@@ -3,6 +3,7 @@
 // gamma(7) * sum |b_i p_i|; a transformed point adds (gamma(3) + 1) |M| e + gamma(3) |M| |p|.
 #include "trace/trace_scene.h"
 
+#include <bit>
 #include <cmath>
 #include <string>
 
@@ -34,6 +35,77 @@ Bounds3 transform_bounds(const Mat4& m, const Bounds3& b) {
   out.lo -= pad;
   out.hi += pad;
   return out;
+}
+
+bool affine_matrix(const Mat4& m) {
+  return m.m[3][0] == 0 && m.m[3][1] == 0 && m.m[3][2] == 0 && m.m[3][3] == 1;
+}
+
+AffineColumns columns(const Mat4& m) {
+  AffineColumns a;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) a.c[j][i] = i < 3 ? m.m[i][j] : 0;
+  return a;
+}
+
+// transform_point and transform_vector (core/mat4.h) of an affine matrix, inline and with their
+// operations in their order (row i: m0 x + m1 y + m2 z + m3 w), four lanes at once: for a finite
+// point the fourth row gives w = 1 and no division.
+[[gnu::always_inline]] inline Vec3 affine_point(const AffineColumns& m, Vec3 p) {
+  alignas(16) float r[4];
+  for (int i = 0; i < 4; ++i)
+    r[i] = m.c[0][i] * p.x + m.c[1][i] * p.y + m.c[2][i] * p.z + m.c[3][i] * 1.0f;
+  return {r[0], r[1], r[2]};
+}
+[[gnu::always_inline]] inline Vec3 affine_vector(const AffineColumns& m, Vec3 v) {
+  alignas(16) float r[4];
+  for (int i = 0; i < 4; ++i)
+    r[i] = m.c[0][i] * v.x + m.c[1][i] * v.y + m.c[2][i] * v.z + m.c[3][i] * 0.0f;
+  return {r[0], r[1], r[2]};
+}
+
+// The ray in instance ti's object space.
+[[gnu::always_inline]] inline void to_object(const TraceInstance& ti, const Ray& ray, Vec3& o,
+                                             Vec3& d) {
+  if (ti.affine) {
+    o = affine_point(ti.object_cols, ray.o);
+    d = affine_vector(ti.object_cols, ray.d);
+  } else {
+    o = transform_point(ti.object_from_world, ray.o);
+    d = transform_vector(ti.object_from_world, ray.d);
+  }
+}
+
+Bounds3 instance_box(const TraceScene& s, const TraceInstance& ti) {
+  return transform_bounds(ti.world_from_object,
+                          ti.accel == kNoHit ? shape_bounds(ti.shape) : s.meshes[ti.accel].bounds);
+}
+
+// The top level's node boxes from the instances' boxes, children before parents (nodes are
+// depth first, so every child comes after its parent).
+void refit_top(TraceScene& s) {
+  for (size_t i = s.top.nodes.size(); i-- > 0;) {
+    WideNode& n = s.top.nodes[i];
+    for (int c = 0; c < kWideBvhWidth; ++c) {
+      if (!(n.used >> c & 1)) continue;
+      Bounds3 b;
+      const uint32_t ref = n.child[c];
+      if (is_leaf_ref(ref)) {
+        for (uint32_t k = leaf_first_block(ref); k < leaf_first_block(ref) + leaf_block_count(ref);
+             ++k) {
+          const Bounds3 ib = instance_box(s, s.instances[s.top_order[k]]);
+          b.extend(ib.lo), b.extend(ib.hi);
+        }
+      } else {
+        const WideNode& k = s.top.nodes[ref];
+        for (int j = 0; j < kWideBvhWidth; ++j)
+          if (k.used >> j & 1)
+            b.extend({k.b[0][j], k.b[2][j], k.b[4][j]}),
+                b.extend({k.b[1][j], k.b[3][j], k.b[5][j]});
+      }
+      for (int a = 0; a < 3; ++a) n.b[2 * a][c] = b.lo[a], n.b[2 * a + 1][c] = b.hi[a];
+    }
+  }
 }
 
 Vec3 transform_point_error(const Mat4& m, Vec3 p, Vec3 e) {
@@ -80,6 +152,11 @@ Result<TraceScene> build_trace_scene(const scene::Scene& sc, AccelKind accel, bo
     ti.world_from_object = inst.world_from_object;
     ti.object_from_world = *inv;
     ti.normal_from_object = normal_matrix(inst.world_from_object);
+    ti.affine = affine_matrix(ti.object_from_world);
+    ti.world_affine = affine_matrix(ti.world_from_object) && affine_matrix(ti.normal_from_object);
+    ti.object_cols = columns(ti.object_from_world);
+    ti.world_cols = columns(ti.world_from_object);
+    ti.normal_cols = columns(ti.normal_from_object);
     ti.mesh = inst.mesh;
     ti.material = inst.material < sc.materials.size() ? inst.material : 0;
     {
@@ -119,20 +196,49 @@ Result<TraceScene> build_trace_scene(const scene::Scene& sc, AccelKind accel, bo
   s.stats.instances = s.instances.size();
   s.stats.ms_meshes = sw.milliseconds();
   Stopwatch top;
+  s.kernels = &accel_kernels();
   std::vector<Bounds3> boxes;
   boxes.reserve(s.instances.size());
-  for (const TraceInstance& ti : s.instances)
-    boxes.push_back(transform_bounds(ti.world_from_object, ti.accel == kNoHit
-                                                               ? shape_bounds(ti.shape)
-                                                               : s.meshes[ti.accel].bounds));
+  for (const TraceInstance& ti : s.instances) boxes.push_back(instance_box(s, ti));
   if (accel != AccelKind::None) {
     BvhBuildStats st;
-    s.top = build_bvh(boxes, executor, &st);
+    Bvh bvh = build_bvh(boxes, executor, &st, kInstanceLeaves);
+    s.top = make_wide_instance_bvh(bvh);
+    s.top_order = std::move(bvh.order);
     s.stats.nodes += st.nodes;
     s.stats.leaves += st.leaves;
   }
   s.stats.ms_top = top.milliseconds();
   return s;
+}
+
+Result<bool> move_instances(TraceScene& s, const std::vector<Mat4>& world_from_object) {
+  if (world_from_object.size() != s.instances.size())
+    return Error{"", 0,
+                 "move_instances: " + std::to_string(world_from_object.size()) + " matrices for " +
+                     std::to_string(s.instances.size()) + " instances"};
+  std::vector<Mat4> inverses;
+  inverses.reserve(world_from_object.size());
+  for (size_t i = 0; i < world_from_object.size(); ++i) {
+    const auto inv = inverse(world_from_object[i]);
+    if (!inv || !finite_matrix(world_from_object[i]))
+      return Error{"", 0,
+                   "move_instances: matrix " + std::to_string(i) + " is singular or not finite"};
+    inverses.push_back(*inv);
+  }
+  for (size_t i = 0; i < s.instances.size(); ++i) {
+    TraceInstance& ti = s.instances[i];
+    ti.world_from_object = world_from_object[i];
+    ti.object_from_world = inverses[i];
+    ti.normal_from_object = normal_matrix(world_from_object[i]);
+    ti.affine = affine_matrix(ti.object_from_world);
+    ti.world_affine = affine_matrix(ti.world_from_object) && affine_matrix(ti.normal_from_object);
+    ti.object_cols = columns(ti.object_from_world);
+    ti.world_cols = columns(ti.world_from_object);
+    ti.normal_cols = columns(ti.normal_from_object);
+  }
+  refit_top(s);
+  return true;
 }
 
 namespace {
@@ -141,20 +247,23 @@ namespace {
 [[gnu::always_inline]] inline void intersect_instance(const TraceScene& s, uint32_t i,
                                                       const Ray& ray, SceneHit& hit) {
   const TraceInstance& ti = s.instances[i];
-  const Vec3 o = transform_point(ti.object_from_world, ray.o);
-  const Vec3 d = transform_vector(ti.object_from_world, ray.d);
+  Vec3 o, d;
+  to_object(ti, ray, o, d);
+  const bool wins_ties = hit.instance != kNoHit && i < hit.instance;
   if (ti.accel == kNoHit) {
-    if (const auto t = intersect_shape(ti.shape, o, d, hit.t)) {
+    // A shape at exactly hit.t wins only against a later instance, as a triangle does.
+    if (const auto t = intersect_shape(ti.shape, o, d, wins_ties ? next_float_up(hit.t) : hit.t)) {
       hit.t = *t;
       hit.instance = i;
       hit.triangle = kNoHit;
+      hit.o_object = o, hit.d_object = d;
     }
     return;
   }
   MeshHit mh;
   mh.tri.t = hit.t;
   // The tie-break index: a triangle at exactly hit.t wins only against a later instance.
-  mh.triangle = hit.instance != kNoHit && i < hit.instance ? kNoHit : 0;
+  mh.triangle = wins_ties ? kNoHit : 0;
   if (intersect_mesh(s.meshes[ti.accel], make_mesh_ray(o, d), mh)) {
     hit.t = mh.tri.t;
     hit.instance = i;
@@ -185,28 +294,66 @@ namespace {
                                                      const Ray& ray) {
   const TraceInstance& ti = s.instances[i];
   if (ti.alpha_tested) return occluded_alpha_tested(s, i, ray);
-  const Vec3 o = transform_point(ti.object_from_world, ray.o);
-  const Vec3 d = transform_vector(ti.object_from_world, ray.d);
+  Vec3 o, d;
+  to_object(ti, ray, o, d);
   if (ti.accel == kNoHit) return intersect_shape(ti.shape, o, d, ray.t_max).has_value();
   return occluded_mesh(s.meshes[ti.accel], make_mesh_ray(o, d), ray.t_max);
 }
 
 }  // namespace
 
+// Each wide node on a path leaves at most seven children behind.
+constexpr int kTopStack = (kWideBvhWidth - 1) * kMaxBvhDepth + 1;
+
 bool intersect(const TraceScene& s, const Ray& ray, SceneHit& hit) {
   hit = SceneHit{};
   hit.t = ray.t_max;
   if (s.accel == AccelKind::None || s.instances.size() == 1) {
     for (uint32_t i = 0; i < s.instances.size(); ++i) intersect_instance(s, i, ray, hit);
-  } else {
-    const BoxRay br = make_box_ray(ray.o, ray.d);
-    traverse(s.top, br, hit.t, [&](uint32_t first, uint32_t count) {
-      for (uint32_t k = first; k < first + count; ++k)
-        intersect_instance(s, s.top.order[k], ray, hit);
-      return false;
-    });
+    return hit.instance != kNoHit;
   }
-  return hit.instance != kNoHit;
+  if (s.top.nodes.empty()) return false;
+  // Near first, as the mesh walk (wide_traverse.cpp): hit children pushed farthest first, and
+  // entries beyond the current hit skipped.
+  const WideRay wr = make_wide_ray(ray.o, ray.d);
+  struct Entry {
+    uint32_t ref;
+    float t;
+  };
+  Entry stack[kTopStack];
+  int sp = 0;
+  uint32_t ref = 0;
+  alignas(32) float tn[kWideBvhWidth];
+  for (;;) {
+    if (!is_leaf_ref(ref)) {
+      const WideNode& n = s.top.nodes[ref];
+      unsigned mask = s.kernels->hit_wide(n, wr, hit.t, tn);
+      if (mask != 0) {
+        const int base = sp;
+        for (; mask != 0; mask &= mask - 1) {
+          const int c = std::countr_zero(mask);
+          const Entry e{n.child[c], tn[c]};
+          int k = sp++;
+          for (; k > base && stack[k - 1].t < e.t; --k) stack[k] = stack[k - 1];
+          stack[k] = e;
+        }
+        ref = stack[--sp].ref;
+        continue;
+      }
+    } else {
+      const uint32_t first = leaf_first_block(ref);
+      for (uint32_t k = first; k < first + leaf_block_count(ref); ++k)
+        intersect_instance(s, s.top_order[k], ray, hit);
+    }
+    for (;;) {
+      if (sp == 0) return hit.instance != kNoHit;
+      const Entry& e = stack[--sp];
+      if (e.t <= hit.t * kWideBoxWiden) {
+        ref = e.ref;
+        break;
+      }
+    }
+  }
 }
 
 bool occluded(const TraceScene& s, const Ray& ray) {
@@ -215,26 +362,37 @@ bool occluded(const TraceScene& s, const Ray& ray) {
       if (occluded_instance(s, i, ray)) return true;
     return false;
   }
-  bool hit = false;
-  const BoxRay br = make_box_ray(ray.o, ray.d);
-  traverse(s.top, br, ray.t_max, [&](uint32_t first, uint32_t count) {
-    for (uint32_t k = first; k < first + count; ++k)
-      if (occluded_instance(s, s.top.order[k], ray)) return hit = true;
-    return false;
-  });
-  return hit;
+  if (s.top.nodes.empty()) return false;
+  const WideRay wr = make_wide_ray(ray.o, ray.d);
+  uint32_t stack[kTopStack];
+  int sp = 0;
+  uint32_t i = 0;
+  alignas(32) float tn[kWideBvhWidth];
+  for (;;) {
+    const WideNode& n = s.top.nodes[i];
+    const unsigned mask = s.kernels->hit_wide(n, wr, ray.t_max, tn);
+    for (unsigned k = mask & n.leaves; k != 0; k &= k - 1) {
+      const uint32_t ref = n.child[std::countr_zero(k)];
+      for (uint32_t j = leaf_first_block(ref); j < leaf_first_block(ref) + leaf_block_count(ref);
+           ++j)
+        if (occluded_instance(s, s.top_order[j], ray)) return true;
+    }
+    for (unsigned k = mask & ~n.leaves; k != 0; k &= k - 1)
+      stack[sp++] = n.child[std::countr_zero(k)];
+    if (sp == 0) return false;
+    i = stack[--sp];
+  }
 }
 
-SurfacePoint surface_point(const TraceScene& s, const Ray& ray, const SceneHit& hit) {
+SurfacePoint surface_point(const TraceScene& s, const Ray& /*ray: its shape hits keep it*/,
+                           const SceneHit& hit) {
   const TraceInstance& ti = s.instances[hit.instance];
   SurfacePoint sp;
   sp.material = ti.material;
   sp.textured = ti.textured;
   Vec3 p_obj, err_obj, ng_obj, ns_obj;
   if (hit.triangle == kNoHit) {
-    const Vec3 o = transform_point(ti.object_from_world, ray.o);
-    const Vec3 d = transform_vector(ti.object_from_world, ray.d);
-    const ShapeSurface ss = shape_surface(ti.shape, o, d, hit.t);
+    const ShapeSurface ss = shape_surface(ti.shape, hit.o_object, hit.d_object, hit.t, ti.textured);
     p_obj = ss.p, err_obj = ss.p_error, ng_obj = ss.n, ns_obj = ss.n;
     sp.uv = ss.uv;
     if (ti.textured) {
@@ -273,10 +431,17 @@ SurfacePoint surface_point(const TraceScene& s, const Ray& ray, const SceneHit& 
     }
   }
   sp.p_object = p_obj;
-  sp.p = transform_point(ti.world_from_object, p_obj);
+  if (ti.world_affine) {
+    sp.p = affine_point(ti.world_cols, p_obj);
+    sp.ng = normalize(affine_vector(ti.normal_cols, ng_obj));
+    // Shapes and flat triangles: one normal, transformed once.
+    sp.ns = ns_obj == ng_obj ? sp.ng : normalize(affine_vector(ti.normal_cols, ns_obj));
+  } else {
+    sp.p = transform_point(ti.world_from_object, p_obj);
+    sp.ng = normalize(transform_vector(ti.normal_from_object, ng_obj));
+    sp.ns = normalize(transform_vector(ti.normal_from_object, ns_obj));
+  }
   sp.p_error = transform_point_error(ti.world_from_object, p_obj, err_obj);
-  sp.ng = normalize(transform_vector(ti.normal_from_object, ng_obj));
-  sp.ns = normalize(transform_vector(ti.normal_from_object, ns_obj));
   if (!(dot(sp.ns, sp.ns) > 0.5f)) sp.ns = sp.ng;
   if (dot(sp.ns, sp.ng) < 0) sp.ns = -sp.ns;  // winding decides the orientation
   return sp;

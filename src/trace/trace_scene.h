@@ -18,6 +18,13 @@
 
 namespace candela::trace {
 
+// An affine matrix by columns (the fourth row 0 0 0 1 left out, a zero lane in its place), so a
+// transform is four lanes at once with transform_point's and transform_vector's operations in
+// their order (trace_scene.cpp).
+struct alignas(16) AffineColumns {
+  float c[4][4];
+};
+
 struct TraceInstance {
   Mat4 world_from_object, object_from_world, normal_from_object;
   scene::MeshId mesh = 0;
@@ -28,6 +35,11 @@ struct TraceInstance {
   // pay one branch: textured (some texture to sample: hits get dP/du, dP/dv), alpha_tested
   // (Mask or Blend whose alpha can fall below the cutoff: shadow rays test alpha).
   bool textured = false, alpha_tested = false;
+  // object_from_world's last row is 0 0 0 1: rays go to object space inline (the same operations
+  // as transform_point and transform_vector); world_affine: so are world_from_object's and
+  // normal_from_object's, for hits going back.
+  bool affine = false, world_affine = false;
+  AffineColumns object_cols, world_cols, normal_cols;  // set where affine, world_affine
 };
 
 struct SceneBuildStats {
@@ -45,7 +57,11 @@ struct TraceScene {
   AccelKind accel = AccelKind::Bvh;
   std::vector<MeshAccel> meshes;
   std::vector<TraceInstance> instances;
-  Bvh top;                                    // over instances; leaves index top.order
+  // The top level: an 8-wide BVH over the instances' world boxes (wide_bvh.h), whose leaves name
+  // ranges of top_order; walked with the mesh kernels' slab test.
+  WideBvh top;
+  std::vector<uint32_t> top_order;
+  const AccelKernels* kernels = nullptr;
   std::vector<shading::ShadingLight> lights;  // world space
   SceneBuildStats stats;
 };
@@ -54,11 +70,18 @@ struct TraceScene {
 Result<TraceScene> build_trace_scene(const scene::Scene& scene, AccelKind accel, bool tessellate,
                                      parallel::Executor& executor);
 
+// Moves the instances (moving objects): new world_from_object matrices, one per instance in
+// TraceScene::instances order, and a refit of the top level (each node's boxes the union of its
+// children's, bottom up; the tree's shape stays). Errors: a count that is not the instances',
+// or a singular or non-finite matrix (the instances are then unchanged).
+Result<bool> move_instances(TraceScene& s, const std::vector<Mat4>& world_from_object);
+
 struct SceneHit {
   float t = kInfinity;
   uint32_t instance = kNoHit;
   uint32_t triangle = kNoHit;  // kNoHit for analytic shapes
   float b0 = 0, b1 = 0, b2 = 0;
+  Vec3 o_object, d_object;  // an analytic shape's hit: the ray in its object space
 };
 
 // The nearest hit with 0 < t < ray.t_max; ties in t go to the smaller (instance, triangle).

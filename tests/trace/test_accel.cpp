@@ -315,3 +315,62 @@ TEST(TraceScene, IndexOfRefractionAtOrBelowZeroIsAnError) {
   EXPECT_NE(ts.error().message.find("glass"), std::string::npos);
   EXPECT_NE(ts.error().message.find("index of refraction"), std::string::npos);
 }
+
+// Moving instances refits the top level: after the move every ray hits what a scene built with
+// the moved instances hits (same t, instance and triangle), and a bad count or matrix is an
+// error that leaves the scene as it was.
+TEST(Instancing, MovedInstancesAreFoundAfterARefit) {
+  scene::Scene sc;
+  sc.materials.push_back({});
+  sc.meshes.push_back(scene::make_uv_sphere(1, 16, 8));
+  sc.meshes.push_back(scene::make_uv_sphere(0.5f, 16, 8));
+  sc.meshes.back().analytic = {scene::AnalyticKind::Sphere, {0.5f, 0.5f, 0.5f}};
+  const int count = 40;
+  for (int i = 0; i < count; ++i) {
+    scene::Node n;
+    n.mesh = static_cast<scene::MeshId>(i % 2);
+    n.local = translate({3.0f * (i % 8), 3.0f * (i / 8), 0});
+    sc.roots.push_back(static_cast<scene::NodeId>(sc.nodes.size()));
+    sc.nodes.push_back(n);
+  }
+  parallel::Executor ex(2);
+  auto moved = build_trace_scene(sc, AccelKind::Bvh, false, ex);
+  ASSERT_TRUE(moved.ok());
+  ASSERT_EQ(moved->instances.size(), size_t(count));
+  std::vector<Mat4> to;
+  for (int i = 0; i < count; ++i) {
+    const Mat4 m =
+        translate({2.5f * (i % 5) - 4, 2.5f * (i / 5) - 6, 1.0f * (i % 3)}) * scale({1, 1.5f, 1});
+    to.push_back(m);
+    sc.nodes[size_t(i)].local = m;
+  }
+  ASSERT_TRUE(move_instances(*moved, to).ok());
+  auto fresh = build_trace_scene(sc, AccelKind::Bvh, false, ex);
+  ASSERT_TRUE(fresh.ok());
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(-12, 12);
+  size_t hits = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const Ray r{{u(rng), u(rng), 20}, normalize(Vec3{u(rng), u(rng), -20}), kInfinity};
+    SceneHit a, b;
+    const bool fa = intersect(*moved, r, a), fb = intersect(*fresh, r, b);
+    ASSERT_EQ(fa, fb) << "ray " << i;
+    if (!fa) continue;
+    ++hits;
+    ASSERT_EQ(a.t, b.t) << "ray " << i;
+    ASSERT_EQ(a.instance, b.instance) << "ray " << i;
+    ASSERT_EQ(a.triangle, b.triangle) << "ray " << i;
+    EXPECT_EQ(occluded(*moved, Ray{r.o, r.d, a.t * 1.01f}), true);
+    EXPECT_EQ(occluded(*moved, Ray{r.o, r.d, a.t * 0.99f}), false);
+  }
+  EXPECT_GT(hits, 500u);
+  to.pop_back();
+  EXPECT_FALSE(move_instances(*moved, to).ok());
+  Mat4 zero;
+  for (auto& row : zero.m)
+    for (float& v : row) v = 0;
+  to.push_back(zero);  // singular
+  const Mat4 before = moved->instances[0].world_from_object;
+  EXPECT_FALSE(move_instances(*moved, to).ok());
+  EXPECT_EQ(moved->instances[0].world_from_object.m[0][3], before.m[0][3]);
+}

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "parallel/parallel_for.h"
@@ -198,4 +200,31 @@ TEST(Triangle, BarycentricsAndBothFaces) {
   ASSERT_TRUE(intersect_triangle(r, {0, 0, 0}, {0, 1, 0}, {1, 0, 0}, kInfinity, h));   // back face
   EXPECT_FALSE(intersect_triangle(r, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 0.5f, h));       // t_max
   EXPECT_FALSE(intersect_triangle(r, {0, 0, 2}, {1, 0, 2}, {0, 1, 2}, kInfinity, h));  // behind
+}
+
+// The hit loops' inline nextafter agrees with std::nextafter, signed zeros, denormals and
+// infinities included.
+TEST(Ray, NextFloatMatchesNextafter) {
+  std::mt19937 rng(9);
+  std::vector<float> xs = {0.0f,
+                           -0.0f,
+                           1.0f,
+                           -1.0f,
+                           kInfinity,
+                           -kInfinity,
+                           std::numeric_limits<float>::denorm_min(),
+                           -std::numeric_limits<float>::denorm_min(),
+                           std::numeric_limits<float>::max(),
+                           -std::numeric_limits<float>::max(),
+                           std::numeric_limits<float>::min()};
+  for (int i = 0; i < 10000; ++i) xs.push_back(std::bit_cast<float>(static_cast<uint32_t>(rng())));
+  for (float x : xs) {
+    if (std::isnan(x)) continue;
+    ASSERT_EQ(std::bit_cast<uint32_t>(next_float_up(x)),
+              std::bit_cast<uint32_t>(std::nextafter(x, kInfinity)))
+        << x;
+    ASSERT_EQ(std::bit_cast<uint32_t>(next_float_down(x)),
+              std::bit_cast<uint32_t>(std::nextafter(x, -kInfinity)))
+        << x;
+  }
 }

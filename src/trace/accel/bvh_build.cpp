@@ -150,10 +150,12 @@ struct Split {
 
 class Builder {
  public:
-  Builder(std::vector<PrimRef>& refs, std::vector<BvhNode>& nodes, parallel::Executor& ex)
+  Builder(std::vector<PrimRef>& refs, std::vector<BvhNode>& nodes, parallel::Executor& ex,
+          BvhLeaves leaves)
       : refs_(refs),
         nodes_(nodes),
         ex_(ex),
+        leaves_(leaves),
         scratch_(refs.size() > kParallelBinPrimitives ? refs.size() : 0) {}
 
   // Builds `r` into the region of slots starting at `slot`.
@@ -187,6 +189,7 @@ class Builder {
   std::vector<PrimRef>& refs_;
   std::vector<BvhNode>& nodes_;
   parallel::Executor& ex_;
+  BvhLeaves leaves_;
   std::vector<PrimRef> scratch_;  // the chunked partition's buffer
 
   // Large nodes take the chunked passes whatever the thread count (with one thread the chunks
@@ -220,7 +223,7 @@ class Builder {
     const uint32_t n = r.end - r.begin;
     Split leaf;
     leaf.mid = r.begin;
-    if (n <= kMinSplit) return leaf;
+    if (n <= leaves_.min_split) return leaf;
     const Box& cb = r.centroids;
     float ext[3];
     for (int a = 0; a < 3; ++a) ext[a] = cb.hi[a] - cb.lo[a];
@@ -284,7 +287,7 @@ class Builder {
       }
     }
     if (best_axis < 0) return median_split(r, widest);
-    if (n <= kMaxLeafSize && best_cost >= kIntersectCost * n) return leaf;
+    if (n <= leaves_.max_leaf && best_cost >= kIntersectCost * n) return leaf;
 
     Split s;
     s.axis = static_cast<uint8_t>(best_axis);
@@ -367,7 +370,8 @@ class Builder {
 };
 
 // Fills bvh.nodes (with its unreferenced slots) and bvh.order.
-void BuildBvhNodes(std::span<const Bounds3> prim_bounds, parallel::Executor& executor, Bvh& bvh) {
+void BuildBvhNodes(std::span<const Bounds3> prim_bounds, parallel::Executor& executor,
+                   BvhLeaves leaves, Bvh& bvh) {
   const uint32_t n = static_cast<uint32_t>(prim_bounds.size());
   std::vector<PrimRef> refs(n);
   const size_t chunks = (n + kChunk - 1) / kChunk;
@@ -390,7 +394,7 @@ void BuildBvhNodes(std::span<const Bounds3> prim_bounds, parallel::Executor& exe
   Range root{0, n, kEmptyBox, kEmptyBox};
   for (size_t c = 0; c < chunks; ++c) merge(root.bounds, box[c]), merge(root.centroids, cen[c]);
   bvh.nodes.resize(2 * size_t(n) - 1);
-  Builder(refs, bvh.nodes, executor).build(root, 0, 0);
+  Builder(refs, bvh.nodes, executor, leaves).build(root, 0, 0);
   bvh.order.resize(n);
   for (uint32_t i = 0; i < n; ++i) bvh.order[i] = refs[i].id();
 }
@@ -405,13 +409,23 @@ namespace candela::trace {
 HWY_EXPORT(BuildBvhNodes);
 
 Bvh build_bvh(std::span<const Bounds3> prim_bounds, parallel::Executor& executor,
-              BvhBuildStats* stats_out) {
+              BvhBuildStats* stats_out, BvhLeaves leaves) {
   Stopwatch sw;
   Bvh bvh;
   BvhBuildStats stats;
   if (!prim_bounds.empty()) {
-    HWY_DYNAMIC_DISPATCH(BuildBvhNodes)(prim_bounds, executor, bvh);
-    walk_bvh(bvh, stats, [](uint32_t, uint32_t) {});
+    Bvh gapped;
+    leaves.min_split = std::max(leaves.min_split, 1u);
+    HWY_DYNAMIC_DISPATCH(BuildBvhNodes)(prim_bounds, executor, leaves, gapped);
+    // Compact: the reachable nodes depth first (left child next, right child at `offset`).
+    std::vector<uint32_t> index(gapped.nodes.size());
+    walk_bvh(gapped, stats, [&](uint32_t i, uint32_t) {
+      index[i] = static_cast<uint32_t>(bvh.nodes.size());
+      bvh.nodes.push_back(gapped.nodes[i]);
+    });
+    for (BvhNode& n : bvh.nodes)
+      if (n.count == 0) n.offset = index[n.offset];
+    bvh.order = std::move(gapped.order);
   }
   stats.ms = sw.milliseconds();
   if (stats_out) *stats_out = stats;

@@ -6,7 +6,8 @@
 // stable per chunk), subtrees of more than kTaskPrimitives are built as parallel tasks, and every
 // node's index is fixed by its primitive range (the root of a range of n primitives starting at
 // position s of the subtree's region owns 2n - 1 slots from s), so the tree is the same for any
-// thread count. Slots of a region that a leaf does not use stay unreferenced.
+// thread count. Slots of a region that a leaf does not use stay unreferenced until the tree is
+// compacted, depth first, at the end.
 #pragma once
 #include <span>
 
@@ -25,16 +26,23 @@ struct BvhBuildStats {
 
 constexpr int kSahBins = 16;
 constexpr int kMaxLeafSize = 8;
-// Nodes of at most this many primitives are never split: the wide BVH tests them as one block of
-// four triangles however they are split (wide_bvh.h).
-constexpr uint32_t kMinSplit = 4;
+// What may be a leaf. Meshes: nodes of at most 4 triangles are never split, since the wide BVH
+// tests them as one block of four however they are split (wide_bvh.h), and the SAH makes leaves
+// of up to kMaxLeafSize. The top level splits down to single instances: an instance's test (a
+// transform and a shape or a whole mesh) costs far more than the SAH's unit.
+struct BvhLeaves {
+  uint32_t min_split = 1;            // nodes of at most this many primitives are leaves
+  uint32_t max_leaf = kMaxLeafSize;  // larger nodes are always split (unless inseparable)
+};
+constexpr BvhLeaves kMeshLeaves{4, kMaxLeafSize};
+constexpr BvhLeaves kInstanceLeaves{1, 1};
 constexpr float kTraversalCost = 1.0f;  // of one box test, relative to one primitive test
 constexpr float kIntersectCost = 1.0f;
 constexpr size_t kTaskPrimitives = 4096;          // larger subtrees are parallel tasks
 constexpr size_t kParallelBinPrimitives = 65536;  // larger nodes bin and partition in parallel
 
 Bvh build_bvh(std::span<const Bounds3> prim_bounds, parallel::Executor& executor,
-              BvhBuildStats* stats = nullptr);
+              BvhBuildStats* stats = nullptr, BvhLeaves leaves = {});
 
 // The reachable nodes of bvh depth first from the root, with the statistics above (sah_cost,
 // nodes, leaves, max_depth; ms untouched): visit(index, depth) for each.

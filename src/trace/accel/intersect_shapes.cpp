@@ -90,7 +90,7 @@ Bounds3 shape_bounds(const scene::AnalyticShape& s) {
   return b;
 }
 
-ShapeSurface shape_surface(const scene::AnalyticShape& s, Vec3 o, Vec3 d, float t) {
+ShapeSurface shape_surface(const scene::AnalyticShape& s, Vec3 o, Vec3 d, float t, bool with_uv) {
   ShapeSurface out;
   Vec3 p = o + d * t;
   switch (s.kind) {
@@ -101,6 +101,7 @@ ShapeSurface shape_surface(const scene::AnalyticShape& s, Vec3 o, Vec3 d, float 
       out.p = p;
       out.p_error = abs(p) * gamma(5);
       out.n = len > 0 ? p / r : Vec3{0, 1, 0};
+      if (!with_uv) break;
       out.uv = {0.5f + std::atan2(-p.z, p.x) / (2 * kPi),
                 std::acos(std::clamp(p.y / r, -1.0f, 1.0f)) / kPi};
       // u = phi / 2pi with x = rho cos phi, z = -rho sin phi; v = theta / pi with y = r cos theta.

@@ -24,6 +24,9 @@ struct ShapeSurface {
   Vec2 uv;
   Vec3 dpdu, dpdv;  // object-space derivatives of p by uv (zero at the sphere's poles)
 };
-ShapeSurface shape_surface(const scene::AnalyticShape& s, Vec3 o, Vec3 d, float t);
+// with_uv false: uv, dpdu and dpdv stay zero (untextured materials never read them, and the
+// sphere's need atan2, acos and a square root).
+ShapeSurface shape_surface(const scene::AnalyticShape& s, Vec3 o, Vec3 d, float t,
+                           bool with_uv = true);
 
 }  // namespace candela::trace

@@ -79,7 +79,7 @@ bool test_lanes(const MeshAccel& m, const TriangleRay& r, const uint32_t* items,
     float p[9];
     triangle4_lane(m.blocks[slot / 4], static_cast<int>(slot % 4), p);
     TriangleHit h;
-    if (intersect_triangle(r, p, std::nextafter(hit.tri.t, kInfinity), h))
+    if (intersect_triangle(r, p, next_float_up(hit.tri.t), h))
       found |= take_hit(h, m.triangles[slot], slot, hit);
   }
   return found;
@@ -134,7 +134,7 @@ MeshAccel build_mesh_accel(const scene::Mesh& mesh, AccelKind kind, parallel::Ex
       m.bounds.lo[a] = std::min(m.bounds.lo[a], b.lo[a]),
       m.bounds.hi[a] = std::max(m.bounds.hi[a], b.hi[a]);
   if (kind == AccelKind::Bvh) {
-    const Bvh bvh = build_bvh(boxes, executor, &m.build);
+    const Bvh bvh = build_bvh(boxes, executor, &m.build, kMeshLeaves);
     boxes = {};
     m.bvh = make_wide_bvh(bvh);
     const size_t lanes = m.bvh.lanes.size();

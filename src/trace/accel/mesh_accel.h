@@ -63,8 +63,9 @@ struct MeshHit {
   uint32_t slot = kNoHit;      // its lane (MeshAccel::vertex)
 };
 
-// The rule every structure applies to a triangle that the test (with bound nextafter(hit.tri.t))
-// hits: it becomes the hit when it is nearer, or as near with a smaller index.
+// The rule every structure applies to a triangle that the test (with bound
+// next_float_up(hit.tri.t)) hits: it becomes the hit when it is nearer, or as near with a smaller
+// index.
 [[gnu::always_inline]] inline bool take_hit(const TriangleHit& h, uint32_t triangle, uint32_t slot,
                                             MeshHit& hit) {
   if (!(h.t < hit.tri.t || (h.t == hit.tri.t && triangle < hit.triangle))) return false;

@@ -6,8 +6,9 @@
 // leaf: 1 to 8 blocks of four triangles (Triangle4), named by the first block and the block
 // count. The collapse names each lane's primitive (its position in the Bvh's order; a leaf's last
 // block repeats its last primitive in the unused lanes, which changes no answer); the owner fills
-// the blocks. Collapse rule: open the interior child of largest surface area until the node has
-// eight children or only leaves. A root that is a leaf is node 0's only child.
+// the blocks. The collapse picks, by dynamic programming over the binary tree, the wide nodes and
+// leaves (up to 16 primitives) of least SAH cost (wide_bvh.cpp). A root that is a leaf is node
+// 0's only child.
 //
 // The slab test (make_wide_ray, hit_wide_scalar) is conservative by construction: per axis
 // t = b * inv_d + offset in one multiply-add (fused where the target has FMA), where the near
@@ -40,7 +41,8 @@ struct alignas(64) WideNode {
   float b[6][kWideBvhWidth];
   uint32_t child[kWideBvhWidth];  // an interior child's node index, or a leaf reference
   uint32_t used = 0;              // bit c: slot c holds a child
-  uint32_t pad[7] = {};
+  uint32_t leaves = 0;            // bit c: slot c holds a leaf
+  uint32_t pad[6] = {};
 };
 static_assert(sizeof(WideNode) == 256, "wide nodes are four cache lines");
 
@@ -70,6 +72,10 @@ struct WideBvh {
 
 // The Bvh's leaves must hold at most 4 kMaxLeafBlocks primitives.
 WideBvh make_wide_bvh(const Bvh& bvh);
+// For the top level over instances: the binary tree's own leaves (at most 8 instances each),
+// whose references name ranges of the Bvh's order instead of blocks (first, count as blocks);
+// no lanes.
+WideBvh make_wide_instance_bvh(const Bvh& bvh);
 
 // A ray prepared for the wide slab test (see above). near/far: per axis, the offset in floats
 // into WideNode::b of the near and the far planes' rows (the low plane for a positive direction).
@@ -82,21 +88,19 @@ constexpr float kWideBoxWiden = 1 + 2 * gamma(4);
 
 inline WideRay make_wide_ray(Vec3 o, Vec3 d) {
   WideRay r;
-  const float largest = std::fmax(std::fabs(d.x), std::fmax(std::fabs(d.y), std::fabs(d.z)));
-  for (int a = 0; a < 3; ++a) {
-    const bool neg = std::signbit(d[a]);
-    r.near[a] = static_cast<uint32_t>((2 * a + (neg ? 1 : 0)) * kWideBvhWidth);
-    r.far[a] = static_cast<uint32_t>((2 * a + (neg ? 0 : 1)) * kWideBvhWidth);
+  const Vec3 m = abs(d);
+  const float small = (m.x > m.y ? (m.x > m.z ? m.x : m.z) : (m.y > m.z ? m.y : m.z)) * 0x1p-40f;
+  for (int a = 0; a < 3; ++a) {  // branch free: this runs once per ray and per instance
+    const uint32_t neg = std::signbit(d[a]) ? 1 : 0;
+    r.near[a] = (2 * a + neg) * kWideBvhWidth;
+    r.far[a] = (2 * a + 1 - neg) * kWideBvhWidth;
     const float inv = 1.0f / d[a];
     const float oi = o[a] * inv;
-    if (!(std::fabs(d[a]) >= largest * 0x1p-40f) || !std::isfinite(oi)) {
-      r.inv_d[a] = 0, r.near_offset[a] = -kInfinity, r.far_offset[a] = kInfinity;
-      continue;
-    }
     const float slack = std::fabs(oi) * (4 * 0x1p-24f);
-    r.inv_d[a] = inv;
-    r.near_offset[a] = -oi - slack;
-    r.far_offset[a] = -oi + slack;
+    const bool tested = m[a] >= small && oi - oi == 0;  // not tiny, o * inv_d finite
+    r.inv_d[a] = tested ? inv : 0;
+    r.near_offset[a] = tested ? -oi - slack : -kInfinity;
+    r.far_offset[a] = tested ? -oi + slack : kInfinity;
   }
   return r;
 }

@@ -135,11 +135,11 @@ HWY_INLINE bool blocks_nearest(const MeshAccel& m, const TriangleRay& r, uint32_
   for (uint32_t b = first; b < first + count; ++b) {
     const Triangle4& q = m.blocks[b];
     BlockLanes bl;
-    test_block<true>(r, q, std::nextafter(hit.tri.t, kInfinity), bl);
+    test_block<true>(r, q, next_float_up(hit.tri.t), bl);
     for (unsigned lanes = bl.hit | bl.edge; lanes != 0; lanes &= lanes - 1) {
       const int lane = std::countr_zero(lanes);
       const uint32_t slot = 4 * b + static_cast<uint32_t>(lane);
-      const float bound = std::nextafter(hit.tri.t, kInfinity);
+      const float bound = next_float_up(hit.tri.t);
       TriangleHit h;
       if (bl.edge >> lane & 1) {
         float p[9];
@@ -232,18 +232,13 @@ bool OccludedBvh(const MeshAccel& m, const MeshRay& r, float t_max) {
   for (;;) {
     const WideNode& n = nodes[i];
     const unsigned mask = hit_wide_simd(n, r.box, t_max, tn);
-    unsigned inner = 0;
-    for (unsigned k = mask; k != 0; k &= k - 1) {
-      const int c = std::countr_zero(k);
-      const uint32_t ref = n.child[c];
-      if (!is_leaf_ref(ref)) {
-        inner |= 1u << c;
-        continue;
-      }
+    for (unsigned k = mask & n.leaves; k != 0; k &= k - 1) {
+      const uint32_t ref = n.child[std::countr_zero(k)];
       const uint32_t first = leaf_first_block(ref);
       for (uint32_t b = first; b < first + leaf_block_count(ref); ++b)
         if (block_any(r.tri, m.blocks[b], t_max) != 0) return true;
     }
+    const unsigned inner = mask & ~n.leaves;
     if (inner == 0) {
       if (sp == 0) return false;
       i = stack[--sp];
