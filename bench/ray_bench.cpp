@@ -3,6 +3,7 @@
 #include "ray_bench.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <utility>
 
@@ -105,12 +106,16 @@ RayBenchResult bench_primary_coherent(const trace::MeshAccel& m, parallel::Execu
   ex.parallel_for(rows, 1, [&](size_t r0, size_t r1) {
     for (size_t r = r0; r < r1; ++r) {
       uint32_t n = 0;
-      for (int x0 = 0; x0 < kBenchWidth; x0 += kTile)
+      for (int x0 = 0; x0 < kBenchWidth; x0 += kTile) {
+        Vec3 o[kTile * kTile], d[kTile * kTile];
+        trace::MeshHit h[kTile * kTile];
         for (int k = 0; k < kTile * kTile; ++k) {
           const int x = x0 + k % kTile, y = static_cast<int>(r) * kTile + k / kTile;
-          trace::MeshHit h;
-          n += trace::intersect_mesh(m, trace::make_mesh_ray(c.eye, primary_direction(c, x, y)), h);
+          o[k] = c.eye, d[k] = primary_direction(c, x, y);
         }
+        n += static_cast<uint32_t>(
+            std::popcount(trace::intersect_mesh_packet(m, o, d, kTile * kTile, h)));
+      }
       row_hits[r] = n;
     }
   });

@@ -54,7 +54,7 @@ struct RayBenchResult {
 // Traces the primary rays; fills `hits` when given (untimed bookkeeping is cheap: two stores).
 RayBenchResult bench_primary(const trace::MeshAccel& m, parallel::Executor& ex, PrimaryHits* hits);
 // The same rays in 4x4-pixel tiles (Embree's rtcIntersect16 packets), traced as coherent
-// packets where the tracer has them.
+// packets where the tracer has them (candela: intersect_mesh_packet).
 RayBenchResult bench_primary_coherent(const trace::MeshAccel& m, parallel::Executor& ex);
 RayBenchResult bench_incoherent(const trace::MeshAccel& m, const PrimaryHits& hits,
                                 parallel::Executor& ex);

@@ -374,3 +374,96 @@ TEST(Instancing, MovedInstancesAreFoundAfterARefit) {
   EXPECT_FALSE(move_instances(*moved, to).ok());
   EXPECT_EQ(moved->instances[0].world_from_object.m[0][3], before.m[0][3]);
 }
+
+// Packets give every ray what it gets alone: 4x4 tiles of a pinhole camera's rays around each
+// mesh (tiles across the image's centre lines mix direction signs and go one by one), and
+// bundles of 16 rays from one point with nearby random directions and bounds, on every target.
+TEST(Accel, PacketsAgreeWithSingleRaysOnEveryTarget) {
+  scene::Scene sc;
+  sc.materials.push_back({});
+  const std::string path = std::string(CANDELA_SHARED_DATA) + "/meshes/stanford-bunny.obj";
+  std::vector<scene::Mesh> meshes = {scene::make_torus(1, 0.3f, 48, 24)};
+  if (load_obj_for_test(sc, path)) meshes.push_back(sc.meshes[0]);
+  parallel::Executor ex(2);
+  for (const simd::Target& t : simd::available_targets()) {
+    simd::ScopedTarget force(t);
+    SCOPED_TRACE(t.name);
+    for (const scene::Mesh& mesh : meshes) {
+      const MeshAccel m = build_mesh_accel(mesh, AccelKind::Bvh, ex);
+      const Vec3 c = m.bounds.center(), e = m.bounds.diagonal();
+      const Vec3 eye = c + Vec3{0.1f * e.x, 0.2f * e.y, 1.5f * e.z};
+      std::mt19937 rng(7);
+      std::uniform_real_distribution<float> u(-1, 1);
+      size_t hits = 0, rays = 0, together = 0;
+      const int size = 96;  // pixels a side
+      for (int tile = 0; tile < (size / 4) * (size / 4) + 400; ++tile) {
+        MeshRay r[kPacketRays];
+        MeshHit packet[kPacketRays], from[kPacketRays], alone[kPacketRays];
+        Vec3 os[kPacketRays], ds[kPacketRays];
+        const int count = tile % 7 == 3 ? 1 + tile % kPacketRays : kPacketRays;
+        const Vec3 o = tile < (size / 4) * (size / 4) ? eye : c + Vec3{u(rng), u(rng), u(rng)} * e;
+        const Vec3 axis = random_unit(rng);
+        for (int k = 0; k < count; ++k) {
+          Vec3 d;
+          if (tile < (size / 4) * (size / 4)) {
+            const int x = 4 * (tile % (size / 4)) + k % 4, y = 4 * (tile / (size / 4)) + k / 4;
+            const Vec3 p = c + Vec3{(x + 0.5f) / size - 0.5f, 0.5f - (y + 0.5f) / size, 0} * 1.2f *
+                                   std::max(e.x, e.y);
+            d = normalize(p - eye);
+          } else {
+            d = normalize(axis + Vec3{u(rng), u(rng), u(rng)} * 0.05f);
+          }
+          r[k] = make_mesh_ray(o, d);
+          os[k] = o, ds[k] = d;
+          const float bound = k % 5 == 4 ? length(e) * 0.5f * (1 + u(rng)) : kInfinity;
+          packet[k].tri.t = from[k].tri.t = alone[k].tri.t = bound;
+        }
+        bool same_signs = count > 1;
+        for (int k = 1; k < count; ++k)
+          for (int a = 0; a < 3; ++a) same_signs &= r[k].box.near[a] == r[0].box.near[a];
+        together += same_signs;
+        const unsigned found = intersect_mesh_packet(m, r, count, packet);
+        ASSERT_EQ(intersect_mesh_packet(m, os, ds, count, from), found) << "tile " << tile;
+        for (int k = 0; k < count; ++k) {
+          const bool f = intersect_mesh(m, r[k], alone[k]);
+          ++rays;
+          ASSERT_EQ((found >> k & 1) != 0, f) << "tile " << tile << " ray " << k;
+          ASSERT_EQ(from[k].tri.t, alone[k].tri.t) << "tile " << tile << " ray " << k;
+          ASSERT_EQ(from[k].triangle, alone[k].triangle) << "tile " << tile << " ray " << k;
+          if (!f) continue;
+          ++hits;
+          ASSERT_EQ(packet[k].tri.t, alone[k].tri.t) << "tile " << tile << " ray " << k;
+          ASSERT_EQ(packet[k].triangle, alone[k].triangle) << "tile " << tile << " ray " << k;
+          ASSERT_EQ(packet[k].slot, alone[k].slot) << "tile " << tile << " ray " << k;
+          ASSERT_EQ(packet[k].tri.b1, alone[k].tri.b1) << "tile " << tile << " ray " << k;
+        }
+      }
+      EXPECT_GT(hits, rays / 10);
+      EXPECT_GT(together, size_t(400));  // most tiles walk as packets
+    }
+  }
+}
+
+// No rays is no work; more rays than a packet holds (up to 32) go one by one.
+TEST(Accel, PacketOfNoRaysOrTooManyRays) {
+  parallel::Executor ex(1);
+  const MeshAccel m = build_mesh_accel(scene::make_torus(1, 0.3f, 24, 12), AccelKind::Bvh, ex);
+  MeshRay r[20];
+  MeshHit h[20];
+  for (int k = 0; k < 20; ++k) r[k] = make_mesh_ray({0.05f * k - 0.5f, 0, 3}, {0, 0, -1});
+  EXPECT_EQ(intersect_mesh_packet(m, r, 0, h), 0u);
+  EXPECT_EQ(h[0].triangle, kNoHit);
+  // Directions that are not finite (or zero) make no packet and hit nothing.
+  Vec3 os[3] = {{0, 0, 3}, {0, 0, 3}, {0, 0, 3}};
+  Vec3 ds[3] = {{0, 0, -1}, {kInfinity, 0, -1}, {0, 0, 0}};
+  MeshHit hb[3];
+  EXPECT_EQ(intersect_mesh_packet(m, os, ds, 3, hb), 1u);
+  const unsigned found = intersect_mesh_packet(m, r, 20, h);
+  for (int k = 0; k < 20; ++k) {
+    MeshHit alone;
+    EXPECT_EQ((found >> k & 1) != 0, intersect_mesh(m, r[k], alone)) << k;
+    EXPECT_EQ(h[k].triangle, alone.triangle) << k;
+    EXPECT_EQ(h[k].tri.t, alone.tri.t) << k;
+  }
+  EXPECT_NE(found, 0u);
+}

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cassert>
 #include <cmath>
 
 #include "core/timer.h"
@@ -176,6 +177,48 @@ bool intersect_mesh(const MeshAccel& m, const MeshRay& r, MeshHit& hit) {
       return m.kernels->intersect_blocks(m, r, 0, m.block_count(), hit);
   }
   return false;
+}
+
+unsigned intersect_mesh_packet(const MeshAccel& m, const MeshRay* rays, int count, MeshHit* hits) {
+  assert(count <= 32);
+  bool together = m.kind == AccelKind::Bvh && count > 1 && count <= kPacketRays;
+  for (int i = 1; together && i < count; ++i) {
+    for (int a = 0; a < 3; ++a) together &= rays[i].box.near[a] == rays[0].box.near[a];
+    together &= rays[i].tri.kx == rays[0].tri.kx && rays[i].tri.ky == rays[0].tri.ky;
+  }
+  if (together) {
+    PacketRays pr;
+    pr.count = count;
+    pr.kx = rays[0].tri.kx, pr.ky = rays[0].tri.ky, pr.kz = rays[0].tri.kz;
+    for (int a = 0; a < 3; ++a) pr.near[a] = rays[0].box.near[a], pr.far[a] = rays[0].box.far[a];
+    for (int i = 0; i < kPacketRays; ++i) {
+      const MeshRay& r = rays[i < count ? i : 0];
+      for (int a = 0; a < 3; ++a) {
+        pr.inv[a][i] = r.box.inv_d[a];
+        pr.near_offset[a][i] = r.box.near_offset[a];
+        pr.far_offset[a][i] = r.box.far_offset[a];
+        pr.o[a][i] = r.tri.o[a];
+      }
+      pr.ox[i] = r.tri.ox, pr.oy[i] = r.tri.oy, pr.oz[i] = r.tri.oz;
+      pr.sx[i] = r.tri.sx, pr.sy[i] = r.tri.sy, pr.sz[i] = r.tri.sz;
+    }
+    return m.kernels->intersect_packet(m, pr, hits);
+  }
+  unsigned found = 0;
+  for (int i = 0; i < count; ++i)
+    if (intersect_mesh(m, rays[i], hits[i])) found |= 1u << i;
+  return found;
+}
+
+unsigned intersect_mesh_packet(const MeshAccel& m, const Vec3* o, const Vec3* d, int count,
+                               MeshHit* hits) {
+  assert(count <= 32);
+  if (m.kind == AccelKind::Bvh && count <= kPacketRays)
+    return m.kernels->intersect_packet_from(m, o, d, count, hits);
+  unsigned found = 0;
+  for (int i = 0; i < count; ++i)
+    if (intersect_mesh(m, make_mesh_ray(o[i], d[i]), hits[i])) found |= 1u << i;
+  return found;
 }
 
 bool occluded_mesh(const MeshAccel& m, const MeshRay& r, float t_max) {

@@ -78,6 +78,15 @@ struct MeshHit {
 // Lowers hit to the nearest triangle with t < hit.tri.t (or equal t and a smaller index);
 // returns whether it did.
 bool intersect_mesh(const MeshAccel& m, const MeshRay& r, MeshHit& hit);
+// intersect_mesh for each of `count` rays (coherent ones: a camera tile), walked together as a
+// packet where that pays (a BVH, at most kPacketRays rays whose directions share their signs)
+// and one by one otherwise (count at most 32); returns bit i set where ray i's hit was lowered.
+// Each ray gets the (t, triangle) intersect_mesh gives it: the same box and triangle tests with its
+// own bound, only in the packet's order (test_accel.cpp checks they agree).
+unsigned intersect_mesh_packet(const MeshAccel& m, const MeshRay* rays, int count, MeshHit* hits);
+// The same for rays given by origin and direction (what make_mesh_ray takes), prepared by lanes.
+unsigned intersect_mesh_packet(const MeshAccel& m, const Vec3* o, const Vec3* d, int count,
+                               MeshHit* hits);
 // Whether any triangle lies at 0 < t < t_max (any hit, early exit).
 bool occluded_mesh(const MeshAccel& m, const MeshRay& r, float t_max);
 
