@@ -36,10 +36,26 @@ sanitize: deps $(BUILD_ASAN)/build.ninja
 
 # Embree, the ray tracer's benchmark peer, is optional: installed here, found by CMake when present.
 bench: build
-	@bash scripts/install-deps.sh libembree-dev || echo "bench: Embree not installed; the ray tracer runs without its peer" >&2
+	@bash scripts/install-deps.sh bench || echo "bench: Embree not installed; the ray tracer runs without its peer" >&2
 	cmake $(BUILD) > /dev/null
 	cmake --build $(BUILD) -j $(JOBS)
 	$(BUILD)/candela bench
 
 clean:
 	rm -rf $(BUILD) $(BUILD_ASAN)
+
+# Developer and CI checks: formatting (.clang-format), and the build configurations other than
+# the test and sanitizer builds (GCC and Clang, Release by default; CONFIGS="gcc-debug ...").
+.PHONY: dev-deps format format-check build-matrix
+dev-deps:
+	@bash scripts/install-deps.sh dev
+
+format: dev-deps
+	@bash scripts/check-format.sh --fix
+
+format-check: dev-deps
+	@bash scripts/check-format.sh
+
+CONFIGS ?= gcc-release clang-release
+build-matrix: dev-deps
+	bash scripts/build-matrix.sh $(CONFIGS)

@@ -11,20 +11,6 @@
 #include "core/timer.h"
 
 namespace candela::bench {
-namespace {
-
-// An orthonormal basis around unit n (Duff et al. 2017, "Building an orthonormal basis,
-// revisited").
-void basis(Vec3 n, Vec3& b1, Vec3& b2) {
-  const float sign = std::copysign(1.0f, n.z);
-  const float a = -1.0f / (sign + n.z);
-  const float b = n.x * n.y * a;
-  b1 = {1 + sign * n.x * n.x * a, sign * b, -sign * n.x};
-  b2 = {b, sign + n.y * n.y * a, -n.y};
-}
-
-}  // namespace
-
 BenchCamera bench_camera(const Bounds3& b) {
   BenchCamera c;
   const Vec3 center = b.center(), e = b.diagonal() * 0.5f;
@@ -49,7 +35,7 @@ Vec3 primary_direction(const BenchCamera& c, int x, int y) {
 
 Vec3 incoherent_direction(Vec3 n, uint32_t x, uint32_t y, uint32_t k) {
   Vec3 b1, b2;
-  basis(n, b1, b2);
+  orthonormal_basis(n, b1, b2);
   SampleRng rng = SampleRng::make(x, y, k, 1);
   // Cosine-weighted hemisphere by Malley's method: a uniform disc point lifted up.
   const float r = std::sqrt(rng.next()), phi = 2 * kPi * rng.next();

@@ -1,6 +1,9 @@
 // Result<T>: a value, or an Error that names the file, the line (0 when there is none) and what is
-// wrong. Parsing and I/O return it; the CLI prints the error and exits 1.
+// wrong. Parsing and I/O return it; the CLI prints the error and exits 1. Status (Result<void>)
+// is success or an Error, for operations that produce nothing but may fail (writing a file,
+// checking a value); a default-constructed Status is success (`return {};`).
 #pragma once
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
@@ -13,10 +16,16 @@ struct Error {
   std::string message;
 
   // "file:line: message", "file: message" or "message", as compilers print them.
+  // Built by appends: GCC 12 at -O3 warns falsely (-Wrestrict, GCC bug 105329) on the
+  // concatenation of a temporary with a string literal here.
   std::string to_string() const {
     std::string s;
-    if (!file.empty()) s += file + (line > 0 ? ":" + std::to_string(line) : "") + ": ";
-    return s + message;
+    if (!file.empty()) {
+      s.append(file);
+      if (line > 0) s.append(":").append(std::to_string(line));
+      s.append(": ");
+    }
+    return s.append(message);
   }
 };
 
@@ -40,5 +49,20 @@ class Result {
  private:
   std::variant<T, Error> v_;
 };
+
+template <>
+class Result<void> {
+ public:
+  Result() = default;
+  Result(Error error) : error_(std::move(error)) {}
+
+  bool ok() const { return !error_; }
+  explicit operator bool() const { return ok(); }
+  const Error& error() const { return *error_; }
+
+ private:
+  std::optional<Error> error_;
+};
+using Status = Result<void>;
 
 }  // namespace candela

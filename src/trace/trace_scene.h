@@ -63,6 +63,8 @@ struct TraceScene {
   std::vector<uint32_t> top_order;
   const AccelKernels* kernels = nullptr;
   std::vector<shading::ShadingLight> lights;  // world space
+  // Per material, the Phong terms it is shaded with (shading::phong_model).
+  std::vector<scene::PhongModel> phong;
   SceneBuildStats stats;
 };
 
@@ -74,7 +76,7 @@ Result<TraceScene> build_trace_scene(const scene::Scene& scene, AccelKind accel,
 // TraceScene::instances order, and a refit of the top level (each node's boxes the union of its
 // children's, bottom up; the tree's shape stays). Errors: a count that is not the instances',
 // or a singular or non-finite matrix (the instances are then unchanged).
-Result<bool> move_instances(TraceScene& s, const std::vector<Mat4>& world_from_object);
+Status move_instances(TraceScene& s, const std::vector<Mat4>& world_from_object);
 
 struct SceneHit {
   float t = kInfinity;
