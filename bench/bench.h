@@ -39,4 +39,9 @@ int run_radiosity_bench(const std::string& examples_dir, const std::vector<int>&
 // 100,000 seeded random rays on the bunny (ray_bench.h, verify_accels). Returns 0 when all agree.
 int run_trace_verify(const std::string& data_dir, int threads);
 
+// `candela bench --only trace-scaling` (opt-in, minutes): spot subdivided 0 to 4 times (5,856 to
+// 1.5M triangles): build time, bytes per triangle and the ray rates beside Embree, at the last
+// thread count.
+int run_trace_scaling(const TraceBenchOptions& options);
+
 }  // namespace candela::bench

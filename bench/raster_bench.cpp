@@ -228,6 +228,8 @@ int run_bench(const BenchOptions& o) {
   }
   if (named("trace-verify"))  // opt-in: slow
     rc |= run_trace_verify(o.data_dir, o.threads.empty() ? 0 : o.threads.back());
+  if (named("trace-scaling"))  // opt-in: minutes
+    rc |= run_trace_scaling({o.threads, o.frames, o.warmup, o.data_dir, ""});
   return rc;
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <unordered_map>
 #include <vector>
 
 #include "bench.h"
@@ -179,6 +180,65 @@ int run_trace_bench(const TraceBenchOptions& o) {
     std::printf("%-8d %14.3f %14.3f\n", t, w[0], w[1]);
   }
   return rc;
+}
+
+namespace {
+
+// Each triangle split in four at its edges' midpoints (shared edges share their midpoint).
+scene::Mesh subdivide(const scene::Mesh& in) {
+  scene::Mesh out;
+  out.positions = in.positions;
+  std::unordered_map<uint64_t, uint32_t> mid;
+  const auto midpoint = [&](uint32_t a, uint32_t b) {
+    const uint64_t key = uint64_t(std::min(a, b)) << 32 | std::max(a, b);
+    const auto [it, fresh] = mid.try_emplace(key, static_cast<uint32_t>(out.positions.size()));
+    if (fresh) out.positions.push_back((in.positions[a] + in.positions[b]) * 0.5f);
+    return it->second;
+  };
+  for (size_t t = 0; t + 2 < in.indices.size(); t += 3) {
+    const uint32_t a = in.indices[t], b = in.indices[t + 1], c = in.indices[t + 2];
+    const uint32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+    for (uint32_t i : {a, ab, ca, ab, b, bc, ca, bc, c, ab, bc, ca}) out.indices.push_back(i);
+  }
+  return out;
+}
+
+}  // namespace
+
+int run_trace_scaling(const TraceBenchOptions& o) {
+  const std::string path = o.data_dir + "/meshes/spot.obj";
+  scene::Scene sc;
+  if (!load_mesh(path, sc)) {
+    std::fprintf(stderr, "bench: cannot load %s\n", path.c_str());
+    return 1;
+  }
+  const int threads = o.threads.empty() ? 2 : o.threads.back();
+  std::printf(
+      "trace scaling: spot subdivided 0-4 times, %d threads, %d warm-up + %d measured runs, "
+      "medians; Mrays/s as the trace bench\n",
+      threads, o.warmup, o.frames);
+  std::printf("%9s %8s %8s %6s %7s | %7s %7s %5s | %7s %7s %5s | %6s %6s %5s\n", "tris", "build",
+              "embree", "ratio", "B/tri", "primary", "embree", "ratio", "packet", "embree", "ratio",
+              "AO", "embree", "ratio");
+  scene::Mesh mesh = sc.meshes[0];
+  for (int level = 0; level <= 4; ++level) {
+    if (level > 0) mesh = subdivide(mesh);
+    parallel::Executor ex(threads);
+    const trace::MeshAccel m = trace::build_mesh_accel(mesh, trace::AccelKind::Bvh, ex);
+    const MeshRow r = bench_mesh(o, mesh, threads);
+    std::printf(
+        "%9zu %8.2f %8.2f %6.2f %7.1f | %7.2f %7.2f %5.2f | %7.2f %7.2f %5.2f | %6.2f %6.2f "
+        "%5.2f\n",
+        mesh.triangle_count(), r.candela.build, r.embree.build,
+        ratio(r.embree.build, r.candela.build), double(m.bytes()) / double(m.size()),
+        r.candela.primary, r.embree.primary, ratio(r.candela.primary, r.embree.primary),
+        r.candela.coherent, r.embree.coherent, ratio(r.candela.coherent, r.embree.coherent),
+        r.candela.incoherent, r.embree.incoherent,
+        ratio(r.candela.incoherent, r.embree.incoherent));
+    std::fflush(stdout);
+  }
+  std::printf("  B/tri: bytes of candela's nodes, blocks and lane indices per kept triangle\n");
+  return 0;
 }
 
 int run_trace_verify(const std::string& data_dir, int threads) {
