@@ -44,4 +44,8 @@ int run_trace_verify(const std::string& data_dir, int threads);
 // thread count.
 int run_trace_scaling(const TraceBenchOptions& options);
 
+// `candela bench --only api-views,api-memory` (opt-in; api_bench.cpp): the public API's
+// per-frame cost on 100 views of the bunny with every AOV, and a 1080p frame's peak memory.
+int run_api_bench(const BenchOptions& options, bool views, bool memory);
+
 }  // namespace candela::bench

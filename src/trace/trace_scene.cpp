@@ -161,6 +161,7 @@ Result<TraceScene> build_trace_scene(const scene::Scene& sc, AccelKind accel, bo
     ti.world_cols = columns(ti.world_from_object);
     ti.normal_cols = columns(ti.normal_from_object);
     ti.mesh = inst.mesh;
+    ti.node = inst.node;
     ti.material = inst.material < sc.materials.size() ? inst.material : 0;
     {
       const scene::Material& mat = sc.materials[ti.material];
