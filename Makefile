@@ -15,7 +15,7 @@ all: build
 deps:
 	@bash scripts/install-deps.sh
 
-# The benchmark's peers as well (Mesa's OSMesa for the llvmpipe comparison).
+# The benchmark's peers as well (Mesa's OSMesa for the llvmpipe comparison, Embree).
 deps-bench:
 	@bash scripts/install-deps.sh bench
 

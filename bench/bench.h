@@ -43,6 +43,11 @@ int run_radiosity_bench(const std::string& examples_dir, const std::vector<int>&
 // 100,000 seeded random rays on the bunny (ray_bench.h, verify_accels). Returns 0 when all agree.
 int run_trace_verify(const std::string& data_dir, int threads);
 
+// `candela bench --only trace-scaling` (opt-in, minutes): spot subdivided 0 to 4 times (5,856 to
+// 1.5M triangles): build time, bytes per triangle and the ray rates beside Embree, at the last
+// thread count.
+int run_trace_scaling(const TraceBenchOptions& options);
+
 // `candela bench --only api-views,api-memory` (opt-in; api_bench.cpp): the public API's
 // per-frame cost on 100 views of the bunny with every AOV, and a 1080p frame's peak memory.
 int run_api_bench(const BenchOptions& options, bool views, bool memory);

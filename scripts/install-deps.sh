@@ -3,7 +3,7 @@
 # Run as root (or with sudo available). Safe to run again: it does nothing when all are present.
 # Usage: install-deps.sh [group ...]; the base group is always installed. Groups:
 #   dev   clang and clang-format (the Clang builds and the format check of CI)
-#   bench the benchmark's peers (Mesa's OSMesa: llvmpipe)
+#   bench the benchmark's peers (Mesa's OSMesa: llvmpipe; libembree-dev: Embree, optional)
 set -euo pipefail
 packages=(cmake ninja-build g++ pkg-config libtbb-dev libstb-dev libtinyobjloader-dev
           nlohmann-json3-dev libcli11-dev libpugixml-dev libgtest-dev libgmock-dev libbenchmark-dev
@@ -15,7 +15,7 @@ packages=(cmake ninja-build g++ pkg-config libtbb-dev libstb-dev libtinyobjloade
 for group in "$@"; do
   case "$group" in
     dev) packages+=(clang clang-format) ;;
-    bench) packages+=(libosmesa6-dev) ;;
+    bench) packages+=(libosmesa6-dev libembree-dev) ;;
     *) echo "install-deps: unknown group $group" >&2; exit 2 ;;
   esac
 done
