@@ -14,6 +14,9 @@ struct Error {
   std::string file;
   int line = 0;
   std::string message;
+  // Set when a resource limit (core/limits.h) refused the input rather than its being malformed:
+  // loaders that replace a bad texture by a placeholder still fail the load on such an error.
+  bool limit = false;
 
   // "file:line: message", "file: message" or "message", as compilers print them.
   std::string to_string() const {

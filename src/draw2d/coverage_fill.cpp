@@ -3,6 +3,7 @@
 #include "draw2d/coverage_fill.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "draw2d/polygon_clip.h"
@@ -18,6 +19,25 @@ bool all_inside(const Polygon& p, const ClipRect& keep) {
 }
 
 }  // namespace
+
+void sort_crossings(std::vector<CoverageScratch::Crossing>& c) {
+  // Insertion while its moves stay within what a merge sort would cost (n log2 n); past that the
+  // order is far from sorted and a stable sort finishes the job (what insertion has done is a
+  // valid start), so the whole costs at most about twice the merge sort.
+  const size_t budget = c.size() * std::bit_width(c.size()) + 64;
+  size_t moves = 0;
+  for (size_t k = 1; k < c.size(); ++k) {
+    const CoverageScratch::Crossing x = c[k];
+    size_t m = k;
+    for (; m > 0 && c[m - 1].x > x.x; --m) c[m] = c[m - 1];
+    c[m] = x;
+    moves += k - m;
+    if (moves > budget) {
+      std::stable_sort(c.begin(), c.end(), [](const auto& a, const auto& b) { return a.x < b.x; });
+      return;
+    }
+  }
+}
 
 size_t coverage_fill(const Polygon& polygon, FillRule rule, const PixelRect& clip,
                      CoverageScratch& s, const CoverageRowFn& row) {
@@ -99,13 +119,8 @@ size_t coverage_fill(const Polygon& polygon, FillRule rule, const PixelRect& cli
         const auto& e = s.edges[k];
         if (e.y1 > y) s.crossings.push_back({e.x0 + (y - e.y0) * e.slope, e.dir, k});
       }
-      // Insertion sort: the order of the previous sample row is nearly right.
-      for (size_t k = 1; k < s.crossings.size(); ++k) {
-        const CoverageScratch::Crossing c = s.crossings[k];
-        size_t m = k;
-        for (; m > 0 && s.crossings[m - 1].x > c.x; --m) s.crossings[m] = s.crossings[m - 1];
-        s.crossings[m] = c;
-      }
+      // The order of the previous sample row is usually nearly right.
+      sort_crossings(s.crossings);
       if (s.crossings.size() < 2) continue;
       int winding = 0;
       bool inside = false;

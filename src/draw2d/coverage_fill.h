@@ -11,10 +11,12 @@
 // unlike signed-area accumulation. Rings reaching beyond kFillKeepMargin are first clipped to
 // the clip rectangle grown by 2 pixels (polygon_clip.h), so huge coordinates are safe.
 // Cost: the edge table is bucketed by first pixel row (counting sort, O(edges + rows)); the
-// active edge list carries each edge's crossing and stays sorted by x, re-sorted by insertion
-// at each sample row, which is linear while edges cross rarely (the classic AET), so a stroke
-// made of thousands of overlapping pieces costs O(sample rows * active edges), not a full sort
-// per sample row.
+// active edge list carries each edge's crossing and stays sorted by x, re-sorted at each sample
+// row by sort_crossings: insertion, which is linear while edges cross rarely (the classic AET),
+// so a stroke made of thousands of overlapping pieces costs O(sample rows * active edges); when
+// the order changes a lot (a path of millions of zigzags, every edge crossing every other),
+// insertion would be quadratic, so after a linear budget of moves it hands over to a stable
+// merge sort, O(n log n), with the same result.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -43,6 +45,10 @@ struct CoverageScratch {
 };
 
 using CoverageRowFn = std::function<void(int y, int x_begin, int x_end, const float* coverage)>;
+
+// Sorts by x, stably (equal crossings keep their order, as insertion sort leaves them): linear
+// for a nearly sorted list, O(n log n) for any other.
+void sort_crossings(std::vector<CoverageScratch::Crossing>& crossings);
 
 // Returns the number of rings dropped as non-finite (or beyond kMaxFillCoordinate).
 size_t coverage_fill(const Polygon& polygon, FillRule rule, const PixelRect& clip,

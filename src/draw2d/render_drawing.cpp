@@ -26,6 +26,14 @@ Result<Canvas> render_drawing(const scene::Drawing& d, int width, int height,
   if (!(d.view_width > 0 && d.view_height > 0 && std::isfinite(d.view_width) &&
         std::isfinite(d.view_height) && std::isfinite(d.view_x) && std::isfinite(d.view_y)))
     return Error{"", 0, "the drawing has no positive, finite viewBox"};
+  if (width > 0 && height > 0) {
+    Budget budget(Limits{.max_memory_bytes = o.max_memory_bytes});
+    if (auto ok =
+            budget.charge(uint64_t(width) * uint64_t(height) * kCanvasBytesPerPixel, "",
+                          "a " + std::to_string(width) + "x" + std::to_string(height) + " canvas");
+        !ok)
+      return ok.error();
+  }
   auto made = make_canvas(width, height, linear_paint(o.background));
   if (!made) return made.error();
   Canvas c = std::move(made).value();

@@ -8,6 +8,7 @@
 #pragma once
 #include <cstddef>
 
+#include "core/limits.h"
 #include "core/result.h"
 #include "draw2d/canvas.h"
 #include "scene/drawing.h"
@@ -17,7 +18,12 @@ namespace candela::draw2d {
 struct DrawingRenderOptions {
   bool antialias = true;
   scene::Rgba background{0, 0, 0, 0};  // transparent
+  // The canvas (kCanvasBytesPerPixel a pixel, with its 8-bit copy) must fit: checked before it
+  // is allocated (core/limits.h).
+  uint64_t max_memory_bytes = Limits{}.max_memory_bytes;
 };
+// A canvas pixel (linear RGBA floats) and the same pixel encoded to 8 bits for writing.
+constexpr uint64_t kCanvasBytesPerPixel = sizeof(LinearRgba) + 4;
 
 struct DrawingRenderStats {
   size_t items = 0, fills = 0, strokes = 0;
@@ -25,7 +31,8 @@ struct DrawingRenderStats {
   size_t contours_skipped = 0;  // non-finite or beyond kMaxFillCoordinate
 };
 
-// Errors: bad output size, or a drawing without a positive finite viewBox.
+// Errors: bad output size, a canvas over the memory limit, or a drawing without a positive
+// finite viewBox.
 Result<Canvas> render_drawing(const scene::Drawing& drawing, int width, int height,
                               const DrawingRenderOptions& options = {},
                               DrawingRenderStats* stats = nullptr);

@@ -1,16 +1,18 @@
 // Multi-layer EXR writing: named float channels in, an OpenEXR 2.0 scanline file out (tinyexr,
 // a shared library; no TINYEXR_IMPLEMENTATION here). OpenEXR wants channels in alphabetical
 // order in the header, so they are sorted by name; "layer.channel" names are how OpenEXR
-// readers group layers.
+// readers group layers. Encoded in memory, then written atomically (io/atomic_write.h).
 #include "io/exr_file.h"
 
 #include <tinyexr.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <set>
 
 #include "core/fixed.h"
+#include "io/atomic_write.h"
 
 namespace candela::io {
 
@@ -59,13 +61,17 @@ Status write_exr(const std::string& path, int width, int height,
   header.requested_pixel_types = types.data();
   header.compression_type = TINYEXR_COMPRESSIONTYPE_ZIP;
   const char* err = nullptr;
-  const int rc = SaveEXRImageToFile(&image, &header, path.c_str(), &err);
-  if (rc != TINYEXR_SUCCESS) {
+  unsigned char* memory = nullptr;
+  const size_t size = SaveEXRImageToMemory(&image, &header, &memory, &err);
+  if (size == 0) {
     const std::string msg = err ? err : "unknown error";
     if (err) FreeEXRErrorMessage(err);
-    return Error{path, 0, "cannot write EXR: " + msg};
+    free(memory);
+    return Error{path, 0, "cannot encode EXR: " + msg};
   }
-  return {};
+  const std::string bytes(reinterpret_cast<const char*>(memory), size);
+  free(memory);  // tinyexr allocates with malloc
+  return write_file_atomically(path, bytes, "EXR");
 }
 
 }  // namespace candela::io

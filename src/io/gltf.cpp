@@ -17,12 +17,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
+#include "core/convert.h"
 #include "core/fixed.h"
 #include "io/gltf_material.h"
 #include "io/gltf_mesh.h"
 #include "io/gltf_model.h"
+#include "io/scene_checks.h"
 
 namespace candela::io {
 namespace {
@@ -34,13 +37,13 @@ Mat4 node_matrix(const tinygltf::Node& n, bool& bad) {
   Mat4 m;
   if (n.matrix.size() == 16) {
     for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) m.m[r][c] = static_cast<float>(n.matrix[size_t(c * 4 + r)]);
+      for (int c = 0; c < 4; ++c) m.m[r][c] = to_float(n.matrix[size_t(c * 4 + r)]);
   } else {
     Vec3 t{0, 0, 0}, s{1, 1, 1};
     double q[4] = {0, 0, 0, 1};
     if (n.translation.size() == 3)
-      t = {float(n.translation[0]), float(n.translation[1]), float(n.translation[2])};
-    if (n.scale.size() == 3) s = {float(n.scale[0]), float(n.scale[1]), float(n.scale[2])};
+      t = {to_float(n.translation[0]), to_float(n.translation[1]), to_float(n.translation[2])};
+    if (n.scale.size() == 3) s = {to_float(n.scale[0]), to_float(n.scale[1]), to_float(n.scale[2])};
     if (n.rotation.size() == 4) std::copy(n.rotation.begin(), n.rotation.end(), q);
     const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     if (len > 0 && std::isfinite(len))
@@ -50,7 +53,7 @@ Mat4 node_matrix(const tinygltf::Node& n, bool& bad) {
                             {2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)},
                             {2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)}};
     for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j) m.m[i][j] = static_cast<float>(r[i][j]) * s[j];
+      for (int j = 0; j < 3; ++j) m.m[i][j] = to_float(r[i][j]) * s[j];
       m.m[i][3] = t[i];
     }
   }
@@ -69,27 +72,35 @@ struct Added {
 };
 
 Result<Added> build(scene::Scene& scene, const tinygltf::Model& model, const std::string& path,
-                    scene::MaterialId material_override, LoadStats& stats) {
+                    scene::MaterialId material_override, const LoadOptions& options,
+                    LoadStats& stats, Budget& budget) {
   if (scene.materials.empty()) scene.materials.push_back(scene::Material{});
   Added added;
   // Materials.
-  MaterialContext ctx{model, scene, stats, path, {}};
+  MaterialContext ctx{model, scene, stats, path, budget, {}, {}};
   std::vector<scene::MaterialId> material_of(model.materials.size(), material_override);
   if (material_override == scene::kNone)
     for (size_t i = 0; i < model.materials.size(); ++i) {
       scene.materials.push_back(convert_material(ctx, model.materials[i]));
       material_of[i] = static_cast<scene::MaterialId>(scene.materials.size() - 1);
     }
+  if (ctx.limit_error) return *ctx.limit_error;
   // Meshes: one scene Mesh per primitive.
   PrimitiveCounts counts;
   std::vector<std::vector<std::pair<scene::MeshId, scene::MaterialId>>> prims(model.meshes.size());
   for (size_t mi = 0; mi < model.meshes.size(); ++mi) {
+    if (auto ok = report_progress(options, path, "glTF meshes", mi, model.meshes.size()); !ok)
+      return ok.error();
     const tinygltf::Mesh& gm = model.meshes[mi];
     for (size_t pi = 0; pi < gm.primitives.size(); ++pi) {
       const std::string what =
           "meshes[" + std::to_string(mi) + "].primitives[" + std::to_string(pi) + "]";
-      auto mesh = convert_primitive(model, gm.primitives[pi], what, stats, counts);
-      if (!mesh) return Error{path, 0, mesh.error().message};
+      auto mesh = convert_primitive(model, gm.primitives[pi], what, stats, counts, budget);
+      if (!mesh) {
+        Error e = mesh.error();
+        e.file = path;
+        return e;
+      }
       if (!mesh->has_value()) continue;
       scene::Mesh m = std::move(**mesh);
       m.name = (gm.name.empty() ? "mesh" + std::to_string(mi) : gm.name) +
@@ -110,6 +121,7 @@ Result<Added> build(scene::Scene& scene, const tinygltf::Model& model, const std
     if (n) stats.warnings.push_back(path + ": " + std::to_string(n) + " " + text);
   };
   warn_count(counts.lines_points, "point or line primitives skipped (not drawn yet)");
+  stats.points_lines_dropped += counts.lines_points;
   warn_count(counts.no_position, "primitives without POSITION skipped");
   warn_count(counts.morph_targets, "primitives with morph targets drawn without them");
   warn_count(counts.non_finite,
@@ -255,10 +267,21 @@ Result<std::optional<scene::Camera>> place_camera(scene::Scene& scene, const tin
   }
   cam.target = cam.eye + forward;
   cam.up = normalize(up);
-  const auto set_aspect = [&](double aspect) {
-    if (std::isfinite(aspect) && aspect > 0)
-      scene.image.height =
-          std::clamp(int(std::lround(scene.image.width / aspect)), 1, kMaxImageSize);
+  // The image height for the default width; an aspect ratio that would make it less than one
+  // pixel or more than kMaxImageSize is not what the file meant, so it is ignored with a warning.
+  const auto set_aspect = [&](double aspect, const char* key) {
+    const double height = double(scene.image.width) / aspect;
+    if (std::isfinite(aspect) && aspect > 0 && height >= 1 && height <= kMaxImageSize) {
+      scene.image.height = int(std::lround(height));
+      return;
+    }
+    char value[32];
+    std::snprintf(value, sizeof value, "%g", aspect);
+    stats.warnings.push_back(
+        path + ": cameras[" + std::to_string(model.nodes[size_t(node)].camera) + "]." + key + " " +
+        value + " would make a " + std::to_string(scene.image.width) + "x" +
+        std::to_string(clamp_to_int(height, 0, 1000000000)) + " image; ignored (the image stays " +
+        std::to_string(scene.image.width) + "x" + std::to_string(scene.image.height) + ")");
   };
   // Far plane without zfar: beyond the far side of the scene's bounding sphere.
   // (Framed in place, camera and lights put back: a copy of the scene would double its memory.)
@@ -272,19 +295,20 @@ Result<std::optional<scene::Camera>> place_camera(scene::Scene& scene, const tin
   if (gc.type == "orthographic") {
     const auto& o = gc.orthographic;
     cam.projection = scene::Projection::Orthographic;
-    cam.ortho_height = std::isfinite(o.ymag) && o.ymag != 0 ? 2 * float(std::fabs(o.ymag)) : 2;
-    cam.far = std::isfinite(o.zfar) && o.zfar > 0 ? float(o.zfar) : std::max(2 * reach, 1.0f);
-    cam.near = std::isfinite(o.znear) && o.znear > 0 ? float(o.znear) : cam.far * 1e-5f;
-    if (std::isfinite(o.xmag) && o.ymag != 0) set_aspect(std::fabs(o.xmag / o.ymag));
+    cam.ortho_height = std::isfinite(o.ymag) && o.ymag != 0 ? 2 * to_float(std::fabs(o.ymag)) : 2;
+    cam.far = std::isfinite(o.zfar) && o.zfar > 0 ? to_float(o.zfar) : std::max(2 * reach, 1.0f);
+    cam.near = std::isfinite(o.znear) && o.znear > 0 ? to_float(o.znear) : cam.far * 1e-5f;
+    if (std::isfinite(o.xmag) && o.ymag != 0)
+      set_aspect(std::fabs(o.xmag / o.ymag), "orthographic.xmag / ymag");
   } else {
     const auto& p = gc.perspective;
     cam.projection = scene::Projection::Perspective;
     if (std::isfinite(p.yfov) && p.yfov > 0 && p.yfov < kPi)
       cam.fov_y_deg = float(p.yfov * 180.0 / kPi);
-    cam.near = std::isfinite(p.znear) && p.znear > 0 ? float(p.znear) : 0.01f;
-    cam.far = std::isfinite(p.zfar) && p.zfar > cam.near ? float(p.zfar)
+    cam.near = std::isfinite(p.znear) && p.znear > 0 ? to_float(p.znear) : 0.01f;
+    cam.far = std::isfinite(p.zfar) && p.zfar > cam.near ? to_float(p.zfar)
                                                          : std::max(2 * reach, cam.near * 1000);
-    set_aspect(p.aspectRatio);
+    if (p.aspectRatio != 0) set_aspect(p.aspectRatio, "perspective.aspectRatio");
   }
   if (!(cam.far > cam.near)) cam.far = cam.near * 1000;
   return std::optional<scene::Camera>{cam};
@@ -301,8 +325,9 @@ void place_lights(scene::Scene& scene, const tinygltf::Model& model,
     if (!(li >= 0 && li < double(model.lights.size()))) continue;
     const tinygltf::Light& gl = model.lights[size_t(li)];
     Color color{1, 1, 1};
-    if (gl.color.size() == 3) color = {float(gl.color[0]), float(gl.color[1]), float(gl.color[2])};
-    const float intensity = std::isfinite(gl.intensity) ? float(gl.intensity) : 1;
+    if (gl.color.size() == 3)
+      color = {to_float(gl.color[0]), to_float(gl.color[1]), to_float(gl.color[2])};
+    const float intensity = std::isfinite(gl.intensity) ? to_float(gl.intensity) : 1;
     const Vec3 pos = transform_point(*world[i], {0, 0, 0});
     const Vec3 dir = normalize(transform_vector(*world[i], {0, 0, -1}));
     if (!is_finite(color) || !is_finite(pos) || length(dir) == 0) continue;
@@ -313,8 +338,8 @@ void place_lights(scene::Scene& scene, const tinygltf::Model& model,
       scene.lights.push_back(scene::PointLight{pos, color, intensity, inverse_square});
     } else if (gl.type == "spot") {
       scene::SpotLight s{pos, dir, color, intensity, inverse_square, 0, 45};
-      s.inner_angle_deg = float(gl.spot.innerConeAngle * 180.0 / kPi);
-      s.outer_angle_deg = float(gl.spot.outerConeAngle * 180.0 / kPi);
+      s.inner_angle_deg = to_float(gl.spot.innerConeAngle * 180.0 / kPi);
+      s.outer_angle_deg = to_float(gl.spot.outerConeAngle * 180.0 / kPi);
       scene.lights.push_back(s);
     }
   }
@@ -322,11 +347,13 @@ void place_lights(scene::Scene& scene, const tinygltf::Model& model,
 
 Result<scene::NodeId> add_impl(scene::Scene& scene, const std::string& path,
                                scene::MaterialId material_override, const LoadOptions& options,
-                               LoadStats& stats) {
-  auto loaded = load_gltf_model(path, options, stats);
+                               LoadStats& stats, Budget& budget) {
+  const LoadStats before = stats;
+  auto loaded = load_gltf_model(path, options, stats, budget);
   if (!loaded) return loaded.error();
-  auto added = build(scene, *loaded, path, material_override, stats);
+  auto added = build(scene, *loaded, path, material_override, options, stats, budget);
   if (!added) return added.error();
+  if (auto ok = report_model_drops(path, before, stats, options.strict); !ok) return ok.error();
   return added->root;
 }
 
@@ -334,37 +361,45 @@ Result<scene::NodeId> add_impl(scene::Scene& scene, const std::string& path,
 
 Result<scene::NodeId> add_gltf(scene::Scene& scene, const std::string& path,
                                scene::MaterialId material_override, const LoadOptions& options,
-                               LoadStats* stats) {
+                               LoadStats* stats, Budget* budget) {
   LoadStats local;
+  Budget local_budget(options.limits);
   try {
-    return add_impl(scene, path, material_override, options, stats ? *stats : local);
+    return add_impl(scene, path, material_override, options, stats ? *stats : local,
+                    budget ? *budget : local_budget);
   } catch (const std::exception& e) {
     return Error{path, 0, std::string("cannot load glTF file: ") + e.what()};
   }
 }
 
 Result<scene::Scene> load_gltf(const std::string& path, const LoadOptions& options,
-                               LoadStats* stats) {
+                               LoadStats* stats, Budget* budget) {
   LoadStats local;
   LoadStats& s = stats ? *stats : local;
+  Budget local_budget(options.limits);
+  Budget& b = budget ? *budget : local_budget;
   try {
-    auto loaded = load_gltf_model(path, options, s);
-    if (!loaded) return loaded.error();
     scene::Scene scene;
     scene.materials.push_back(scene::Material{});
-    auto added = build(scene, *loaded, path, scene::kNone, s);
+    const LoadStats before = s;
+    auto loaded = load_gltf_model(path, options, s, b);
+    if (!loaded) return loaded.error();
+    auto added = build(scene, *loaded, path, scene::kNone, options, s, b);
     if (!added) return added.error();
+    if (auto ok = report_model_drops(path, before, s, options.strict); !ok) return ok.error();
     scene.roots = {added->root};
+    if (auto ok = check_scene_size(scene, path, options.limits, s); !ok) return ok.error();
     const auto world = world_matrices(scene, *added);
     place_lights(scene, *loaded, world);
     auto camera = place_camera(scene, *loaded, world, path, options, s);
     if (!camera) return camera.error();
-    const float aspect = float(scene.image.width) / float(scene.image.height);
     if (!*camera) {
-      scene::frame_scene_default(scene, aspect);
+      if (auto ok = frame_automatically(scene, path); !ok) return ok.error();
     } else {
+      const float aspect = float(scene.image.width) / float(scene.image.height);
       if (scene.lights.empty()) scene::frame_scene_default(scene, aspect);  // for its light
       scene.camera = **camera;
+      if (auto ok = check_camera(scene, path); !ok) return ok.error();
     }
     return scene;
   } catch (const std::exception& e) {

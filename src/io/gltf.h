@@ -19,8 +19,9 @@ namespace candela::io {
 // Loads a whole glTF file as a scene: its default scene's nodes under one root node named
 // after the file, the camera chosen by options.camera, its lights. A file without a camera
 // gets frame_scene_default's camera (and its light when the file has no lights either).
+// budget: the load's (null: a fresh one from options.limits).
 Result<scene::Scene> load_gltf(const std::string& path, const LoadOptions& options = {},
-                               LoadStats* stats = nullptr);
+                               LoadStats* stats = nullptr, Budget* budget = nullptr);
 
 // Appends the glTF's meshes, materials, textures and nodes to `scene` (for a scene file that
 // references a .gltf / .glb as a mesh) and returns a new node (not yet a root or a child) whose
@@ -28,6 +29,6 @@ Result<scene::Scene> load_gltf(const std::string& path, const LoadOptions& optio
 // `material_override`, when not kNone, replaces the file's materials.
 Result<scene::NodeId> add_gltf(scene::Scene& scene, const std::string& path,
                                scene::MaterialId material_override, const LoadOptions& options = {},
-                               LoadStats* stats = nullptr);
+                               LoadStats* stats = nullptr, Budget* budget = nullptr);
 
 }  // namespace candela::io

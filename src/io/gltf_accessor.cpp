@@ -140,7 +140,7 @@ Result<const tinygltf::Accessor*> find_accessor(const tinygltf::Model& model, in
 }  // namespace
 
 Result<std::vector<float>> read_floats(const tinygltf::Model& model, int index, int components,
-                                       const std::string& what) {
+                                       const std::string& what, Budget& budget) {
   auto acc = find_accessor(model, index, what);
   if (!acc) return acc.error();
   const tinygltf::Accessor& a = **acc;
@@ -159,9 +159,12 @@ Result<std::vector<float>> read_floats(const tinygltf::Model& model, int index, 
     auto checked = view_span(model, a.bufferView, a.byteOffset, a.count, elem, true, what);
     if (!checked) return checked.error();
     span = *checked;
-  } else if (a.count > (uint64_t{1} << 26)) {
-    return Error{"", 0, what + ": count " + std::to_string(a.count) + " is too large"};
   }
+  if (auto ok = budget.charge(
+          saturating_mul(a.count, uint64_t(components) * sizeof(float)), "",
+          what + ": accessor " + std::to_string(index) + " of count " + std::to_string(a.count));
+      !ok)
+    return ok.error();
   std::vector<float> out(a.count * size_t(components), 0.0f);
   if (a.bufferView >= 0)
     for (size_t i = 0; i < a.count; ++i) {
@@ -175,7 +178,11 @@ Result<std::vector<float>> read_floats(const tinygltf::Model& model, int index, 
     if (s.count < 0 || uint64_t(s.count) > a.count)
       return Error{"", 0, what + ": sparse count " + std::to_string(s.count) + " out of range"};
     const int isize = component_size(s.indices.componentType);
-    if (isize == 0 || s.indices.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT ||
+    // Sparse indices are unsigned (glTF 2.0 5.5.1: UNSIGNED_BYTE, _SHORT or _INT).
+    if (isize == 0 ||
+        (s.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+         s.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+         s.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) ||
         s.indices.byteOffset < 0 || s.values.byteOffset < 0)
       return Error{"", 0, what + ": bad sparse indices"};
     auto ispan = view_span(model, s.indices.bufferView, uint64_t(s.indices.byteOffset),
@@ -185,11 +192,21 @@ Result<std::vector<float>> read_floats(const tinygltf::Model& model, int index, 
                            uint64_t(s.count), elem, false, what + " (sparse values)");
     if (!vspan) return vspan.error();
     for (int k = 0; k < s.count; ++k) {
-      const float fi =
-          read_component(ispan->data + size_t(k) * size_t(isize), s.indices.componentType, false);
-      const uint64_t i = static_cast<uint64_t>(fi);
-      if (!(fi >= 0) || i >= a.count)
-        return Error{"", 0, what + ": sparse index " + std::to_string(fi) + " out of range"};
+      const uint8_t* ip = ispan->data + size_t(k) * size_t(isize);
+      uint64_t i = 0;
+      if (isize == 1) {
+        i = *ip;
+      } else if (isize == 2) {
+        uint16_t v;
+        std::memcpy(&v, ip, 2);
+        i = v;
+      } else {
+        uint32_t v;
+        std::memcpy(&v, ip, 4);
+        i = v;
+      }
+      if (i >= a.count)
+        return Error{"", 0, what + ": sparse index " + std::to_string(i) + " out of range"};
       const uint8_t* p = vspan->data + size_t(k) * elem;
       for (int c = 0; c < components; ++c)
         out[i * size_t(components) + size_t(c)] =
@@ -200,7 +217,7 @@ Result<std::vector<float>> read_floats(const tinygltf::Model& model, int index, 
 }
 
 Result<std::vector<uint32_t>> read_indices(const tinygltf::Model& model, int index,
-                                           const std::string& what) {
+                                           const std::string& what, Budget& budget) {
   auto acc = find_accessor(model, index, what);
   if (!acc) return acc.error();
   const tinygltf::Accessor& a = **acc;
@@ -217,13 +234,22 @@ Result<std::vector<uint32_t>> read_indices(const tinygltf::Model& model, int ind
     // large meshes, so refuse rather than guess.
     return Error{"", 0, what + ": sparse index accessors are not supported"};
   }
-  if (a.bufferView < 0) return std::vector<uint32_t>(a.count > (1u << 26) ? 0 : a.count, 0u);
   const uint64_t csize = uint64_t(component_size(a.componentType));
-  auto span = view_span(model, a.bufferView, a.byteOffset, a.count, csize, false, what);
-  if (!span) return span.error();
+  Span span;
+  if (a.bufferView >= 0) {
+    auto checked = view_span(model, a.bufferView, a.byteOffset, a.count, csize, false, what);
+    if (!checked) return checked.error();
+    span = *checked;
+  }
+  if (auto ok = budget.charge(saturating_mul(a.count, sizeof(uint32_t)), "",
+                              what + ": index accessor " + std::to_string(index) + " of count " +
+                                  std::to_string(a.count));
+      !ok)
+    return ok.error();
+  if (a.bufferView < 0) return std::vector<uint32_t>(a.count, 0u);  // all zeros, as the spec says
   std::vector<uint32_t> out(a.count);
   for (size_t i = 0; i < a.count; ++i) {
-    const uint8_t* p = span->data + i * csize;
+    const uint8_t* p = span.data + i * csize;
     if (csize == 1) {
       out[i] = *p;
     } else if (csize == 2) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/limits.h"
 #include "core/result.h"
 
 namespace candela::io::gltf_detail {
@@ -17,12 +18,14 @@ namespace candela::io::gltf_detail {
 // its component type is known (and, when float_only, FLOAT); byteStride >= element size;
 // accessor offset + stride * (count - 1) + element size lies within the bufferView, and the
 // bufferView within the buffer. An accessor without a bufferView reads as zeros; sparse
-// substitution is applied with the same checks. `what` names the accessor in errors.
+// substitution is applied with the same checks. `what` names the accessor in errors. The
+// elements are charged to the budget before they are allocated (an accessor without a
+// bufferView, or a sparse one, may declare any count without the data to back it).
 Result<std::vector<float>> read_floats(const tinygltf::Model& model, int index, int components,
-                                       const std::string& what);
+                                       const std::string& what, Budget& budget);
 
 // Index data: a SCALAR accessor of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT.
 Result<std::vector<uint32_t>> read_indices(const tinygltf::Model& model, int index,
-                                           const std::string& what);
+                                           const std::string& what, Budget& budget);
 
 }  // namespace candela::io::gltf_detail

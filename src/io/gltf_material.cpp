@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/convert.h"
 #include "io/texture_file.h"
 #include "shading/metal_roughness.h"
 
@@ -36,7 +37,7 @@ float number(const tinygltf::Value& v, float fallback) {
 }
 
 float factor(double v, float fallback, float lo, float hi) {
-  return std::isfinite(v) ? std::clamp(static_cast<float>(v), lo, hi) : fallback;
+  return std::isfinite(v) ? static_cast<float>(std::clamp(v, double(lo), double(hi))) : fallback;
 }
 
 const tinygltf::Value* extension(const tinygltf::ExtensionMap& ext, const char* name) {
@@ -69,9 +70,11 @@ scene::TextureId decode_texture(MaterialContext& ctx, int texture, bool srgb) {
       if (img.image.empty())
         tex = Error{img_name, 0, "image data is missing (file not found or refused)"};
       else
-        tex = load_texture_from_memory(img.image.data(), img.image.size(), img_name, srgb);
+        tex = load_texture_from_memory(img.image.data(), img.image.size(), img_name, srgb, 0, 0,
+                                       &ctx.budget);
     }
   }
+  if (!tex && tex.error().limit && !ctx.limit_error) ctx.limit_error = tex.error();
   if (!tex) ctx.stats.warnings.push_back(tex.error().to_string() + " (using a magenta texture)");
   ctx.scene.textures.push_back(tex ? std::move(*tex) : missing_texture(name));
   const auto id = static_cast<scene::TextureId>(ctx.scene.textures.size() - 1);
@@ -104,7 +107,7 @@ scene::TextureRef texture_ref(MaterialContext& ctx, int texture, int tex_coord,
       scale = {number(t->Get("scale").Get(0), 1), number(t->Get("scale").Get(1), 1)};
     if (t->Has("rotation")) rotation = number(t->Get("rotation"), 0);
     if (t->Has("texCoord") && t->Get("texCoord").IsNumber())
-      tex_coord = int(number(t->Get("texCoord"), 0));
+      tex_coord = clamp_to_int(t->Get("texCoord").GetNumberAsDouble(), -1, 1 << 20);
     const float c = std::cos(rotation), sn = std::sin(rotation);
     ref.transform.rotation = -rotation;
     ref.transform.scale = scale;

@@ -4,9 +4,11 @@
 #include <tiny_gltf.h>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 
+#include "core/limits.h"
 #include "io/scene_file.h"
 #include "scene/scene.h"
 
@@ -18,7 +20,11 @@ struct MaterialContext {
   scene::Scene& scene;
   LoadStats& stats;
   std::string path;  // the glTF file, for messages
+  Budget& budget;
   std::map<std::pair<int, bool>, scene::TextureId> textures;
+  // A texture refused by a limit (core/limits.h): unlike an undecodable one, which becomes a
+  // magenta texture, it fails the load.
+  std::optional<Error> limit_error;
 };
 
 // The metal-roughness material mapped onto the Phong material (the mapping is in

@@ -29,7 +29,7 @@ int attribute(const tinygltf::Primitive& p, const char* name) {
 Result<std::optional<scene::Mesh>> convert_primitive(const tinygltf::Model& model,
                                                      const tinygltf::Primitive& prim,
                                                      const std::string& what, LoadStats& stats,
-                                                     PrimitiveCounts& counts) {
+                                                     PrimitiveCounts& counts, Budget& budget) {
   const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
   if (mode == TINYGLTF_MODE_POINTS || mode == TINYGLTF_MODE_LINE ||
       mode == TINYGLTF_MODE_LINE_LOOP || mode == TINYGLTF_MODE_LINE_STRIP) {
@@ -46,10 +46,14 @@ Result<std::optional<scene::Mesh>> convert_primitive(const tinygltf::Model& mode
   }
   if (!prim.targets.empty()) ++counts.morph_targets;
 
-  auto pos = read_floats(model, pos_acc, 3, what + " POSITION");
+  auto pos = read_floats(model, pos_acc, 3, what + " POSITION", budget);
   if (!pos) return pos.error();
   const size_t n = pos->size() / 3;
   if (n > UINT32_MAX / 2) return Error{"", 0, what + ": too many vertices"};
+  // The mesh's vertices (at most 44 bytes each) before they are copied out of the accessors.
+  if (auto ok = budget.charge(uint64_t(n) * 44, "", what + ": " + std::to_string(n) + " vertices");
+      !ok)
+    return ok.error();
   scene::Mesh mesh;
   mesh.positions.resize(n);
   bool finite = true;
@@ -69,7 +73,7 @@ Result<std::optional<scene::Mesh>> convert_primitive(const tinygltf::Model& mode
 
   bool normals_ok = false;
   if (const int acc = attribute(prim, "NORMAL"); acc >= 0) {
-    auto nrm = read_floats(model, acc, 3, what + " NORMAL");
+    auto nrm = read_floats(model, acc, 3, what + " NORMAL", budget);
     if (!nrm) return nrm.error();
     if (auto ok = same_count(*nrm, 3, "NORMAL"); !ok) return ok.error();
     mesh.normals.resize(n);
@@ -81,7 +85,7 @@ Result<std::optional<scene::Mesh>> convert_primitive(const tinygltf::Model& mode
     }
   }
   if (const int acc = attribute(prim, "TEXCOORD_0"); acc >= 0) {
-    auto uv = read_floats(model, acc, 2, what + " TEXCOORD_0");
+    auto uv = read_floats(model, acc, 2, what + " TEXCOORD_0", budget);
     if (!uv) return uv.error();
     if (auto ok = same_count(*uv, 2, "TEXCOORD_0"); !ok) return ok.error();
     mesh.uvs.resize(n);
@@ -91,7 +95,7 @@ Result<std::optional<scene::Mesh>> convert_primitive(const tinygltf::Model& mode
     const bool rgba = acc < int(model.accessors.size()) &&
                       model.accessors[size_t(acc)].type == TINYGLTF_TYPE_VEC4;
     const size_t comps = rgba ? 4 : 3;
-    auto col = read_floats(model, acc, int(comps), what + " COLOR_0");
+    auto col = read_floats(model, acc, int(comps), what + " COLOR_0", budget);
     if (!col) return col.error();
     if (auto ok = same_count(*col, comps, "COLOR_0"); !ok) return ok.error();
     mesh.colors.resize(n);
@@ -101,7 +105,7 @@ Result<std::optional<scene::Mesh>> convert_primitive(const tinygltf::Model& mode
 
   std::vector<uint32_t> idx;
   if (prim.indices >= 0) {
-    auto read = read_indices(model, prim.indices, what + " indices");
+    auto read = read_indices(model, prim.indices, what + " indices", budget);
     if (!read) return read.error();
     idx = std::move(*read);
     for (size_t i = 0; i < idx.size(); ++i)
@@ -116,9 +120,14 @@ Result<std::optional<scene::Mesh>> convert_primitive(const tinygltf::Model& mode
   }
   if (mode == TINYGLTF_MODE_TRIANGLES) {
     stats.faces_dropped += (idx.size() % 3) ? 1 : 0;
+    stats.faces_too_few_corners += (idx.size() % 3) ? 1 : 0;
     idx.resize(idx.size() / 3 * 3);
     mesh.indices = std::move(idx);
   } else if (idx.size() >= 3) {
+    if (auto ok = budget.charge(uint64_t(idx.size() - 2) * 12, "",
+                                what + ": " + std::to_string(idx.size() - 2) + " triangles");
+        !ok)
+      return ok.error();
     mesh.indices.reserve((idx.size() - 2) * 3);
     for (size_t i = 0; i + 2 < idx.size(); ++i) {
       if (mode == TINYGLTF_MODE_TRIANGLE_STRIP)

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "core/limits.h"
 #include "core/result.h"
 #include "io/scene_file.h"
 #include "scene/scene.h"
@@ -22,10 +23,11 @@ struct PrimitiveCounts {
 
 // One primitive as an indexed triangle mesh, or nothing when it is skipped (counted). A
 // primitive whose data is wrong (accessor out of bounds, wrong type, index out of range,
-// attribute counts that differ from POSITION's) is an error; `what` names it.
+// attribute counts that differ from POSITION's) is an error; `what` names it. The accessors and
+// the mesh are charged to the budget before they are allocated.
 Result<std::optional<scene::Mesh>> convert_primitive(const tinygltf::Model& model,
                                                      const tinygltf::Primitive& prim,
                                                      const std::string& what, LoadStats& stats,
-                                                     PrimitiveCounts& counts);
+                                                     PrimitiveCounts& counts, Budget& budget);
 
 }  // namespace candela::io::gltf_detail

@@ -6,15 +6,18 @@
 
 #include <string>
 
+#include "core/limits.h"
 #include "core/result.h"
 #include "io/scene_file.h"
 
 namespace candela::io::gltf_detail {
 
 // Errors name the file: unreadable, schema type errors (gltf_schema.h), a required extension we
-// do not implement, tinygltf's parse errors, URIs refused as outside the file's folder.
-// Unsupported extensions in extensionsUsed and refused URIs are warnings in stats.
+// do not implement, tinygltf's parse errors, URIs refused as outside the file's folder, buffers
+// and images that are special files or over a limit. Unsupported extensions in extensionsUsed
+// are warnings in stats.
+// The file's bytes, its two JSON trees and its buffers are charged to the budget.
 Result<tinygltf::Model> load_gltf_model(const std::string& path, const LoadOptions& options,
-                                        LoadStats& stats);
+                                        LoadStats& stats, Budget& budget);
 
 }  // namespace candela::io::gltf_detail

@@ -5,6 +5,8 @@
 // additionalProperties allows for extensions' own data.
 #include "io/gltf_schema.h"
 
+#include <climits>
+#include <cmath>
 #include <span>
 #include <string_view>
 
@@ -13,7 +15,9 @@ namespace {
 
 using nlohmann::json;
 
-enum class Base : uint8_t { Any, Uint, Number, Bool, String, Object, Array };
+// Uint: an index or enum, which tinygltf stores in an int (0 .. INT_MAX); Size: a byte count,
+// offset or element count, which it stores in a size_t (0 .. 2^53, where doubles are exact).
+enum class Base : uint8_t { Any, Uint, Size, Number, Bool, String, Object, Array };
 
 struct Prop;
 struct Type {
@@ -28,8 +32,8 @@ struct Prop {
   bool required = false;
 };
 
-constexpr Type kAny{};
 constexpr Type kUint{Base::Uint};
+constexpr Type kSize{Base::Size};
 constexpr Type kNumber{Base::Number};
 constexpr Type kBool{Base::Bool};
 constexpr Type kString{Base::String};
@@ -82,12 +86,12 @@ constexpr Prop kMaterialProps[] = {
 constexpr Type kMaterial{Base::Object, kMaterialProps};
 
 // Geometry: buffers, views, accessors, meshes.
-constexpr Prop kBufferProps[] = {{"uri", &kString}, {"byteLength", &kUint, true}};
+constexpr Prop kBufferProps[] = {{"uri", &kString}, {"byteLength", &kSize, true}};
 constexpr Type kBuffer{Base::Object, kBufferProps};
 constexpr Prop kViewProps[] = {{"buffer", &kUint, true},
-                               {"byteOffset", &kUint},
-                               {"byteLength", &kUint, true},
-                               {"byteStride", &kUint},
+                               {"byteOffset", &kSize},
+                               {"byteLength", &kSize, true},
+                               {"byteStride", &kSize},
                                {"target", &kUint}};
 constexpr Type kView{Base::Object, kViewProps};
 constexpr Prop kSparsePartProps[] = {
@@ -97,8 +101,8 @@ constexpr Prop kSparseProps[] = {
     {"count", &kUint, true}, {"indices", &kSparsePart, true}, {"values", &kSparsePart, true}};
 constexpr Type kSparse{Base::Object, kSparseProps};
 constexpr Prop kAccessorProps[] = {
-    {"bufferView", &kUint},     {"byteOffset", &kUint},     {"componentType", &kUint, true},
-    {"normalized", &kBool},     {"count", &kUint, true},    {"type", &kString, true},
+    {"bufferView", &kUint},     {"byteOffset", &kSize},     {"componentType", &kUint, true},
+    {"normalized", &kBool},     {"count", &kSize, true},    {"type", &kString, true},
     {"max", &kNonEmptyNumbers}, {"min", &kNonEmptyNumbers}, {"sparse", &kSparse}};
 constexpr Type kAccessor{Base::Object, kAccessorProps};
 constexpr Type kTargets{Base::Array, {}, &kUintMap, 0};
@@ -219,6 +223,7 @@ std::string kind_of(const json& v) {
 const char* expected(Base b) {
   switch (b) {
     case Base::Uint:
+    case Base::Size:
       return "an integer >= 0";
     case Base::Number:
       return "a number";
@@ -240,8 +245,13 @@ bool has_base(const json& v, Base b) {
     case Base::Any:
       return true;
     case Base::Uint:
-      return v.is_number_unsigned() || (v.is_number_float() && v.get<double>() >= 0 &&
-                                        v.get<double>() == double(uint64_t(v.get<double>())));
+    case Base::Size: {
+      // Compared as doubles before any conversion: 1e300 must not be cast to an integer (UB).
+      if (!v.is_number() || (v.is_number_integer() && !v.is_number_unsigned())) return false;
+      const double d = v.is_number_unsigned() ? double(v.get<uint64_t>()) : v.get<double>();
+      const double max = b == Base::Uint ? double(INT_MAX) : 9007199254740992.0;  // 2^53
+      return d >= 0 && d <= max && d == std::floor(d);
+    }
     case Base::Number:
       return v.is_number();
     case Base::Bool:
@@ -257,7 +267,13 @@ bool has_base(const json& v, Base b) {
 }
 
 std::optional<std::string> check(const json& v, const Type& t, const std::string& path) {
-  if (!has_base(v, t.base)) return path + ": expected " + expected(t.base) + ", got " + kind_of(v);
+  if (!has_base(v, t.base)) {
+    const bool too_large =
+        (t.base == Base::Uint || t.base == Base::Size) && v.is_number() &&
+        v.get<double>() > (t.base == Base::Uint ? double(INT_MAX) : 9007199254740992.0);
+    return path + ": expected " + expected(t.base) + ", got " + kind_of(v) +
+           (too_large ? (t.base == Base::Uint ? " (at most 2147483647)" : " (at most 2^53)") : "");
+  }
   if (t.base == Base::Array) {
     if (t.size > 0 && v.size() != size_t(t.size))
       return path + ": expected " + std::to_string(t.size) + " elements, got " +

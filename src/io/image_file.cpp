@@ -1,6 +1,7 @@
 // PNG writing: an Image8 (rows top to bottom, 1, 3 or 4 channels) in, a file on disk out,
-// through stb_image_write (its implementation lives in libstb). The image is checked first so
-// stb never reads past the pixel buffer; a failed write is an Error naming the path.
+// through stb_image_write (its implementation lives in libstb), encoded in memory and written
+// atomically (io/atomic_write.h). The image is checked first so stb never reads past the pixel
+// buffer; a failed write is an Error naming the path.
 #include "io/image_file.h"
 
 #include <stb_image.h>
@@ -9,6 +10,7 @@
 #include <cstring>
 
 #include "core/fixed.h"
+#include "io/atomic_write.h"
 
 namespace candela::io {
 
@@ -23,10 +25,14 @@ Status write_png(const std::string& path, const Image8& image) {
   const size_t stride = static_cast<size_t>(image.width) * image.channels;
   if (image.pixels.size() != stride * image.height)
     return Error{path, 0, "pixel buffer size does not match width * height * channels"};
-  const int ok = stbi_write_png(path.c_str(), image.width, image.height, image.channels,
-                                image.pixels.data(), static_cast<int>(stride));
-  if (!ok) return Error{path, 0, "cannot write PNG (unwritable folder or disk full?)"};
-  return {};
+  std::string bytes;
+  const auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size));
+  };
+  if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, image.channels,
+                              image.pixels.data(), static_cast<int>(stride)))
+    return Error{path, 0, "cannot encode PNG"};
+  return write_file_atomically(path, bytes, "PNG");
 }
 
 Result<Image8> read_png(const std::string& path, int channels) {

@@ -2,11 +2,10 @@
 // "\x93NUMPY", version 1 0, a little-endian uint16 header length, then an ASCII dict
 // {'descr': '<f4', 'fortran_order': False, 'shape': (...), } padded with spaces and ended by
 // '\n' so that the data starts at a multiple of 64 bytes; then the raw little-endian values in
-// C order).
+// C order). Written atomically (io/atomic_write.h).
 #include <bit>
-#include <cstdio>
-#include <memory>
 
+#include "io/atomic_write.h"
 #include "io/exr_file.h"
 
 namespace candela::io {
@@ -34,20 +33,20 @@ Status write(const std::string& path, const std::vector<T>& values,
   const size_t unpadded = 10 + header.size() + 1;
   header.append((64 - unpadded % 64) % 64, ' ');
   header += '\n';
-  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!f) return Error{path, 0, "cannot open for writing"};
   const uint16_t len = static_cast<uint16_t>(header.size());
-  const unsigned char magic[8] = {0x93, 'N', 'U', 'M', 'P', 'Y', 1, 0};
-  bool ok = std::fwrite(magic, 1, 8, f.get()) == 8;
-  const unsigned char len_le[2] = {static_cast<unsigned char>(len & 0xff),
-                                   static_cast<unsigned char>(len >> 8)};
-  ok = ok && std::fwrite(len_le, 1, 2, f.get()) == 2;
-  ok = ok && std::fwrite(header.data(), 1, header.size(), f.get()) == header.size();
-  ok = ok && (values.empty() ||
-              std::fwrite(values.data(), sizeof(T), values.size(), f.get()) == values.size());
-  if (std::fclose(f.release()) != 0) ok = false;
-  if (!ok) return Error{path, 0, "cannot write .npy (disk full?)"};
-  return {};
+  std::string bytes = {'\x93',
+                       'N',
+                       'U',
+                       'M',
+                       'P',
+                       'Y',
+                       1,
+                       0,
+                       static_cast<char>(len & 0xff),
+                       static_cast<char>(len >> 8)};
+  bytes += header;
+  bytes.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
+  return write_file_atomically(path, bytes, ".npy");
 }
 
 }  // namespace

@@ -1,17 +1,16 @@
 // Wavefront OBJ/MTL: a file path in, meshes, materials and one parent node appended to a Scene.
 // Rules (docs/scene-format.md, "OBJ meshes"):
-// - A pre-pass over the text removes what tinyobjloader would refuse or mis-store, so that one
-//   bad face never costs the whole file: faces with an index of 0, a non-number or one outside
-//   int range, faces with fewer than 3 or more than 255 corners (tinyobjloader stores the
-//   corner count in a byte), lines (l), points (p) and subdivision tags (t). Removed faces are
-//   counted in LoadStats::faces_dropped; removed lines are replaced by comments, so the line
-//   numbers in tinyobjloader's messages stay right.
-// - tinyobjloader parses with triangulate = false and the MTL search path = the OBJ's folder.
-//   Every corner's indices are checked against the attribute arrays. A bad position index
-//   (out of range, or a relative index before the first vertex) drops the face, counted; a
-//   bad normal or texcoord index drops only that attribute (normals are then computed). Then
-//   polygons are fan-triangulated here (corners - 2 triangles each, exact counts; correct for
-//   the convex polygons exporters write), counted in polygons_triangulated.
+// - The file is read by the checked reader (io/file_access.h: regular files only, size limit)
+//   and cleaned by the pre-pass (obj_prepass.h: byte-order mark, faces tinyobjloader would
+//   refuse or mis-store, lines, points and tags), whose statement counts give the memory that
+//   tinyobjloader and the meshes will take; it is charged to the budget before they take it.
+// - tinyobjloader parses with triangulate = false; MTL files come through obj_material.h's
+//   reader (the folder rule, checked reading). Every corner's indices are checked against the
+//   attribute arrays. A bad position index (out of range, or a relative index before the first
+//   vertex) drops the face, counted; a bad normal or texcoord index drops only that attribute
+//   (normals are then computed). Then polygons are fan-triangulated here (corners - 2
+//   triangles each, exact counts; correct for the convex polygons exporters write), counted in
+//   polygons_triangulated.
 // - Non-finite coordinates are kept: the pipeline drops and counts such triangles, and
 //   compute_vertex_normals ignores them.
 // - One Mesh per material used. Vertices are de-duplicated by (position, normal, texcoord)
@@ -26,120 +25,29 @@
 //   gets a white material with that texture. A missing or undecodable texture is a warning
 //   and a magenta texture.
 // Errors: a missing or unreadable OBJ is Error{path, 0, "cannot open ..."}; a parse failure is
-// Error{path, line, message}. A missing MTL file is a warning and the default material.
+// Error{path, line, message}; a reference outside the folder, a special file or a limit is an
+// Error naming the file. A missing MTL file is a warning and the default material.
 #include "io/obj.h"
 
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
-#include <climits>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <unordered_map>
 
-#include "io/texture_file.h"
+#include "io/file_access.h"
+#include "io/obj_material.h"
+#include "io/obj_prepass.h"
+#include "io/scene_checks.h"
 #include "scene/shapes.h"
 
 namespace candela::io {
 namespace {
 
 constexpr size_t kMaxFaceCorners = 255;  // tinyobjloader's num_face_vertices is a byte
-
-// What the pre-pass removed.
-struct Sanitized {
-  std::string text;
-  size_t faces_dropped = 0;
-  size_t primitives_ignored = 0;  // l, p and t lines
-  size_t oversized_faces = 0;
-};
-
-bool is_space(char c) {
-  return c == ' ' || c == '\t';
-}
-bool is_line_end(char c) {
-  return c == '\r' || c == '\n' || c == '\0';
-}
-
-// Reads an OBJ index as tinyobjloader's atoi would, at s[i]; false when it would be 0
-// (missing, not a number, literally 0) or outside int range (undefined behaviour in atoi).
-bool read_index(const std::string& s, size_t& i) {
-  if (i < s.size() && (s[i] == '-' || s[i] == '+')) ++i;  // negative: relative to the end
-  long long v = 0;
-  size_t digits = 0;
-  while (i < s.size() && s[i] >= '0' && s[i] <= '9') {
-    v = v * 10 + (s[i++] - '0');
-    if (v > INT_MAX) return false;
-    ++digits;
-  }
-  // tinyobjloader then skips to the next '/', space or line end.
-  while (i < s.size() && s[i] != '/' && !is_space(s[i]) && !is_line_end(s[i])) ++i;
-  return digits > 0 && v != 0;
-}
-
-// Mirrors tinyobjloader's parseTriple: v, v/t, v//n, v/t/n. False when any present index is 0.
-bool corner_ok(const std::string& s, size_t& i) {
-  if (!read_index(s, i)) return false;
-  if (i >= s.size() || s[i] != '/') return true;
-  ++i;
-  if (i < s.size() && s[i] == '/') {
-    ++i;
-    return read_index(s, i);
-  }
-  if (!read_index(s, i)) return false;
-  if (i >= s.size() || s[i] != '/') return true;
-  ++i;
-  return read_index(s, i);
-}
-
-// Checks one line (without its '\n'); returns true when it is to be kept.
-bool keep_line(const std::string& line, Sanitized& out) {
-  size_t i = 0;
-  while (i < line.size() && is_space(line[i])) ++i;
-  if (i + 1 >= line.size() || !is_space(line[i + 1])) return true;
-  const char kind = line[i];
-  if (kind == 'l' || kind == 'p' || kind == 't') {
-    ++out.primitives_ignored;
-    return false;
-  }
-  if (kind != 'f') return true;
-  i += 2;
-  while (i < line.size() && is_space(line[i])) ++i;
-  size_t corners = 0;
-  bool ok = true;
-  while (i < line.size() && !is_line_end(line[i])) {
-    if (!corner_ok(line, i)) ok = false;
-    ++corners;
-    while (i < line.size() && (is_space(line[i]) || line[i] == '\r')) ++i;
-    if (!ok) break;
-  }
-  if (ok && corners > kMaxFaceCorners) {
-    ++out.oversized_faces;
-    ok = false;
-  }
-  if (!ok || corners < 3) {
-    ++out.faces_dropped;
-    return false;
-  }
-  return true;
-}
-
-Sanitized sanitize(const std::string& text) {
-  Sanitized out;
-  out.text.reserve(text.size());
-  size_t start = 0;
-  while (start < text.size()) {
-    size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    const std::string line = text.substr(start, end - start);
-    out.text += keep_line(line, out) ? line : std::string("#");
-    out.text += '\n';
-    start = end + 1;
-  }
-  return out;
-}
 
 // The first "line N" in a tinyobjloader message, or 0.
 int line_of(const std::string& msg) {
@@ -155,35 +63,6 @@ std::string trim(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ' || s.back() == '.'))
     s.pop_back();
   return s;
-}
-
-float finite_or(double v, float fallback) {
-  return std::isfinite(v) && std::fabs(v) < 1e30 ? static_cast<float>(v) : fallback;
-}
-
-scene::Material to_material(const tinyobj::material_t& t) {
-  scene::Material m;
-  m.name = t.name.empty() ? "obj_material" : t.name;
-  m.color = {std::max(0.0f, finite_or(t.diffuse[0], 0.8f)),
-             std::max(0.0f, finite_or(t.diffuse[1], 0.8f)),
-             std::max(0.0f, finite_or(t.diffuse[2], 0.8f))};
-  const Vec3 ks{std::max(0.0f, finite_or(t.specular[0], 0)),
-                std::max(0.0f, finite_or(t.specular[1], 0)),
-                std::max(0.0f, finite_or(t.specular[2], 0))};
-  m.ks = std::max({ks.x, ks.y, ks.z});
-  m.specular_color = m.ks > 0 ? ks / m.ks : Color{1, 1, 1};
-  const float ka = std::max(
-      {finite_or(t.ambient[0], 0), finite_or(t.ambient[1], 0), finite_or(t.ambient[2], 0)});
-  m.ka = ka > 0 ? ka : 1.0f;
-  m.kd = 1;
-  m.shininess = std::clamp(finite_or(t.shininess, 32), 0.0f, 1e4f);
-  m.transparency = std::clamp(1.0f - finite_or(t.dissolve, 1), 0.0f, 1.0f);
-  const float ior = finite_or(t.ior, 1.5f);
-  m.ior = ior > 0 ? ior : 1.5f;
-  if (t.illum == 0) m.shading = scene::ShadingMode::Unlit;
-  if (t.illum == 1) m.ks = 0;
-  if (t.illum >= 3 && t.illum <= 7) m.reflectivity = std::min(m.ks, 1.0f);
-  return m;
 }
 
 // De-duplication key: one output vertex per distinct (position, normal, texcoord) triple.
@@ -211,7 +90,13 @@ Vec3 attr3(const std::vector<tinyobj::real_t>& a, int i) {
   return {static_cast<float>(a[k]), static_cast<float>(a[k + 1]), static_cast<float>(a[k + 2])};
 }
 
-scene::Mesh build_mesh(const tinyobj::attrib_t& attrib, const Group& g, bool has_colors) {
+// Each de-duplicated vertex: at most 44 bytes of attributes and its entry in `seen`. They are
+// charged to the budget a block at a time as they appear.
+constexpr uint64_t kVertexBytes = 44 + 48;
+constexpr uint32_t kVertexBlock = 1u << 20;
+
+Result<scene::Mesh> build_mesh(const tinyobj::attrib_t& attrib, const Group& g, bool has_colors,
+                               const std::string& path, Budget& budget) {
   // File normals only if all of them are usable; otherwise computed ones for the whole mesh.
   bool use_normals = g.all_normals;
   for (size_t i = 0; use_normals && i < g.corners.size(); ++i) {
@@ -222,11 +107,18 @@ scene::Mesh build_mesh(const tinyobj::attrib_t& attrib, const Group& g, bool has
   std::unordered_map<CornerKey, uint32_t, CornerHash> seen;
   seen.reserve(g.corners.size() / 3);
   mesh.indices.reserve(g.corners.size());
-  for (const tinyobj::index_t& c : g.corners) {
+  for (size_t ci = 0; ci < g.corners.size(); ++ci) {
+    const tinyobj::index_t& c = g.corners[ci];
     const CornerKey key{c.vertex_index, use_normals ? c.normal_index : -1,
                         g.all_uvs ? c.texcoord_index : -1};
     auto [it, inserted] = seen.try_emplace(key, static_cast<uint32_t>(mesh.positions.size()));
     if (inserted) {
+      // A block of vertices, or as many as the corners left can still make.
+      if (mesh.positions.size() % kVertexBlock == 0) {
+        const uint64_t block = std::min<uint64_t>(kVertexBlock, g.corners.size() - ci);
+        if (auto ok = budget.charge(block * kVertexBytes, path, "mesh vertices"); !ok)
+          return ok.error();
+      }
       mesh.positions.push_back(attr3(attrib.vertices, c.vertex_index));
       if (use_normals) mesh.normals.push_back(normalize(attr3(attrib.normals, c.normal_index)));
       if (g.all_uvs) {
@@ -242,59 +134,65 @@ scene::Mesh build_mesh(const tinyobj::attrib_t& attrib, const Group& g, bool has
   return mesh;
 }
 
-// The sRGB colour texture at `path`, appended to scene.textures once per path; a missing or
-// undecodable file is a warning and a magenta texture.
-scene::TextureRef color_texture(scene::Scene& scene, std::map<std::string, scene::TextureId>& cache,
-                                const std::string& path, LoadStats& stats) {
-  scene::TextureRef ref;
-  auto it = cache.find(path);
-  if (it != cache.end()) {
-    ref.texture = it->second;
-    return ref;
-  }
-  Result<scene::Texture> tex = load_texture(path, /*srgb=*/true);
-  if (!tex) stats.warnings.push_back(tex.error().to_string() + " (using a magenta texture)");
-  scene.textures.push_back(tex ? std::move(*tex) : missing_texture(path));
-  ref.texture = static_cast<scene::TextureId>(scene.textures.size() - 1);
-  cache.emplace(path, ref.texture);
-  return ref;
+// The memory tinyobjloader and the meshes' triangles take for what the pre-pass counted (an
+// estimate from their element sizes: tinyobjloader keeps a vertex as 4 floats and a colour, a
+// texcoord as 3, a face as a vector of 12-byte corners in a group and again in its shape; a
+// triangle takes 36 bytes of corners while its group is gathered and 12 of indices). Mesh
+// vertices are charged by build_mesh as they are de-duplicated.
+uint64_t estimated_bytes(const obj_detail::Prepass& p) {
+  return p.vertices * 28 + p.normals * 12 + p.texcoords * 12 + p.faces * 64 + p.corners * 24 +
+         p.triangles * (36 + 12);
 }
 
 Result<scene::NodeId> load(scene::Scene& scene, const std::string& path,
-                           scene::MaterialId material_override, LoadStats& stats) {
+                           scene::MaterialId material_override, const LoadOptions& options,
+                           LoadStats& stats, Budget& budget) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  if (!fs::is_regular_file(path, ec))
-    return Error{path, 0, "cannot open OBJ file (missing or not a file)"};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path, 0, "cannot open OBJ file"};
-  std::ostringstream raw;
-  raw << in.rdbuf();
-  if (in.bad()) return Error{path, 0, "cannot read OBJ file"};
-
-  Sanitized clean = sanitize(raw.str());
+  auto raw = read_file(path, "OBJ file", budget);
+  if (!raw) return raw.error();
+  if (auto ok = budget.charge(raw->size(), path, "OBJ text after the pre-pass"); !ok)
+    return ok.error();
+  if (auto ok = report_progress(options, path, "OBJ pre-pass", 0, 3); !ok) return ok.error();
+  obj_detail::Prepass clean = obj_detail::prepass(*raw);
+  if (auto ok = report_progress(options, path, "OBJ parse", 1, 3); !ok) return ok.error();
+  *raw = std::string();
+  if (auto ok = budget.charge(estimated_bytes(clean), path,
+                              std::to_string(clean.vertices) + " vertices and " +
+                                  std::to_string(clean.faces) + " faces");
+      !ok)
+    return ok.error();
   std::istringstream text(std::move(clean.text));
-  const std::string folder = fs::path(path).parent_path().string();
-  tinyobj::MaterialFileReader mtl_reader(folder.empty() ? std::string(".") : folder);
+  const std::string folder = folder_of(path);
+  obj_detail::MtlReader mtl_reader(path, options, budget);
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
   std::string warn, err;
-  if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &text, &mtl_reader,
-                        /*triangulate=*/false, /*default_vcols_fallback=*/false)) {
+  const bool parsed = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &text,
+                                       &mtl_reader, /*triangulate=*/false,
+                                       /*default_vcols_fallback=*/false);
+  if (mtl_reader.refused()) return *mtl_reader.refused();
+  if (!parsed) {
     const std::string msg = trim(err.empty() ? std::string("cannot parse OBJ file") : err);
     return Error{path, line_of(msg), msg};
   }
   std::istringstream warnings(warn);
   for (std::string w; std::getline(warnings, w);)
     if (!trim(w).empty()) stats.warnings.push_back(path + ": " + trim(w));
-  if (clean.primitives_ignored)
-    stats.warnings.push_back(path + ": " + std::to_string(clean.primitives_ignored) +
+  if (clean.had_bom)
+    stats.warnings.push_back(path + ": UTF-8 byte-order mark at the start removed");
+  if (clean.points_lines + clean.tags)
+    stats.warnings.push_back(path + ": " + std::to_string(clean.points_lines + clean.tags) +
                              " line, point or tag statements ignored");
-  if (clean.oversized_faces)
-    stats.warnings.push_back(path + ": " + std::to_string(clean.oversized_faces) +
+  if (clean.faces_too_many_corners)
+    stats.warnings.push_back(path + ": " + std::to_string(clean.faces_too_many_corners) +
                              " faces with more than 255 corners dropped");
-  stats.faces_dropped += clean.faces_dropped;
+  stats.faces_dropped += clean.faces_dropped();
+  stats.faces_bad_index += clean.faces_bad_index;
+  stats.faces_too_few_corners += clean.faces_too_few_corners;
+  stats.faces_too_many_corners += clean.faces_too_many_corners;
+  stats.points_lines_dropped += clean.points_lines;
 
   const int nv = static_cast<int>(attrib.vertices.size() / 3);
   const int nn = static_cast<int>(attrib.normals.size() / 3);
@@ -325,6 +223,7 @@ Result<scene::NodeId> load(scene::Scene& scene, const std::string& path,
       }
       if (!ok) {
         ++stats.faces_dropped;
+        ++(count < 3 ? stats.faces_too_few_corners : stats.faces_bad_index);
         continue;
       }
       int mat = f < m.material_ids.size() ? m.material_ids[f] : -1;
@@ -349,30 +248,38 @@ Result<scene::NodeId> load(scene::Scene& scene, const std::string& path,
   std::string sidecar;
   if (materials.empty() && material_override == scene::kNone)
     for (const char* suffix : {"_texture.png", ".png"}) {
-      const fs::path candidate = fs::path(folder.empty() ? "." : folder) / (stem + suffix);
+      const fs::path candidate = fs::path(folder) / (stem + suffix);
       if (sidecar.empty() && fs::is_regular_file(candidate, ec)) sidecar = candidate.string();
     }
   std::map<std::string, scene::TextureId> textures;  // by path, so each file is decoded once
   const scene::NodeId parent = static_cast<scene::NodeId>(scene.nodes.size());
   scene.nodes.push_back(scene::Node{stem, Mat4::identity(), scene::kNone, scene::kNone, {}});
-  if (groups.empty()) stats.warnings.push_back(path + ": no triangles");
+  if (auto ok = report_progress(options, path, "OBJ meshes", 2, 3); !ok) return ok.error();
   for (const auto& [mat, group] : groups) {
     if (group.corners.empty()) continue;
-    scene::Mesh mesh = build_mesh(attrib, group, has_colors);
+    auto built = build_mesh(attrib, group, has_colors, path, budget);
+    if (!built) return built.error();
+    scene::Mesh mesh = std::move(*built);
     scene::MaterialId material = material_override;
     if (material == scene::kNone && mat >= 0) {
-      scene::Material m = to_material(materials[static_cast<size_t>(mat)]);
+      scene::Material m = obj_detail::to_material(materials[static_cast<size_t>(mat)]);
       const std::string& texname = materials[static_cast<size_t>(mat)].diffuse_texname;
-      if (!texname.empty())
-        m.color_texture =
-            color_texture(scene, textures, (fs::path(folder) / texname).string(), stats);
+      if (!texname.empty()) {
+        auto tex = obj_detail::color_texture(scene, textures, path, texname, "map_Kd", options,
+                                             stats, budget);
+        if (!tex) return tex.error();
+        m.color_texture = *tex;
+      }
       scene.materials.push_back(std::move(m));
       material = static_cast<scene::MaterialId>(scene.materials.size() - 1);
     } else if (material == scene::kNone && !sidecar.empty() && !mesh.uvs.empty()) {
       scene::Material m;
       m.name = stem + "/texture";
       m.color = {1, 1, 1};
-      m.color_texture = color_texture(scene, textures, sidecar, stats);
+      auto tex = obj_detail::color_texture(scene, textures, path, fs::path(sidecar).filename(),
+                                           "texture beside the model", options, stats, budget);
+      if (!tex) return tex.error();
+      m.color_texture = *tex;
       scene.materials.push_back(std::move(m));
       material = static_cast<scene::MaterialId>(scene.materials.size() - 1);
     }
@@ -396,13 +303,24 @@ Result<scene::NodeId> load(scene::Scene& scene, const std::string& path,
 
 Result<scene::NodeId> add_obj(scene::Scene& scene, const std::string& path,
                               scene::MaterialId material_override, LoadStats* stats) {
+  return add_obj(scene, path, material_override, LoadOptions{}, stats);
+}
+
+Result<scene::NodeId> add_obj(scene::Scene& scene, const std::string& path,
+                              scene::MaterialId material_override, const LoadOptions& options,
+                              LoadStats* stats, Budget* budget) {
   LoadStats local;
   LoadStats& s = stats ? *stats : local;
+  Budget local_budget(options.limits);
   if (scene.materials.empty()) scene.materials.push_back(scene::Material{});  // index 0: default
   // Nothing may escape an io function: allocation failures and anything tinyobjloader throws
   // become an Error naming the file.
   try {
-    return load(scene, path, material_override, s);
+    const LoadStats before = s;
+    auto node = load(scene, path, material_override, options, s, budget ? *budget : local_budget);
+    if (!node) return node;
+    if (auto ok = report_model_drops(path, before, s, options.strict); !ok) return ok.error();
+    return node;
   } catch (const std::exception& e) {
     return Error{path, 0, std::string("cannot load OBJ file: ") + e.what()};
   }

@@ -5,6 +5,7 @@
 #pragma once
 #include <string>
 
+#include "core/limits.h"
 #include "core/result.h"
 #include "io/scene_file.h"
 #include "scene/scene.h"
@@ -13,7 +14,11 @@ namespace candela::io {
 
 // Appends the OBJ's meshes and materials to `scene` and returns a new node (not yet a root or
 // a child of anything) whose children draw them. `material_override`, when not kNone, replaces
-// the MTL materials.
+// the MTL materials. budget: the load's (null: a fresh one from options.limits).
+Result<scene::NodeId> add_obj(scene::Scene& scene, const std::string& path,
+                              scene::MaterialId material_override, const LoadOptions& options,
+                              LoadStats* stats = nullptr, Budget* budget = nullptr);
+// With the default options.
 Result<scene::NodeId> add_obj(scene::Scene& scene, const std::string& path,
                               scene::MaterialId material_override, LoadStats* stats = nullptr);
 

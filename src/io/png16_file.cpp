@@ -1,13 +1,12 @@
 // 16-bit grey PNG: width * height values (rows top to bottom) in, a PNG file out (PNG spec,
 // ISO/IEC 15948: signature, IHDR with bit depth 16 and colour type 0, one zlib-compressed IDAT
 // of rows each led by filter byte 0 with big-endian samples, IEND; every chunk's CRC-32 from
-// zlib). stb_image_write only writes 8-bit, hence this writer.
+// zlib). stb_image_write only writes 8-bit, hence this writer. Written atomically
+// (io/atomic_write.h).
 #include <zlib.h>
 
-#include <cstdio>
-#include <memory>
-
 #include "core/fixed.h"
+#include "io/atomic_write.h"
 #include "io/exr_file.h"
 
 namespace candela::io {
@@ -61,12 +60,8 @@ Status write_png16(const std::string& path, int width, int height,
   chunk(png, "IHDR", ihdr);
   chunk(png, "IDAT", packed);
   chunk(png, "IEND", {});
-  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!f) return Error{path, 0, "cannot open for writing"};
-  bool ok = std::fwrite(png.data(), 1, png.size(), f.get()) == png.size();
-  if (std::fclose(f.release()) != 0) ok = false;
-  if (!ok) return Error{path, 0, "cannot write PNG (disk full?)"};
-  return {};
+  return write_file_atomically(
+      path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()), "PNG");
 }
 
 }  // namespace candela::io

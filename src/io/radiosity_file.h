@@ -12,13 +12,17 @@
 #include <string>
 #include <vector>
 
+#include "core/limits.h"
 #include "core/result.h"
 #include "scene/scene.h"
 
 namespace candela::io {
 
+// Written atomically (io/atomic_write.h).
 Status save_radiosity(const std::string& path, const std::vector<scene::Mesh>& surfaces);
-// Errors: unreadable file, wrong header or version, truncated data, out-of-range indices.
-Result<std::vector<scene::Mesh>> load_radiosity(const std::string& path);
+// Read by the checked reader (io/file_access.h). Errors: unreadable file, wrong header or
+// version, a surface that declares more vertices or triangles than the rest of the file can
+// hold (or than the memory budget allows), truncated data, out-of-range indices.
+Result<std::vector<scene::Mesh>> load_radiosity(const std::string& path, const Limits& limits = {});
 
 }  // namespace candela::io

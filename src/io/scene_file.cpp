@@ -3,20 +3,23 @@
 // - The sections are read in a fixed order (image, camera, ambient, environment, lights,
 //   materials, nodes; scene_json.h lists the file of each), so that nodes can name materials.
 //   Unknown top-level keys are warnings in LoadStats.
-// - Once every section is read, the camera's matrices are checked for the image's aspect.
+// - The file is read by the checked reader (io/file_access.h); a NUL byte anywhere refuses it
+//   (nlohmann would take it for the end of the text), and the JSON tree is charged to the
+//   memory budget before it is built.
+// - Once every section is read, the camera's matrices are checked for the image's aspect, and
+//   the expanded graph's size against the limits (io/scene_checks.h). OBJ and glTF files given
+//   as the scene get the same checks, and the OBJ an automatic camera.
 // Nothing escapes as an exception: the whole parse runs inside one try block.
 #include "io/scene_file.h"
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "io/file_access.h"
 #include "io/gltf.h"
 #include "io/obj.h"
+#include "io/scene_checks.h"
 #include "io/scene_json.h"
-#include "scene/camera.h"
-#include "scene/frame_scene.h"
 
 namespace candela::io {
 namespace {
@@ -24,7 +27,13 @@ namespace {
 using namespace scene_json;
 
 Result<scene::Scene> parse(const std::string& text, const std::string& source,
-                           const std::string& base_dir, LoadStats* stats) {
+                           const std::string& base_dir, const LoadOptions& options,
+                           LoadStats* stats, Budget& budget) {
+  if (auto ok = check_text_has_no_nul(text, source); !ok) return ok.error();
+  if (auto ok = budget.charge(saturating_mul(text.size(), kJsonTreePerTextByte), source,
+                              "the JSON tree of " + format_bytes(text.size()) + " of text");
+      !ok)
+    return ok.error();
   Json root;
   try {
     root = Json::parse(text);
@@ -54,7 +63,10 @@ Result<scene::Scene> parse(const std::string& text, const std::string& source,
   if (!root.is_object()) return Error{source, 0, "the top level must be a JSON object"};
 
   Context c;
+  c.source = source;
   c.base_dir = base_dir;
+  c.options = &options;
+  c.budget = &budget;
   c.stats = stats;
   c.scene.materials.push_back(scene::Material{});  // index 0: the default
   c.check_keys(root, "",
@@ -97,23 +109,58 @@ Result<scene::Scene> parse(const std::string& text, const std::string& source,
   if (const Json* v = member(root, "nodes"))
     if (auto r = parse_nodes(c, *v); !r) return with_file(r.error());
 
-  const float aspect =
-      static_cast<float>(c.scene.image.width) / static_cast<float>(c.scene.image.height);
-  if (auto m = scene::camera_matrices(c.scene.camera, aspect); !m) return with_file(m.error());
-  if (stats) {
-    stats->meshes_loaded = c.scene.meshes.size();
-    stats->triangles_loaded = 0;
-    for (const scene::Mesh& m : c.scene.meshes) stats->triangles_loaded += m.triangle_count();
-  }
+  if (auto ok = check_camera(c.scene, source); !ok) return ok.error();
+  LoadStats local;
+  LoadStats& s = stats ? *stats : local;
+  s.meshes_loaded = c.scene.meshes.size();
+  s.triangles_loaded = 0;
+  for (const scene::Mesh& m : c.scene.meshes) s.triangles_loaded += m.triangle_count();
+  if (auto ok = check_scene_size(c.scene, source, options.limits, s); !ok) return ok.error();
+  s.memory_bytes = budget.used();
   return std::move(c.scene);
+}
+
+// One model (OBJ or glTF) in a scene of its own, with the checks of a whole load.
+Result<scene::Scene> load_model(const std::string& path, bool gltf, const LoadOptions& options,
+                                LoadStats& stats, Budget& budget) {
+  if (gltf) {
+    auto s = load_gltf(path, options, &stats, &budget);
+    if (!s) return s.error();
+    if (auto ok = check_scene_size(*s, path, options.limits, stats); !ok) return ok.error();
+    stats.memory_bytes = budget.used();
+    return s;
+  }
+  // One model in a default scene: default material, camera framing it and a light.
+  scene::Scene scene;
+  scene.materials.push_back(scene::Material{});
+  auto node = add_obj(scene, path, scene::kNone, options, &stats, &budget);
+  if (!node) return node.error();
+  scene.roots = {*node};
+  if (auto ok = check_scene_size(scene, path, options.limits, stats); !ok) return ok.error();
+  if (auto ok = frame_automatically(scene, path); !ok) return ok.error();
+  stats.memory_bytes = budget.used();
+  return scene;
 }
 
 }  // namespace
 
+Status report_progress(const LoadOptions& options, const std::string& file, const char* stage,
+                       uint64_t done, uint64_t total) {
+  if (!options.progress || options.progress(file, stage, done, total)) return {};
+  return Error{file, 0, std::string("load cancelled (") + stage + ")"};
+}
+
 Result<scene::Scene> parse_scene_json(const std::string& text, const std::string& source,
                                       const std::string& base_dir, LoadStats* stats) {
+  return parse_scene_json(text, source, base_dir, LoadOptions{}, stats);
+}
+
+Result<scene::Scene> parse_scene_json(const std::string& text, const std::string& source,
+                                      const std::string& base_dir, const LoadOptions& options,
+                                      LoadStats* stats, Budget* budget) {
+  Budget local(options.limits);
   try {
-    return parse(text, source, base_dir, stats);
+    return parse(text, source, base_dir, options, stats, budget ? *budget : local);
   } catch (const std::exception& e) {
     return Error{source, 0, std::string("cannot load scene: ") + e.what()};
   }
@@ -128,30 +175,16 @@ Result<scene::Scene> load_scene_file(const std::string& path, const LoadOptions&
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char ch) { return std::tolower(ch); });
-  if (ext == ".gltf" || ext == ".glb") return load_gltf(path, options, stats);
-  if (ext == ".obj") {
-    // One model in a default scene: default material, camera framing it and a light.
-    scene::Scene scene;
-    scene.materials.push_back(scene::Material{});
-    LoadStats local;
-    LoadStats& s = stats ? *stats : local;
-    auto node = add_obj(scene, path, scene::kNone, &s);
-    if (!node) return node.error();
-    scene.roots = {*node};
-    scene::frame_scene_default(scene, float(scene.image.width) / float(scene.image.height));
-    return scene;
-  }
+  LoadStats local;
+  LoadStats& s = stats ? *stats : local;
+  Budget budget(options.limits);
   try {
-    std::ifstream in(path, std::ios::binary);
-    std::error_code ec;
-    if (!in || std::filesystem::is_directory(path, ec))
-      return Error{path, 0, "cannot open scene file"};
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) return Error{path, 0, "cannot read scene file"};
-    const std::string dir = std::filesystem::path(path).parent_path().string();
-    return parse_scene_json(text.str(), path, dir.empty() ? "." : dir, stats);
-  } catch (const std::exception& e) {
+    if (ext == ".gltf" || ext == ".glb" || ext == ".obj")
+      return load_model(path, ext != ".obj", options, s, budget);
+    auto text = read_file(path, "scene file", budget);
+    if (!text) return text.error();
+    return parse(*text, path, folder_of(path), options, &s, budget);
+  } catch (const std::exception& e) {  // allocation failure
     return Error{path, 0, std::string("cannot load scene: ") + e.what()};
   }
 }

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 #include <unordered_map>
+#include <utility>
 
 #include "core/result.h"
 #include "io/scene_file.h"
@@ -49,9 +50,15 @@ const char* type_name(const Json& v);
 
 // What the sections share while one file is parsed.
 struct Context {
-  std::string base_dir;
+  std::string source;    // the scene file (or "<views>" etc.), for messages and references
+  std::string base_dir;  // its folder: references resolve against it
+  const LoadOptions* options;
+  Budget* budget;
   LoadStats* stats;
   scene::Scene scene;
+  // Model files by resolved path and material override, so that a file many nodes name is
+  // loaded once and instanced.
+  std::map<std::pair<std::string, scene::MaterialId>, scene::NodeId> model_files;
   std::map<std::string, scene::MaterialId> material_ids;
   std::unordered_map<std::string, scene::MeshId> shape_cache;
 
@@ -102,7 +109,8 @@ Status parse_nodes(Context& c, const Json& j);
 // Pieces of a node (scene_json_nodes.cpp, scene_json_shapes.cpp).
 Result<Mat4> parse_transform(const Json& j, const std::string& path);
 Result<scene::MeshId> parse_shape(Context& c, const Json& j, const std::string& path);
-// A file named in the scene, relative to the scene file's folder.
-std::string resolve(const std::string& base_dir, const std::string& file);
+// A file named in the scene under `key`, relative to the scene file's folder, by the folder rule
+// (io/file_access.h); the Error's message starts with the key.
+Result<std::string> resolve(const Context& c, const std::string& file, const std::string& key);
 
 }  // namespace candela::io::scene_json

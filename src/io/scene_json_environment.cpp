@@ -1,9 +1,8 @@
 // The scene file's "environment" as a map: {"map": file, "intensity"?, "rotation_deg"?} in, a
 // decoded scene::EnvironmentMap out. The file is resolved against the scene file's folder and
 // decoded here, so a missing or undecodable map fails the load.
-#include <filesystem>
-
 #include "io/environment_file.h"
+#include "io/file_access.h"
 #include "io/scene_json.h"
 
 namespace candela::io::scene_json {
@@ -12,10 +11,15 @@ using scene::MaterialId;
 using scene::MeshId;
 using scene::NodeId;
 
-std::string resolve(const std::string& base_dir, const std::string& file) {
-  const std::filesystem::path p(file);
-  if (p.is_absolute() || base_dir.empty()) return p.lexically_normal().string();
-  return (std::filesystem::path(base_dir) / p).lexically_normal().string();
+Result<std::string> resolve(const Context& c, const std::string& file, const std::string& key) {
+  auto path = resolve_reference(c.base_dir, file, c.options->allow_outside_paths, c.source, key);
+  if (!path) {
+    std::string why = path.error().message;  // "<key> ...": the key is said once
+    if (why.rfind(key, 0) == 0) why.erase(0, key.size());
+    while (!why.empty() && (why[0] == ':' || why[0] == ' ')) why.erase(0, 1);
+    return fail(key, why);
+  }
+  return path;
 }
 
 // environment: {"map": file, "intensity"?, "rotation_deg"?}; the file is resolved against the
@@ -29,7 +33,8 @@ Result<scene::EnvironmentMap> parse_environment_map(Context& c, const Json& j,
   float intensity = 1, rotation = 0;
   CANDELA_CHECK(read_key(j, path, "intensity", intensity, nonneg));
   CANDELA_CHECK(read_key(j, path, "rotation_deg", rotation, number));
-  auto m = load_environment_map(resolve(c.base_dir, name));
+  CANDELA_TRY(const std::string map_path, resolve(c, name, join(path, "map")));
+  auto m = load_environment_map(map_path, c.budget);
   if (!m) return fail(join(path, "map"), m.error().to_string());
   m->intensity = intensity;
   m->rotation_deg = rotation;

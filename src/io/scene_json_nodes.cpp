@@ -4,6 +4,7 @@
 // rebuilt from parent links only when an error is reported, so nesting depth costs neither call
 // stack nor quadratic time. nlohmann 3.11 parses and destroys values iteratively too; nothing here
 // copies, compares or dumps a whole subtree (those would recurse).
+#include <cctype>
 #include <filesystem>
 
 #include "io/gltf.h"
@@ -107,14 +108,28 @@ Result<const Json*> parse_node(Context& c, const Json& j, NodeId id) {
     CANDELA_TRY(node.mesh, parse_shape(c, *shape, "shape"));
   }
   if (mesh) {
-    CANDELA_TRY(const std::string file, string_value(*mesh, "mesh"));
-    // The OBJ's meshes hang under a child node, so this node's transform applies to them.
-    const std::string ext = std::filesystem::path(file).extension().string();
-    auto child = ext == ".gltf" || ext == ".glb" || ext == ".GLTF" || ext == ".GLB"
-                     ? add_gltf(c.scene, resolve(c.base_dir, file), node.material, {}, c.stats)
-                     : add_obj(c.scene, resolve(c.base_dir, file), node.material, c.stats);
-    if (!child) return fail("mesh", child.error().to_string());
-    node.children.push_back(*child);
+    CANDELA_TRY(const std::string name, string_value(*mesh, "mesh"));
+    CANDELA_TRY(const std::string file, resolve(c, name, "mesh"));
+    // The model's meshes hang under a child node, so this node's transform applies to them. A
+    // file named again (with the same material) is instanced, not loaded again.
+    const auto key = std::make_pair(file, node.material);
+    auto it = c.model_files.find(key);
+    if (it == c.model_files.end()) {
+      std::string ext = std::filesystem::path(file).extension().string();
+      for (char& ch : ext) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+      auto child = ext == ".gltf" || ext == ".glb"
+                       ? add_gltf(c.scene, file, node.material, *c.options, c.stats, c.budget)
+                       : add_obj(c.scene, file, node.material, *c.options, c.stats, c.budget);
+      if (!child) {
+        Error e = child.error();
+        e.message = "mesh: " + e.to_string();
+        e.file.clear();
+        e.line = 0;
+        return e;
+      }
+      it = c.model_files.emplace(key, *child).first;
+    }
+    node.children.push_back(it->second);
   }
   if (!shape && !mesh && node.material != scene::kNone)
     c.warn("material: has no effect on a node without a shape or mesh");
@@ -161,6 +176,9 @@ Status parse_nodes(Context& c, const Json& j) {
   };
   push_children(j, scene::kNone, scene::kNone);
   while (!stack.empty()) {
+    if (c.scene.nodes.size() % 65536 == 0)
+      CANDELA_CHECK(report_progress(*c.options, c.source, "scene nodes", c.scene.nodes.size(),
+                                    c.scene.nodes.size() + stack.size()));
     const Pending p = stack.back();
     stack.pop_back();
     const NodeId id = static_cast<NodeId>(c.scene.nodes.size());

@@ -1,6 +1,8 @@
 // Built-in shapes of a node's "shape": JSON in, a tessellated scene::Mesh appended (with its
 // analytic surface for the ray tracer where there is one). Identical shapes share one Mesh: the
-// parameters, printed to 9 digits, are the cache key. Tessellation is bounded by kMaxSegments.
+// parameters, printed to 9 digits, are the cache key. Tessellation is bounded by
+// kMaxShapeSegments a parameter, and each new mesh is charged to the load's memory budget
+// before it is built.
 #include <sstream>
 
 #include "io/scene_json.h"
@@ -14,8 +16,26 @@ using scene::NodeId;
 
 namespace {
 
-// Largest tessellation of one built-in shape along either parameter (4M vertices at most).
-constexpr int kMaxSegments = 2048;
+constexpr int kMaxSegments = kMaxShapeSegments;  // core/limits.h
+// A shape's vertex: position, normal and uv.
+constexpr uint64_t kShapeVertexBytes = 2 * sizeof(Vec3) + sizeof(Vec2);
+
+// The memory of a tessellation of a x b cells (at most (a + 3)(b + 3) vertices with seams and
+// caps, 2 (a + 2)(b + 2) triangles), charged before it is built: many large distinct shapes
+// are refused by the budget instead of exhausting memory.
+Status charge_shape(Context& c, const std::string& path, const std::string& type, int a, int b) {
+  const uint64_t vertices = uint64_t(a + 3) * uint64_t(b + 3);
+  const uint64_t triangles = 2 * uint64_t(a + 2) * uint64_t(b + 2);
+  if (auto ok = c.budget->charge(
+          vertices * kShapeVertexBytes + triangles * 3 * sizeof(uint32_t), c.source,
+          path + ": " + type + " of " + std::to_string(triangles) + " triangles");
+      !ok) {
+    Error e = ok.error();
+    e.file.clear();  // the top level adds the file; the message starts with the path
+    return e;
+  }
+  return {};
+}
 
 }  // namespace
 
@@ -38,6 +58,7 @@ Result<MeshId> parse_shape(Context& c, const Json& j, const std::string& path) {
     CANDELA_CHECK(read_key(*o, path, "size", size, positive));
     key << ':' << size;
     if (auto hit = c.shape_cache.find(key.str()); hit != c.shape_cache.end()) return hit->second;
+    CANDELA_CHECK(charge_shape(c, path, type, 1, 1));
     mesh = scene::make_cube(size);
     mesh.analytic = {scene::AnalyticKind::Box, {size, size, size}};
   } else if (type == "sphere") {
@@ -49,6 +70,7 @@ Result<MeshId> parse_shape(Context& c, const Json& j, const std::string& path) {
     CANDELA_CHECK(read_key(*o, path, "rings", rings, segs(2)));
     key << ':' << radius << ':' << segments << ':' << rings;
     if (auto hit = c.shape_cache.find(key.str()); hit != c.shape_cache.end()) return hit->second;
+    CANDELA_CHECK(charge_shape(c, path, type, segments, rings));
     mesh = scene::make_uv_sphere(radius, segments, rings);
     mesh.analytic = {scene::AnalyticKind::Sphere, {radius, radius, radius}};
   } else if (type == "plane") {
@@ -60,6 +82,7 @@ Result<MeshId> parse_shape(Context& c, const Json& j, const std::string& path) {
     CANDELA_CHECK(read_key(*o, path, "divisions", divisions, segs(1)));
     key << ':' << sx << ':' << sz << ':' << divisions;
     if (auto hit = c.shape_cache.find(key.str()); hit != c.shape_cache.end()) return hit->second;
+    CANDELA_CHECK(charge_shape(c, path, type, divisions, divisions));
     mesh = scene::make_plane(sx, sz, divisions);
     mesh.analytic = {scene::AnalyticKind::Plane, {sx, 0, sz}};
   } else if (type == "disk") {
@@ -70,6 +93,7 @@ Result<MeshId> parse_shape(Context& c, const Json& j, const std::string& path) {
     CANDELA_CHECK(read_key(*o, path, "segments", segments, segs(3)));
     key << ':' << radius << ':' << segments;
     if (auto hit = c.shape_cache.find(key.str()); hit != c.shape_cache.end()) return hit->second;
+    CANDELA_CHECK(charge_shape(c, path, type, segments, 1));
     mesh = scene::make_disk(radius, segments);
     mesh.analytic = {scene::AnalyticKind::Disk, {radius, 0, radius}};
   } else if (type == "cylinder" || type == "cone") {
@@ -81,6 +105,7 @@ Result<MeshId> parse_shape(Context& c, const Json& j, const std::string& path) {
     CANDELA_CHECK(read_key(*o, path, "segments", segments, segs(3)));
     key << ':' << radius << ':' << height << ':' << segments;
     if (auto hit = c.shape_cache.find(key.str()); hit != c.shape_cache.end()) return hit->second;
+    CANDELA_CHECK(charge_shape(c, path, type, segments, 2));
     mesh = type == "cone" ? scene::make_cone(radius, height, segments)
                           : scene::make_cylinder(radius, height, segments);
   } else if (type == "torus") {
@@ -94,6 +119,7 @@ Result<MeshId> parse_shape(Context& c, const Json& j, const std::string& path) {
     CANDELA_CHECK(read_key(*o, path, "minor_segments", minor_segments, segs(3)));
     key << ':' << major << ':' << minor << ':' << major_segments << ':' << minor_segments;
     if (auto hit = c.shape_cache.find(key.str()); hit != c.shape_cache.end()) return hit->second;
+    CANDELA_CHECK(charge_shape(c, path, type, major_segments, minor_segments));
     mesh = scene::make_torus(major, minor, major_segments, minor_segments);
   } else {
     return fail(join(path, "type"), "unknown shape \"" + type +

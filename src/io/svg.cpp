@@ -8,10 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <set>
 #include <sstream>
 
+#include "io/file_access.h"
 #include "io/svg_detail.h"
 
 namespace candela::io {
@@ -36,11 +36,23 @@ Rgba with_alpha(Rgba c, double a) {
 
 }  // namespace
 
+std::optional<scene::Rgba> parse_svg_color(const std::string& text) {
+  return parse_color(text);
+}
+
 Result<scene::Drawing> parse_svg(const std::string& text, const std::string& name,
-                                 SvgLoadStats* stats_out) {
+                                 SvgLoadStats* stats_out, Budget* budget_in) {
   SvgLoadStats local;
   SvgLoadStats& stats = stats_out ? *stats_out : local;
+  Budget local_budget;
+  Budget& budget = budget_in ? *budget_in : local_budget;
   Context cx{name, text, stats, {}};
+  // pugixml's copy of the text and its tree (a node or attribute is about 40 to 64 bytes; "<g/>"
+  // is four bytes of text).
+  if (auto ok = budget.charge(saturating_mul(text.size(), kXmlTreePerTextByte), name,
+                              "the XML tree of " + format_bytes(text.size()) + " of text");
+      !ok)
+    return ok.error();
   pugi::xml_document doc;
   const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
   if (!parsed) {
@@ -130,6 +142,8 @@ Result<scene::Drawing> parse_svg(const std::string& text, const std::string& nam
     }
     apply_style(cx, f.node, style);
     PathBuilder b;
+    b.budget = &budget;
+    b.file = name;
     if (std::string e = shape_contours(f.node, kind, b); !e.empty()) {
       const bool is_path = e.rfind("path data", 0) == 0;
       cx.warn(f.node, "<" + kind + "> " + (is_path ? e + " (drawn up to there)" : "skipped: " + e));
@@ -139,6 +153,7 @@ Result<scene::Drawing> parse_svg(const std::string& text, const std::string& nam
       }
       ++stats.path_errors;
     }
+    if (!b.finish()) return *b.over_budget;
     if (b.contours.empty()) continue;
     scene::DrawItem item;
     item.contours.reserve(b.contours.size());
@@ -157,12 +172,16 @@ Result<scene::Drawing> parse_svg(const std::string& text, const std::string& nam
   return d;
 }
 
-Result<scene::Drawing> load_svg(const std::string& path, SvgLoadStats* stats) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path, 0, "cannot open file"};
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_svg(ss.str(), path, stats);
+Result<scene::Drawing> load_svg(const std::string& path, SvgLoadStats* stats,
+                                const Limits& limits) {
+  try {
+    Budget budget(limits);
+    auto text = read_file(path, "SVG file", budget);
+    if (!text) return text.error();
+    return parse_svg(*text, path, stats, &budget);
+  } catch (const std::exception& e) {  // allocation failure
+    return Error{path, 0, std::string("cannot load SVG file: ") + e.what()};
+  }
 }
 
 }  // namespace candela::io

@@ -7,9 +7,11 @@
 // walked with an explicit stack, so nesting depth is bounded only by memory.
 #pragma once
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/limits.h"
 #include "core/result.h"
 #include "scene/drawing.h"
 
@@ -25,8 +27,17 @@ struct SvgLoadStats {
 };
 constexpr size_t kMaxSvgWarnings = 64;
 
+// The XML tree (up to kXmlTreePerTextByte times the text) and the path segments are charged to
+// the budget (null: a fresh one with the default limits) before they are built.
 Result<scene::Drawing> parse_svg(const std::string& text, const std::string& name = "<svg>",
-                                 SvgLoadStats* stats = nullptr);
-Result<scene::Drawing> load_svg(const std::string& path, SvgLoadStats* stats = nullptr);
+                                 SvgLoadStats* stats = nullptr, Budget* budget = nullptr);
+// Read by the checked reader (io/file_access.h: regular files only, size limit).
+Result<scene::Drawing> load_svg(const std::string& path, SvgLoadStats* stats = nullptr,
+                                const Limits& limits = {});
+constexpr uint64_t kXmlTreePerTextByte = 20;
+
+// An SVG colour (#rgb, #rrggbb, rgb(r, g, b) with numbers or percentages, or a colour name of
+// docs/svg.md), sRGB with alpha 1; nullopt for anything else.
+std::optional<scene::Rgba> parse_svg_color(const std::string& text);
 
 }  // namespace candela::io

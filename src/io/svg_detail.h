@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "core/limits.h"
 #include "io/svg.h"
 #include "scene/drawing.h"
 
@@ -125,7 +126,32 @@ struct PathBuilder {
   std::vector<Contour> contours;
   Vec2d cur, start;
   bool open = false;
+  // Segments (and contours) are charged to the budget a block at a time as they are added (a
+  // path of 10^8 commands is 4.8 GB of segments), the rest by finish(); once the budget refuses,
+  // over_budget holds the error and nothing more is added.
+  Budget* budget = nullptr;
+  std::string file;
+  size_t segments = 0, charged = 0;
+  std::optional<Error> over_budget;
+  static constexpr size_t kSegmentBlock = size_t{1} << 16;
+
+  bool charge_segments(size_t n) {
+    if (auto ok = budget->charge(n * sizeof(PathSegment), file, "path segments"); !ok) {
+      over_budget = ok.error();
+      return false;
+    }
+    charged += n;
+    return true;
+  }
+  bool charge() {
+    if (over_budget) return false;
+    ++segments;
+    return !budget || segments - charged < kSegmentBlock || charge_segments(segments - charged);
+  }
+  // Charges what is left; false (over_budget set) when the budget refuses it.
+  bool finish() { return !over_budget && (!budget || charge_segments(segments - charged)); }
   void move(Vec2d p) {
+    if (!charge()) return;
     contours.push_back({p, {}, false});
     cur = start = p;
     open = true;
@@ -135,11 +161,13 @@ struct PathBuilder {
   }
   void line(Vec2d p) {
     ensure();
+    if (!charge()) return;
     contours.back().segments.push_back({PathSegment::Kind::Line, {}, {}, p});
     cur = p;
   }
   void cubic(Vec2d c1, Vec2d c2, Vec2d p) {
     ensure();
+    if (!charge()) return;
     contours.back().segments.push_back({PathSegment::Kind::Cubic, c1, c2, p});
     cur = p;
   }

@@ -22,7 +22,7 @@ std::string parse_path_data(const char* d, PathBuilder& b) {
   char cmd = 0;
   Vec2d last_ctrl;  // reflected by S (cubic) and T (quadratic)
   char last_kind = 0;
-  while (!sc.done()) {
+  while (!sc.done() && !b.over_budget) {
     const char* at = sc.p;
     if (std::isalpha(static_cast<unsigned char>(*sc.p))) {
       cmd = *sc.p++;

@@ -3,35 +3,67 @@
 // table of the IEC 61966-2-1 transfer function (core/srgb.h) when srgb is set, 16-bit ones
 // through the formula; alpha is always linear. Rows are flipped from the file's top-to-bottom
 // order to the bottom-to-top order of scene/texture.h, then the mip chain is box-filtered.
+// The checks before decoding are in check_declared_size.
 #include "io/texture_file.h"
 
 #include <stb_image.h>
 
 #include <array>
 #include <climits>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
+#include <cstring>
 #include <vector>
 
-#include "core/fixed.h"
 #include "core/srgb.h"
+#include "io/file_access.h"
 #include "shading/texture.h"
 
 namespace candela::io {
 namespace {
 
+// Deflate's largest expansion: 258 bytes from about 2 bits, so at most 1032 bytes out per byte in.
+constexpr uint64_t kDeflateMaxRatio = 1032;
+
+// The header's size against the limit, the data present and the budget, before decoding.
+Status check_declared_size(const uint8_t* data, size_t size, const std::string& name, int w, int h,
+                           int n, bool is16, Budget& budget) {
+  const int max = budget.limits().max_texture_size;
+  if (w <= 0 || h <= 0 || w > max || h > max)
+    return Error{name, 0,
+                 "image size " + std::to_string(w) + "x" + std::to_string(h) +
+                     " is out of range (textures are at most " + std::to_string(max) + " a side)",
+                 true};
+  const uint64_t pixels = uint64_t(w) * uint64_t(h);
+  uint64_t least = 0;  // the fewest bytes that can hold the declared image
+  const char* format = nullptr;
+  if (size >= 8 && std::memcmp(data, "\x89PNG\r\n\x1a\n", 8) == 0) {
+    format = "PNG";
+    least = pixels * uint64_t(n) * (is16 ? 2 : 1) / kDeflateMaxRatio;
+  } else if (size >= 2 && data[0] == 0xFF && data[1] == 0xD8) {
+    format = "JPEG";
+    least = (uint64_t(w + 7) / 8) * (uint64_t(h + 7) / 8) / 8;
+  }
+  if (format && size < least)
+    return Error{name, 0,
+                 std::string(format) + " declares " + std::to_string(w) + "x" + std::to_string(h) +
+                     " pixels, which need at least " + std::to_string(least) + " bytes; it has " +
+                     std::to_string(size) + " (truncated?)"};
+  // stb_image's 4-channel buffer, then the float texels with their mip chain (4/3).
+  const uint64_t bytes = pixels * 4 * (is16 ? 2 : 1) + pixels * sizeof(scene::Texel) * 4 / 3;
+  return budget.charge(bytes, name,
+                       "texture of " + std::to_string(w) + "x" + std::to_string(h) + " pixels");
+}
+
 Result<scene::Texture> decode(const uint8_t* data, size_t size, const std::string& name, bool srgb,
-                              int expected_w, int expected_h) {
+                              int expected_w, int expected_h, Budget& budget) {
   if (size == 0) return Error{name, 0, "image data is empty"};
   if (size > static_cast<size_t>(INT_MAX)) return Error{name, 0, "image data is too large"};
   const int len = static_cast<int>(size);
   int w = 0, h = 0, n = 0;
   if (!stbi_info_from_memory(data, len, &w, &h, &n))
     return Error{name, 0, std::string("cannot decode image: ") + stbi_failure_reason()};
-  if (w <= 0 || h <= 0 || w > kMaxImageSize || h > kMaxImageSize)
-    return Error{name, 0,
-                 "image size " + std::to_string(w) + "x" + std::to_string(h) + " is out of range"};
+  const bool is16 = stbi_is_16_bit_from_memory(data, len);
+  if (auto ok = check_declared_size(data, size, name, w, h, n, is16, budget); !ok)
+    return ok.error();
   if ((expected_w > 0 && expected_w != w) || (expected_h > 0 && expected_h != h))
     return Error{name, 0,
                  "image is " + std::to_string(w) + "x" + std::to_string(h) + " but declares " +
@@ -45,7 +77,7 @@ Result<scene::Texture> decode(const uint8_t* data, size_t size, const std::strin
         out[x] = {to_linear(row[0]), to_linear(row[1]), to_linear(row[2]), float(row[3]) * scale};
     }
   };
-  if (stbi_is_16_bit_from_memory(data, len)) {
+  if (is16) {
     stbi_us* px = stbi_load_16_from_memory(data, len, &w, &h, &n, 4);
     if (!px) return Error{name, 0, std::string("cannot decode image: ") + stbi_failure_reason()};
     constexpr float k = 1.0f / 65535.0f;
@@ -73,24 +105,28 @@ Result<scene::Texture> decode(const uint8_t* data, size_t size, const std::strin
 
 Result<scene::Texture> load_texture_from_memory(const uint8_t* data, size_t size,
                                                 const std::string& name, bool srgb,
-                                                int expected_width, int expected_height) {
+                                                int expected_width, int expected_height,
+                                                Budget* budget) {
+  Budget local;
   try {
-    return decode(data, size, name, srgb, expected_width, expected_height);
+    return decode(data, size, name, srgb, expected_width, expected_height,
+                  budget ? *budget : local);
   } catch (const std::exception& e) {  // allocation failure
     return Error{name, 0, std::string("cannot load image: ") + e.what()};
   }
 }
 
-Result<scene::Texture> load_texture(const std::string& path, bool srgb) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    return Error{path, 0, "cannot open texture (missing or not a file)"};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Error{path, 0, "cannot open texture"};
-  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
-                                   std::istreambuf_iterator<char>());
-  if (in.bad()) return Error{path, 0, "cannot read texture"};
-  return load_texture_from_memory(bytes.data(), bytes.size(), path, srgb);
+Result<scene::Texture> load_texture(const std::string& path, bool srgb, Budget* budget) {
+  Budget local;
+  Budget& b = budget ? *budget : local;
+  try {
+    auto bytes = read_file(path, "texture", b);
+    if (!bytes) return bytes.error();
+    return decode(reinterpret_cast<const uint8_t*>(bytes->data()), bytes->size(), path, srgb, 0, 0,
+                  b);
+  } catch (const std::exception& e) {  // allocation failure
+    return Error{path, 0, std::string("cannot load texture: ") + e.what()};
+  }
 }
 
 scene::Texture missing_texture(const std::string& name) {

@@ -4,16 +4,36 @@
 // (docs/cameras.md).
 #include "scene/camera.h"
 
+#include <algorithm>
+#include <cfloat>
 #include <cmath>
+#include <cstdio>
 
 namespace candela::scene {
+
+namespace {
+
+// The direction of the double vector (x, y, z), for vectors whose float length overflows (an eye
+// 1e30 from its target): the camera's real problem (its matrices, its precision) is then the one
+// reported, not a zero direction. Ordinary vectors never come here and stay bit-exact.
+Vec3 wide_direction(double x, double y, double z) {
+  const double d = std::sqrt(x * x + y * y + z * z);
+  return d > 0 && std::isfinite(d) ? Vec3{float(x / d), float(y / d), float(z / d)} : Vec3{};
+}
+
+}  // namespace
 
 Result<Mat4> look_at(Vec3 eye, Vec3 target, Vec3 up) {
   if (!is_finite(eye) || !is_finite(target) || !is_finite(up))
     return Error{"", 0, "camera: eye, target and up must be finite"};
   const Vec3 view = target - eye;
-  if (length(view) == 0) return Error{"", 0, "camera: eye and target are the same point"};
-  const Vec3 f = normalize(view);
+  if (eye == target || length(view) == 0)
+    return Error{"", 0, "camera: eye and target are the same point"};
+  const Vec3 f = is_finite(view) && std::isfinite(length(view))
+                     ? normalize(view)
+                     : wide_direction(double(target.x) - eye.x, double(target.y) - eye.y,
+                                      double(target.z) - eye.z);
+  if (!std::isfinite(length(up))) up = wide_direction(up.x, up.y, up.z);
   const Vec3 side = cross(f, up);
   // Parallel when the sine of the angle between up and the view direction is ~0. The tolerance
   // is relative to |up| so that short up vectors behave like long ones.
@@ -107,6 +127,55 @@ Result<bool> set_opencv(Camera& camera, const OpenCvCamera& cv) {
   return true;
 }
 
+namespace {
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+// Matrices that cannot map the camera's own view volume: an entry that overflowed, a clip
+// coordinate that would overflow for a point within `far` of the eye, or an eye so far from the
+// origin that float positions around it are coarser than a sixteenth of the view depth (the
+// picture would come out blank or as noise).
+Result<CameraMatrices> checked(const Camera& c, const CameraMatrices& m) {
+  const Mat4* mats[] = {&m.view_from_world, &m.clip_from_view, &m.clip_from_world};
+  for (const Mat4* mat : mats)
+    for (const auto& row : mat->m)
+      for (float v : row)
+        if (!std::isfinite(v))
+          return Error{"", 0,
+                       "camera: its matrices overflow (near " + num(c.near) + ", far " +
+                           num(c.far) +
+                           "): use a near/far ratio and distances that "
+                           "float arithmetic can hold"};
+  const double reach = std::max({std::fabs(double(c.eye.x)), std::fabs(double(c.eye.y)),
+                                 std::fabs(double(c.eye.z))}) +
+                       double(c.far);
+  for (const auto& row : m.clip_from_world.m) {
+    const double sum =
+        (std::fabs(double(row[0])) + std::fabs(double(row[1])) + std::fabs(double(row[2]))) *
+            reach +
+        std::fabs(double(row[3]));
+    if (!(sum < double(FLT_MAX) / 16))
+      return Error{"", 0,
+                   "camera: points within the far distance (" + num(c.far) +
+                       ") of the eye overflow float clip coordinates"};
+  }
+  const float eye = std::max({std::fabs(c.eye.x), std::fabs(c.eye.y), std::fabs(c.eye.z)});
+  const float spacing = std::nextafter(eye, FLT_MAX) - eye;
+  if (spacing * 16 > c.far - c.near)
+    return Error{"", 0,
+                 "camera: the eye is so far from the origin (" + num(eye) +
+                     ") that float positions around it are " + num(spacing) +
+                     " apart, too coarse for its view depth (near " + num(c.near) + ", far " +
+                     num(c.far) + ")"};
+  return m;
+}
+
+}  // namespace
+
 Result<CameraMatrices> camera_matrices(const Camera& c, float aspect) {
   if (!(std::isfinite(c.near) && std::isfinite(c.far) && c.near > 0 && c.far > c.near))
     return Error{"", 0, "camera: need 0 < near < far"};
@@ -115,7 +184,7 @@ Result<CameraMatrices> camera_matrices(const Camera& c, float aspect) {
     if (!ok) return ok.error();
     const Mat4 view = opencv_view_from_world(*c.opencv);
     const Mat4 proj = opencv_projection(*c.opencv, c.near, c.far);
-    return CameraMatrices{view, proj, proj * view};
+    return checked(c, CameraMatrices{view, proj, proj * view});
   }
   if (!(std::isfinite(aspect) && aspect > 0)) return Error{"", 0, "camera: bad aspect ratio"};
   Mat4 proj;
@@ -130,7 +199,7 @@ Result<CameraMatrices> camera_matrices(const Camera& c, float aspect) {
   }
   auto view = look_at(c.eye, c.target, c.up);
   if (!view) return view.error();
-  return CameraMatrices{*view, proj, proj * *view};
+  return checked(c, CameraMatrices{*view, proj, proj * *view});
 }
 
 }  // namespace candela::scene

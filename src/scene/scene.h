@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/bounds.h"
+#include "core/limits.h"
 #include "core/mat4.h"
 #include "core/vec.h"
 #include "scene/texture.h"
@@ -212,13 +213,27 @@ struct Instance {
 // Walks the graph with an explicit stack (push, multiply, pop; no recursion depth limit) and
 // returns every node that has a mesh, in depth-first order. A child shared by several parents
 // is drawn once per path (instancing). An edge back to a node on the current path (a cycle) or
-// to a missing node is cut and counted; at most kMaxInstances instances are produced.
-constexpr size_t kMaxInstances = size_t{1} << 22;
+// to a missing node is cut and counted. At most kMaxInstances instances are produced: the walk
+// stops there, and subtrees that hold no mesh are not walked, so a graph whose expansion
+// explodes (a node referenced twice on each of 60 levels) costs no more than the cap.
+constexpr size_t kMaxInstances = kMaxInstancesCeiling;  // core/limits.h
 struct FlattenResult {
   std::vector<Instance> instances;
   size_t edges_cut = 0;          // cycles and references to nodes that do not exist
   size_t instances_dropped = 0;  // past kMaxInstances
 };
 FlattenResult flatten(const Scene& scene);
+
+// What flatten would produce, counted without expanding the graph: one pass over nodes and
+// edges (each node's count is the sum over its children, shared children counted once per
+// edge), saturating at UINT64_MAX. Exact for a graph without cycles; with cycles, edges back to
+// a node being counted are cut as flatten cuts them, which may count some paths differently
+// from flatten (whose cap then applies).
+struct GraphCounts {
+  uint64_t instances = 0;
+  uint64_t triangles = 0;  // the sum over instances of their mesh's triangles
+  bool cyclic = false;
+};
+GraphCounts count_instances(const Scene& scene);
 
 }  // namespace candela::scene

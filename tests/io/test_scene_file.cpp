@@ -109,7 +109,9 @@ TEST(SceneFile, EveryExampleLoads) {
     if (entry.path().extension() != ".json") continue;
     SCOPED_TRACE(entry.path().string());
     LoadStats stats;
-    auto r = load_scene_file(entry.path().string(), &stats);
+    LoadOptions options;  // bunny_glass.json names ../shared/data, outside examples/
+    options.allow_outside_paths = true;
+    auto r = load_scene_file(entry.path().string(), options, &stats);
     ASSERT_TRUE(r) << r.error().to_string();
     EXPECT_TRUE(stats.warnings.empty()) << stats.warnings.front();
     EXPECT_FALSE(scene::flatten(*r).instances.empty());

@@ -14,8 +14,12 @@
 
 namespace candela::test {
 
+// The tests name the maps they write to the temp folder by absolute path, which a scene file may
+// do only with allow_outside_paths (io/file_access.h).
 inline scene::Scene parse_scene(const std::string& json) {
-  auto s = io::parse_scene_json(json, "test.json", ".");
+  io::LoadOptions options;
+  options.allow_outside_paths = true;
+  auto s = io::parse_scene_json(json, "test.json", ".", options);
   EXPECT_TRUE(s.ok()) << (s.ok() ? "" : s.error().to_string());
   return s.ok() ? std::move(s).value() : scene::Scene{};
 }

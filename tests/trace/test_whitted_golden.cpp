@@ -20,9 +20,13 @@ namespace {
 constexpr double kMaxRmse = 1.0;
 constexpr double kMaxLargeFraction = 0.002;
 
-void check_whitted_golden(const std::string& example, const std::string& golden_name) {
+// bunny_glass.json names the bunny in ../shared/data, outside the examples folder.
+void check_whitted_golden(const std::string& example, const std::string& golden_name,
+                          bool allow_outside_paths = false) {
   const std::string scene_path = std::string(CANDELA_EXAMPLES) + "/" + example;
-  auto sc = io::load_scene_file(scene_path);
+  io::LoadOptions options;
+  options.allow_outside_paths = allow_outside_paths;
+  auto sc = io::load_scene_file(scene_path, options);
   if (!sc) GTEST_SKIP() << scene_path << ": " << sc.error().to_string();
   TraceSettings s;
   s.spp = 4;
@@ -58,5 +62,5 @@ TEST(WhittedGolden, ClassicScene) {
 TEST(WhittedGolden, GlassBunny) {
   if (!std::filesystem::exists(std::string(CANDELA_SHARED_DATA) + "/meshes/stanford-bunny.obj"))
     GTEST_SKIP() << "needs ../shared/data/meshes/stanford-bunny.obj";
-  check_whitted_golden("bunny_glass.json", "whitted_bunny_glass");
+  check_whitted_golden("bunny_glass.json", "whitted_bunny_glass", /*allow_outside_paths=*/true);
 }
