@@ -1,6 +1,7 @@
 // The draw subcommand: load_svg -> render_drawing -> write_png, reporting warnings and counts.
 #include "draw_command.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -8,6 +9,7 @@
 #include "draw2d/render_drawing.h"
 #include "io/image_file.h"
 #include "io/svg.h"
+#include "limit_options.h"
 
 namespace candela::app {
 
@@ -24,13 +26,14 @@ CLI::App* add_draw_command(CLI::App& app, DrawOptions& o) {
   cmd->add_option("--background", o.background,
                   "background colour, e.g. white or #rrggbb (default: transparent)");
   cmd->add_flag("--stats", o.stats, "print counts and timings");
+  add_memory_option(*cmd, o.limits);
   return cmd;
 }
 
 int run_draw(const DrawOptions& o) {
   Stopwatch total;
   io::SvgLoadStats load;
-  auto drawing = io::load_svg(o.input, &load);
+  auto drawing = io::load_svg(o.input, &load, o.limits);
   for (const std::string& w : load.warnings)
     std::fprintf(stderr, "candela: warning: %s\n", w.c_str());
   if (load.warnings_dropped)
@@ -41,29 +44,33 @@ int run_draw(const DrawOptions& o) {
   }
   const double ms_load = total.milliseconds();
   const scene::Drawing& d = *drawing;
+  // Sizes in double, clamped before the conversion to int (beyond kMaxImageSize the canvas
+  // refuses them by name).
+  const auto side = [](double v) {
+    return int(std::clamp(std::ceil(v), 1.0, double(kMaxImageSize) + 1));
+  };
   int w = 0, h = 0;
   if (o.width && o.height)
     w = *o.width, h = *o.height;
   else if (o.width)
-    w = *o.width, h = std::max(1, int(std::lround(*o.width * d.height / d.width)));
+    w = *o.width, h = side(std::round(*o.width * d.height / d.width));
   else if (o.height)
-    h = *o.height, w = std::max(1, int(std::lround(*o.height * d.width / d.height)));
+    h = *o.height, w = side(std::round(*o.height * d.width / d.height));
   else
-    w = int(std::ceil(std::min(d.width, 1e9))), h = int(std::ceil(std::min(d.height, 1e9)));
+    w = side(d.width), h = side(d.height);
   draw2d::DrawingRenderOptions ro;
   ro.antialias = !o.aliased;
+  ro.max_memory_bytes = o.limits.max_memory_bytes;
   if (!o.background.empty()) {
-    const std::string probe =
-        "<svg xmlns='http://www.w3.org/2000/svg' width='1' height='1'><rect width='1' height='1' "
-        "fill='" +
-        o.background + "'/></svg>";
-    auto bg = io::parse_svg(probe, "--background");
-    if (!bg || bg->items.empty() || !bg->items[0].fill) {
-      std::fprintf(stderr, "candela: --background: cannot read colour '%s'\n",
+    const auto bg = io::parse_svg_color(o.background);
+    if (!bg) {
+      std::fprintf(stderr,
+                   "candela: --background: cannot read colour '%s' (#rgb, #rrggbb, rgb(r, g, b) "
+                   "or a colour name)\n",
                    o.background.c_str());
-      return 1;
+      return 2;
     }
-    ro.background = *bg->items[0].fill;
+    ro.background = *bg;
   }
   draw2d::DrawingRenderStats rs;
   Stopwatch render_time;

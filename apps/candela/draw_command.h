@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "core/limits.h"
+
 namespace candela::app {
 
 struct DrawOptions {
@@ -15,6 +17,7 @@ struct DrawOptions {
   bool aliased = false;              // the scanline fill instead of area coverage
   std::string background;            // a colour (SVG syntax); empty: transparent
   bool stats = false;
+  Limits limits;  // --max-memory
 };
 
 // Adds the `draw` subcommand bound to o and returns it (the caller checks ->parsed()).

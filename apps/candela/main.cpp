@@ -4,6 +4,8 @@
 //   candela bench [--only mesh,fill,setup,trace,radiosity] [--threads 1,2]   (runs candela-bench)
 // Exit status: 0 success, 1 bad input, 2 usage.
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <new>
 
 #include "bench_command.h"
 #include "draw_command.h"
@@ -33,7 +35,16 @@ int main(int argc, char** argv) {
     const int code = cli.exit(e);
     return code == 0 ? 0 : 2;
   }
-  if (render->parsed()) return run_render(ro);
-  if (draw->parsed()) return run_draw(dopt);
+  // The loaders refuse what would not fit their memory budget before allocating it; this is
+  // the last resort for an allocation that fails anyway (the machine has less memory than the
+  // budget): a message and exit 1, never an uncaught std::bad_alloc.
+  try {
+    if (render->parsed()) return run_render(ro);
+    if (draw->parsed()) return run_draw(dopt);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr,
+                 "candela: out of memory (lower --max-memory below what this machine has)\n");
+    return 1;
+  }
   return run_bench_program(argv[0], bench->remaining());
 }

@@ -1,6 +1,8 @@
 // The render subcommand: options -> load -> render (per view) -> write.
 #include "render_command.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <map>
 
@@ -9,6 +11,7 @@
 #include "io/image_file.h"
 #include "io/scene_file.h"
 #include "io/views_file.h"
+#include "limit_options.h"
 #include "raster/frame_memory.h"
 #include "raster/supersample.h"
 #include "scene/demo.h"
@@ -129,7 +132,9 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
                      "render every camera of a views file from one loaded scene");
   render->add_option("--camera", o.camera, "glTF: the camera to use, by name or index");
   render->add_flag("--allow-outside-paths", o.allow_outside_paths,
-                   "glTF: allow buffer/image URIs outside the file's folder");
+                   "allow files a scene or model refers to (meshes, maps, MTL, textures, glTF "
+                   "buffers and images) outside its folder");
+  add_scene_limit_options(*render, o.limits, o.strict);
   render->add_flag("--stats", o.stats, "print what every stage did and how long it took");
   add_trace_options(*render, o.trace);
   return render;
@@ -139,6 +144,7 @@ int run_render(RenderOptions o) {
   o.raster.shading = o.shading;
   o.raster.progress = true;
   io::LoadStats load;
+  double load_ms = 0;
   scene::Scene scene;
   if (o.scene_path.empty()) {
     scene = scene::make_demo_scene();
@@ -146,8 +152,23 @@ int run_render(RenderOptions o) {
     io::LoadOptions lo;
     lo.camera = o.camera;
     lo.allow_outside_paths = o.allow_outside_paths;
+    lo.strict = o.strict;
+    lo.limits = o.limits;
+    Stopwatch load_time;
+    // Long loads say where they are (on a terminal, once they have taken half a second).
+    bool shown = false;
+    if (isatty(2))
+      lo.progress = [&](const std::string& file, const char* stage, uint64_t done, uint64_t total) {
+        if (load_time.milliseconds() < 500) return true;
+        std::fprintf(stderr, "\rload: %s: %s (%llu of %llu)\033[K", file.c_str(), stage,
+                     static_cast<unsigned long long>(done), static_cast<unsigned long long>(total));
+        shown = true;
+        return true;
+      };
     auto loaded = io::load_scene_file(o.scene_path, lo, &load);
+    if (shown) std::fprintf(stderr, "\r\033[K");
     if (!loaded) return fail(loaded.error());
+    load_ms = load_time.milliseconds();
     scene = std::move(loaded).value();
   }
   for (const std::string& w : load.warnings)
@@ -172,10 +193,13 @@ int run_render(RenderOptions o) {
 
   std::vector<scene::Camera> cameras{scene.camera};
   if (!o.views_path.empty()) {
-    auto views = io::load_views_file(o.views_path);
+    std::vector<std::string> warnings;
+    auto views = io::load_views_file(o.views_path, o.limits, &warnings);
+    for (const std::string& w : warnings) std::fprintf(stderr, "candela: warning: %s\n", w.c_str());
     if (!views) return fail(views.error());
     cameras = std::move(views).value();
   }
+  if (o.stats) print_load_stats(load, load_ms);
   const int width = o.width.value_or(scene.image.width),
             height = o.height.value_or(scene.image.height);
   if (o.trace.renderer != "raster") {
@@ -191,7 +215,10 @@ int run_render(RenderOptions o) {
   if (!fb) return fail(fb.error());
   raster::FrameMemory memory;
   std::vector<double> view_ms;
-  for (size_t v = 0; v < cameras.size(); ++v) {
+  // One view failing does not cost the others: each finished view's files are written (each
+  // atomically), the failure is reported naming the view, and the exit status says so.
+  std::vector<size_t> failed;
+  const auto render_view = [&](size_t v) -> Status {
     scene.camera = cameras[v];
     Stopwatch sw;
     auto stats = ssaa > 1 ? raster::render_supersampled(scene, o.raster, ssaa, *fb, &memory)
@@ -199,16 +226,16 @@ int run_render(RenderOptions o) {
     if (!stats) {
       Error e = stats.error();
       if (e.file.empty()) e.file = o.scene_path.empty() ? "built-in demo" : o.scene_path;
-      return fail(e);
+      return e;
     }
     view_ms.push_back(sw.milliseconds());
     if (auto w = io::write_png(view_path(o.output, v, cameras.size()), raster::to_srgb8(*fb)); !w)
-      return fail(w.error());
+      return w.error();
     if (!o.depth_path.empty()) {
       raster::DepthRange range;
       const Image8 depth = raster::depth_to_gray8(*fb, &range);
       const std::string path = view_path(o.depth_path, v, cameras.size());
-      if (auto w = io::write_png(path, depth); !w) return fail(w.error());
+      if (auto w = io::write_png(path, depth); !w) return w.error();
       if (range.lo <= range.hi)
         std::fprintf(stderr, "depth: window depth %.6f (white) to %.6f (darkest) in %s\n", range.lo,
                      range.hi, path.c_str());
@@ -217,14 +244,30 @@ int run_render(RenderOptions o) {
     }
     if (aovs)
       if (auto w = write_aovs(*fb, view_path(o.aov_output, v, cameras.size())); !w)
-        return fail(w.error());
+        return w.error();
     if (o.stats) print_stats(*stats, load, o.raster.threads);
+    return {};
+  };
+  for (size_t v = 0; v < cameras.size(); ++v) {
+    if (auto ok = render_view(v); !ok) {
+      if (cameras.size() == 1) return fail(ok.error());
+      std::fprintf(stderr, "candela: view %zu of %s failed: %s\n", v, o.views_path.c_str(),
+                   ok.error().to_string().c_str());
+      failed.push_back(v);
+    }
   }
   if (cameras.size() > 1) {
     double total = 0;
     for (double ms : view_ms) total += ms;
-    std::fprintf(stderr, "views: %zu rendered, %.2f ms per view on average\n", cameras.size(),
-                 total / double(cameras.size()));
+    std::fprintf(stderr, "views: %zu rendered, %.2f ms per view on average\n", view_ms.size(),
+                 view_ms.empty() ? 0.0 : total / double(view_ms.size()));
+  }
+  if (!failed.empty()) {
+    std::string list;
+    for (size_t v : failed) list += (list.empty() ? "" : ", ") + std::to_string(v);
+    std::fprintf(stderr, "candela: %zu of %zu views failed (%s); the others were written\n",
+                 failed.size(), cameras.size(), list.c_str());
+    return 1;
   }
   return 0;
 }

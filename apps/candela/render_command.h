@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/limits.h"
 #include "raster/pipeline.h"
 #include "trace_command.h"
 
@@ -23,6 +24,8 @@ struct RenderOptions {
   std::string views_path;
   std::string camera;  // glTF camera by name or index
   bool allow_outside_paths = false;
+  bool strict = false;
+  Limits limits;  // --max-memory, --max-instances, --max-triangles
   bool stats = false;
   std::optional<scene::ShadingMode> shading;
   raster::RasterSettings raster;
