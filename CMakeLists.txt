@@ -12,6 +12,9 @@ option(CANDELA_TESTS "Build the test suite" ON)
 # Warnings are errors only where someone asked for it (CI, developers): a user's newer compiler
 # may warn about things ours does not, and that must never break their build.
 option(CANDELA_WERROR "Treat compiler warnings as errors" OFF)
+# libFuzzer targets of every parser (tests/fuzz; clang only): make fuzz builds them in their own
+# build folder with the libraries instrumented for libFuzzer, ASan and UBSan.
+option(CANDELA_FUZZ "Build the libFuzzer targets of tests/fuzz (clang)" OFF)
 
 # Release with assertions: optimised, asserts kept (the test build).
 set(CMAKE_CXX_FLAGS_RELWITHASSERTS "-O2 -g1" CACHE STRING "" FORCE)
@@ -25,6 +28,14 @@ if(CANDELA_WERROR)
 endif()
 if(CANDELA_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CANDELA_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CANDELA_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -89,5 +100,8 @@ endif()
 if(CANDELA_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(CANDELA_FUZZ AND NOT CANDELA_TESTS)
+  add_subdirectory(tests/fuzz ${CMAKE_BINARY_DIR}/fuzz)
 endif()
 file(WRITE ${CMAKE_BINARY_DIR}/layers.txt "${CANDELA_LAYERS}")

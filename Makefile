@@ -1,11 +1,15 @@
 # The two commands of the README. Both install missing Debian packages first.
 BUILD       ?= build
 BUILD_ASAN  ?= build-asan
+BUILD_FUZZ  ?= build-fuzz
+# make fuzz: seconds each fuzz target runs, or total:N for N seconds of fuzzing in all
+# (.ci/run: total:150, shared by the targets however many cores run them).
+FUZZ_SECONDS ?= 30
 JOBS        ?= $(shell nproc)
 # CI and developers: make test WERROR=ON (warnings are errors); a user's build never is.
 WERROR      ?= OFF
 
-.PHONY: all deps build demo test sanitize bench clean
+.PHONY: all deps build demo test sanitize fuzz bench clean
 
 all: build
 
@@ -34,8 +38,17 @@ sanitize: deps $(BUILD_ASAN)/build.ninja
 	cmake --build $(BUILD_ASAN) -j $(JOBS)
 	cd $(BUILD_ASAN) && ctest --output-on-failure -j $(JOBS)
 
+# libFuzzer targets of every parser (tests/fuzz), in a clang build of their own, each run for
+# FUZZ_SECONDS; any finding fails. The seed corpora are built at run time (run_fuzzers.sh).
+$(BUILD_FUZZ)/build.ninja: | deps
+	cmake -S . -B $(BUILD_FUZZ) -G Ninja -DCMAKE_BUILD_TYPE=RelWithAsserts -DCMAKE_CXX_COMPILER=clang++-14 -DCANDELA_FUZZ=ON -DCANDELA_TESTS=OFF -DCANDELA_BENCH=OFF -DCANDELA_WERROR=$(WERROR)
+
+fuzz: deps $(BUILD_FUZZ)/build.ninja
+	cmake --build $(BUILD_FUZZ) -j $(JOBS) --target fuzzers
+	bash tests/fuzz/run_fuzzers.sh $(BUILD_FUZZ) $(FUZZ_SECONDS) $(JOBS) $(BUILD)
+
 bench: build
 	$(BUILD)/candela bench
 
 clean:
-	rm -rf $(BUILD) $(BUILD_ASAN)
+	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_FUZZ)

@@ -4,7 +4,8 @@
 set -euo pipefail
 packages=(cmake ninja-build g++ pkg-config libtbb-dev libstb-dev libtinyobjloader-dev
           nlohmann-json3-dev libcli11-dev libpugixml-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libtinygltf-dev libtinyexr-dev zlib1g-dev libhwy-dev python3)
+          libtinygltf-dev libtinyexr-dev zlib1g-dev libhwy-dev python3
+          clang-14 libclang-rt-14-dev)  # the last two: make fuzz (libFuzzer, ASan, UBSan)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

@@ -41,6 +41,9 @@ candela_test(trace candela_trace candela_io candela_raster candela_light)
 candela_test(light candela_light candela_io)
 candela_test(io candela_io candela_raster candela_light)
 candela_test(cli candela_io candela_raster)
+# The fuzz targets' entry points and their regression inputs (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)
+set(CANDELA_LAYERS_TESTS "${CANDELA_LAYERS_TESTS}tests/fuzz io draw2d\n")
 set(CANDELA_LAYERS "${CANDELA_LAYERS}${CANDELA_LAYERS_TESTS}" PARENT_SCOPE)
 
 # The layering: no file includes a header of a library its target does not link.
