@@ -9,7 +9,7 @@ JOBS        ?= $(shell nproc)
 # CI and developers: make test WERROR=ON (warnings are errors); a user's build never is.
 WERROR      ?= OFF
 
-.PHONY: all deps build demo test sanitize fuzz bench clean
+.PHONY: all deps build demo test sanitize fuzz-deps fuzz bench clean
 
 all: build
 
@@ -40,10 +40,13 @@ sanitize: deps $(BUILD_ASAN)/build.ninja
 
 # libFuzzer targets of every parser (tests/fuzz), in a clang build of their own, each run for
 # FUZZ_SECONDS; any finding fails. The seed corpora are built at run time (run_fuzzers.sh).
-$(BUILD_FUZZ)/build.ninja: | deps
+$(BUILD_FUZZ)/build.ninja: | fuzz-deps
 	cmake -S . -B $(BUILD_FUZZ) -G Ninja -DCMAKE_BUILD_TYPE=RelWithAsserts -DCMAKE_CXX_COMPILER=clang++-14 -DCANDELA_FUZZ=ON -DCANDELA_TESTS=OFF -DCANDELA_BENCH=OFF -DCANDELA_WERROR=$(WERROR)
 
-fuzz: deps $(BUILD_FUZZ)/build.ninja
+fuzz-deps:
+	@bash scripts/install-deps.sh fuzz
+
+fuzz: fuzz-deps $(BUILD_FUZZ)/build.ninja
 	cmake --build $(BUILD_FUZZ) -j $(JOBS) --target fuzzers
 	bash tests/fuzz/run_fuzzers.sh $(BUILD_FUZZ) $(FUZZ_SECONDS) $(JOBS) $(BUILD)
 
@@ -52,3 +55,19 @@ bench: build
 
 clean:
 	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_FUZZ)
+
+# Developer and CI checks: formatting (.clang-format), and the build configurations other than
+# the test and sanitizer builds (GCC and Clang, Release by default; CONFIGS="gcc-debug ...").
+.PHONY: dev-deps format format-check build-matrix
+dev-deps:
+	@bash scripts/install-deps.sh dev
+
+format: dev-deps
+	@bash scripts/check-format.sh --fix
+
+format-check: dev-deps
+	@bash scripts/check-format.sh
+
+CONFIGS ?= gcc-release clang-release
+build-matrix: dev-deps
+	bash scripts/build-matrix.sh $(CONFIGS)
