@@ -3,12 +3,13 @@
 // table of the IEC 61966-2-1 transfer function (core/srgb.h) when srgb is set, 16-bit ones
 // through the formula; alpha is always linear. Rows are flipped from the file's top-to-bottom
 // order to the bottom-to-top order of scene/texture.h, then the mip chain is box-filtered.
-// The checks before decoding are in check_declared_size.
+// The checks before decoding are in check_declared_size (and check_png_chunks).
 #include "io/texture_file.h"
 
 #include <stb_image.h>
 
 #include <array>
+#include <cctype>
 #include <climits>
 #include <cstring>
 #include <vector>
@@ -21,6 +22,33 @@ namespace {
 
 // Deflate's largest expansion: 258 bytes from about 2 bits, so at most 1032 bytes out per byte in.
 constexpr uint64_t kDeflateMaxRatio = 1032;
+
+// A PNG's chunks, walked before stb_image sees them: each chunk's length (its 4-byte big-endian
+// prefix) must fit in the bytes that follow, or stb_image would allocate what a corrupt IDAT
+// declares (up to 2 GiB) before finding that the data is not there. Stops at IEND.
+Status check_png_chunks(const uint8_t* data, size_t size, const std::string& name) {
+  size_t at = 8;  // after the signature
+  while (at < size) {
+    if (size - at < 12)
+      return Error{
+          name, 0,
+          "PNG is cut short inside the chunk at byte " + std::to_string(at) + " (truncated?)"};
+    const uint64_t length = (uint64_t(data[at]) << 24) | (uint64_t(data[at + 1]) << 16) |
+                            (uint64_t(data[at + 2]) << 8) | uint64_t(data[at + 3]);
+    const std::string type(reinterpret_cast<const char*>(data + at + 4), 4);
+    if (length > size - at - 12) {
+      std::string shown;
+      for (char c : type) shown += std::isalnum(static_cast<unsigned char>(c)) ? c : '?';
+      return Error{name, 0,
+                   "PNG chunk " + shown + " at byte " + std::to_string(at) + " declares " +
+                       std::to_string(length) + " bytes; only " + std::to_string(size - at - 12) +
+                       " follow (truncated or corrupt)"};
+    }
+    at += 12 + size_t(length);
+    if (type == "IEND") break;
+  }
+  return {};
+}
 
 // The header's size against the limit, the data present and the budget, before decoding.
 Status check_declared_size(const uint8_t* data, size_t size, const std::string& name, int w, int h,
@@ -37,6 +65,7 @@ Status check_declared_size(const uint8_t* data, size_t size, const std::string& 
   if (size >= 8 && std::memcmp(data, "\x89PNG\r\n\x1a\n", 8) == 0) {
     format = "PNG";
     least = pixels * uint64_t(n) * (is16 ? 2 : 1) / kDeflateMaxRatio;
+    if (auto ok = check_png_chunks(data, size, name); !ok) return ok;
   } else if (size >= 2 && data[0] == 0xFF && data[1] == 0xD8) {
     format = "JPEG";
     least = (uint64_t(w + 7) / 8) * (uint64_t(h + 7) / 8) / 8;

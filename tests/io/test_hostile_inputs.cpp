@@ -148,6 +148,37 @@ TEST(HostileInput, TextureHeadersAreCheckedAgainstDataAndLimits) {
   EXPECT_TRUE(load_texture(zeros, true, &enough));
 }
 
+// A PNG whose IDAT chunk declares 939 MB in a file of a few KiB: stb_image would allocate the
+// declared length before reading it (found by fuzz_glb, input in tests/fuzz/regressions/glb/:
+// 22 s and 1 GiB under ASan for a 4.7 KiB .glb).
+TEST(HostileInput, PngChunkLongerThanTheFileIsRefusedBeforeDecoding) {
+  const fs::path d = fresh_dir("png_chunk");
+  const std::string good = (d / "good.png").string();
+  ASSERT_TRUE(write_png16(good, 4, 4, std::vector<uint16_t>(16, 1000)));
+  std::ifstream in(good, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_TRUE(load_texture(good, true));
+  const size_t idat = bytes.find("IDAT");
+  ASSERT_NE(idat, std::string::npos);
+  const size_t at = idat - 4;  // the chunk starts with its length
+  const std::string follow = std::to_string(bytes.size() - at - 12);
+  bytes[at] = '\x38', bytes[at + 1] = '\x00', bytes[at + 2] = '\x00', bytes[at + 3] = '\x8b';
+  const fs::path lying = write(d / "lying.png", bytes);
+  auto tex = load_texture(lying.string(), true);
+  ASSERT_FALSE(tex);
+  EXPECT_EQ(tex.error().file, lying.string());
+  EXPECT_TRUE(has(tex.error().message, "PNG chunk IDAT at byte " + std::to_string(at) +
+                                           " declares 939524235 bytes; only " + follow +
+                                           " follow (truncated or corrupt)"))
+      << tex.error().message;
+  // Cut inside a chunk's 12-byte frame.
+  auto cut = load_texture(write(d / "cut.png", bytes.substr(0, at + 6)).string(), true);
+  ASSERT_FALSE(cut);
+  EXPECT_TRUE(has(cut.error().message, "PNG is cut short inside the chunk at byte " +
+                                           std::to_string(at) + " (truncated?)"))
+      << cut.error().message;
+}
+
 TEST(HostileInput, GltfAccessorCountsAreChargedBeforeAllocation) {
   const fs::path d = fresh_dir("gltf_count");
   // No bufferView: all zeros, of any count the file cares to declare.
