@@ -30,9 +30,10 @@ demo: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# Address and undefined-behaviour sanitizers over the whole test suite.
+# Address and undefined-behaviour sanitizers over the whole test suite. Without MPI: OpenMPI's
+# own allocations at exit read as leaks to LeakSanitizer (the MPI tests run in `make test`).
 $(BUILD_ASAN)/build.ninja: | deps
-	cmake -S . -B $(BUILD_ASAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCANDELA_SANITIZE=ON -DCANDELA_BENCH=OFF -DCANDELA_WERROR=$(WERROR)
+	cmake -S . -B $(BUILD_ASAN) -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCANDELA_SANITIZE=ON -DCANDELA_BENCH=OFF -DCANDELA_MPI=OFF -DCANDELA_WERROR=$(WERROR)
 
 sanitize: deps $(BUILD_ASAN)/build.ninja
 	cmake --build $(BUILD_ASAN) -j $(JOBS)
@@ -41,7 +42,7 @@ sanitize: deps $(BUILD_ASAN)/build.ninja
 # libFuzzer targets of every parser (tests/fuzz), in a clang build of their own, each run for
 # FUZZ_SECONDS; any finding fails. The seed corpora are built at run time (run_fuzzers.sh).
 $(BUILD_FUZZ)/build.ninja: | fuzz-deps
-	cmake -S . -B $(BUILD_FUZZ) -G Ninja -DCMAKE_BUILD_TYPE=RelWithAsserts -DCMAKE_CXX_COMPILER=clang++-14 -DCANDELA_FUZZ=ON -DCANDELA_TESTS=OFF -DCANDELA_BENCH=OFF -DCANDELA_WERROR=$(WERROR)
+	cmake -S . -B $(BUILD_FUZZ) -G Ninja -DCMAKE_BUILD_TYPE=RelWithAsserts -DCMAKE_CXX_COMPILER=clang++-14 -DCANDELA_FUZZ=ON -DCANDELA_TESTS=OFF -DCANDELA_BENCH=OFF -DCANDELA_PYTHON=OFF -DCANDELA_MPI=OFF -DCANDELA_WERROR=$(WERROR)
 
 fuzz-deps:
 	@bash scripts/install-deps.sh fuzz
