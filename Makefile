@@ -4,11 +4,15 @@
 BUILD       ?= build
 BUILD_ASAN  ?= build-asan
 BUILD_RELEASE ?= build-release
+BUILD_FUZZ  ?= build-fuzz
+# make fuzz: seconds each fuzz target runs, or total:N for N seconds of fuzzing in all
+# (.ci/run: total:150, shared by the targets however many cores run them).
+FUZZ_SECONDS ?= 30
 JOBS        ?= $(shell nproc)
 # CI and developers: make test WERROR=ON (warnings are errors); a user's build never is.
 WERROR      ?= OFF
 
-.PHONY: all deps deps-bench build release demo test sanitize bench clean
+.PHONY: all deps deps-bench build release demo test sanitize fuzz-deps fuzz bench clean
 
 all: build
 
@@ -55,8 +59,20 @@ bench: deps-bench $(BUILD_RELEASE)/build.ninja
 	cmake --build $(BUILD_RELEASE) -j $(JOBS)
 	$(BUILD_RELEASE)/candela bench --vs-llvmpipe
 
+# libFuzzer targets of every parser (tests/fuzz), in a clang build of their own, each run for
+# FUZZ_SECONDS; any finding fails. The seed corpora are built at run time (run_fuzzers.sh).
+$(BUILD_FUZZ)/build.ninja: | fuzz-deps
+	cmake -S . -B $(BUILD_FUZZ) -G Ninja -DCMAKE_BUILD_TYPE=RelWithAsserts -DCMAKE_CXX_COMPILER=clang++-14 -DCANDELA_FUZZ=ON -DCANDELA_TESTS=OFF -DCANDELA_BENCH=OFF -DCANDELA_PYTHON=OFF -DCANDELA_MPI=OFF -DCANDELA_WERROR=$(WERROR)
+
+fuzz-deps:
+	@bash scripts/install-deps.sh fuzz
+
+fuzz: fuzz-deps $(BUILD_FUZZ)/build.ninja
+	cmake --build $(BUILD_FUZZ) -j $(JOBS) --target fuzzers
+	bash tests/fuzz/run_fuzzers.sh $(BUILD_FUZZ) $(FUZZ_SECONDS) $(JOBS) $(BUILD)
+
 clean:
-	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_RELEASE)
+	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_RELEASE) $(BUILD_FUZZ)
 
 # Developer and CI checks: formatting (.clang-format), and the build configurations other than
 # the test and sanitizer builds (GCC and Clang, Release by default; CONFIGS="gcc-debug ...").

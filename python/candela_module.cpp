@@ -506,10 +506,19 @@ PYBIND11_MODULE(_candela, m) {
         return srgb8_array(to_srgb8(*h.frame), h.frame->width, h.frame->height);
       });
 
+  py::class_<LoadLimits>(m, "LoadLimits")
+      .def(kwargs_init<LoadLimits>())
+      .def_readwrite("max_file_bytes", &LoadLimits::max_file_bytes)
+      .def_readwrite("max_memory_bytes", &LoadLimits::max_memory_bytes)
+      .def_readwrite("max_instances", &LoadLimits::max_instances)
+      .def_readwrite("max_triangles", &LoadLimits::max_triangles)
+      .def_readwrite("max_texture_size", &LoadLimits::max_texture_size);
   py::class_<LoadOptions>(m, "LoadOptions")
       .def(kwargs_init<LoadOptions>())
       .def_readwrite("camera", &LoadOptions::camera)
-      .def_readwrite("allow_outside_paths", &LoadOptions::allow_outside_paths);
+      .def_readwrite("allow_outside_paths", &LoadOptions::allow_outside_paths)
+      .def_readwrite("strict", &LoadOptions::strict)
+      .def_readwrite("limits", &LoadOptions::limits);
   py::class_<Scene>(m, "Scene")
       .def(py::init<>())
       .def_static("load", &Scene::load, py::arg("path"), py::arg("options") = LoadOptions{})
@@ -592,7 +601,9 @@ PYBIND11_MODULE(_candela, m) {
       .def("info", &Scene::info)
       .def("render", &render_scene, py::arg("options"), py::arg("progress") = py::none());
 
-  m.def("load_views", &load_views, py::arg("path"), py::arg("aspect") = 4.0f / 3.0f);
+  m.def(
+      "load_views", [](const std::string& path, float aspect) { return load_views(path, aspect); },
+      py::arg("path"), py::arg("aspect") = 4.0f / 3.0f);
   m.def(
       "to_srgb8",
       [](const py::object& color, float exposure, ToneCurve curve, Dither dither) {

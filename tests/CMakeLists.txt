@@ -41,6 +41,9 @@ candela_test(trace candela_trace candela_io candela_raster candela_light)
 candela_test(light candela_light candela_io)
 candela_test(io candela_io candela_raster candela_light)
 candela_test(cli candela_io candela_raster)
+# The fuzz targets' entry points and their regression inputs (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)
+set(CANDELA_LAYERS_TESTS "${CANDELA_LAYERS_TESTS}tests/fuzz io draw2d\n")
 # render: the public API (linked as objects, so the internals are at hand as oracles).
 candela_test(render candela_render candela_raster candela_light candela_io)
 candela_test(parallel candela_parallel)

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "cli_options.h"
+#include "limit_options.h"
 
 namespace candela::app {
 
@@ -21,6 +22,7 @@ CLI::App* add_draw_command(CLI::App& app, DrawCommand& c) {
   cmd->add_option("--background", c.background,
                   "background colour, e.g. white or #rrggbb (default: transparent)");
   cmd->add_flag("--stats", c.stats, "print counts and timings");
+  add_memory_option(*cmd, c.limits);
   return cmd;
 }
 
@@ -29,6 +31,15 @@ int run_draw(const DrawCommand& c) {
   o.width = c.width, o.height = c.height;
   o.antialias = !c.aliased;
   o.background = c.background;
+  o.max_memory_bytes = c.limits.max_memory_bytes;
+  // A colour value, never markup: anything else is a usage error before the drawing is read.
+  if (!c.background.empty() && !is_svg_color(c.background)) {
+    std::fprintf(stderr,
+                 "candela: --background: cannot read colour '%s' (#rgb, #rrggbb, rgb(r, g, b) "
+                 "or a colour name)\n",
+                 c.background.c_str());
+    return 2;
+  }
   try {
     const DrawingImage d = draw_svg(c.input, o);
     for (const std::string& w : d.warnings)

@@ -3,6 +3,8 @@
 // status: 0 success, 1 bad input (the message names the file and the problem),
 // 2 usage, as the other subcommands.
 #pragma once
+#include <candela/limits.h>
+
 #include <CLI/CLI.hpp>
 #include <string>
 
@@ -16,6 +18,7 @@ struct DrawCommand {
   bool aliased = false;    // the scanline fill instead of area coverage
   std::string background;  // a colour (SVG syntax); empty: transparent
   bool stats = false;
+  LoadLimits limits;  // --max-memory
 };
 
 // Adds the `draw` subcommand bound to c and returns it (the caller checks

@@ -16,7 +16,7 @@ CLI::App* add_info_command(CLI::App& app, InfoCommand& c) {
   cmd->add_option("file", c.path, "scene file or model")->required();
   cmd->add_option("--camera", c.camera, "glTF: the camera to describe, by name or index");
   cmd->add_flag("--allow-outside-paths", c.allow_outside_paths,
-                "glTF: allow buffer/image URIs outside the file's folder");
+                "allow files the scene or model refers to outside its folder");
   return cmd;
 }
 

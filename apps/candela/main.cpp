@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstring>
+#include <new>
 #include <string>
 
 #include "bench_command.h"
@@ -86,8 +87,17 @@ int main(int argc, char** argv) {
     const int code = cli.exit(e);
     return code == 0 ? 0 : 2;
   }
-  if (render_cmd->parsed()) return run_render(render);
-  if (info_cmd->parsed()) return run_info(info);
-  if (draw_cmd->parsed()) return run_draw(draw);
+  // The loaders refuse what would not fit their memory budget before allocating it; this is
+  // the last resort for an allocation that fails anyway (the machine has less memory than the
+  // budget): a message and exit 1, never an uncaught std::bad_alloc.
+  try {
+    if (render_cmd->parsed()) return run_render(render);
+    if (info_cmd->parsed()) return run_info(info);
+    if (draw_cmd->parsed()) return run_draw(draw);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr,
+                 "candela: out of memory (lower --max-memory below what this machine has)\n");
+    return 1;
+  }
   return run_bench_program(argv[0], bench->remaining());
 }

@@ -10,6 +10,7 @@
 
 #include "cli_options.h"
 #include "debug_pixel.h"
+#include "limit_options.h"
 #include "render_output.h"
 
 namespace candela::app {
@@ -103,7 +104,28 @@ Scene load_scene(const RenderCommand& c) {
   LoadOptions lo;
   lo.camera = c.camera;
   lo.allow_outside_paths = c.allow_outside_paths;
-  return Scene::load(c.scene_path, lo);
+  lo.strict = c.strict;
+  lo.limits = c.limits;
+  // Long loads say where they are (on a terminal, once they have taken half a second).
+  bool shown = false;
+  const auto start = std::chrono::steady_clock::now();
+  if (isatty(2))
+    lo.progress = [&](const std::string& file, const std::string& stage, uint64_t done,
+                      uint64_t total) {
+      if (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(500)) return true;
+      std::fprintf(stderr, "\rload: %s: %s (%llu of %llu)\033[K", file.c_str(), stage.c_str(),
+                   static_cast<unsigned long long>(done), static_cast<unsigned long long>(total));
+      shown = true;
+      return true;
+    };
+  try {
+    Scene s = Scene::load(c.scene_path, lo);
+    if (shown) std::fprintf(stderr, "\r\033[K");
+    return s;
+  } catch (...) {
+    if (shown) std::fprintf(stderr, "\r\033[K");
+    throw;
+  }
 }
 
 std::vector<std::optional<Camera>> load_cameras(const RenderCommand& c, const SceneInfo& info) {
@@ -112,7 +134,12 @@ std::vector<std::optional<Camera>> load_cameras(const RenderCommand& c, const Sc
   const RenderOptions& o = c.options;
   const int w = o.width > 0 ? o.width : info.width, h = o.height > 0 ? o.height : info.height;
   cameras.clear();
-  for (const Camera& cam : load_views(c.views_path, float(w) / float(h))) cameras.push_back(cam);
+  std::vector<std::string> warnings;
+  const std::vector<Camera> views =
+      load_views(c.views_path, float(w) / float(h), c.limits, &warnings);
+  for (const std::string& warning : warnings)
+    std::fprintf(stderr, "candela: warning: %s\n", warning.c_str());
+  for (const Camera& cam : views) cameras.push_back(cam);
   return cameras;
 }
 
@@ -151,7 +178,9 @@ CLI::App* add_render_command(CLI::App& app, RenderCommand& c) {
                 "\"Views\"): OUT_000.png, OUT_001.png, ...");
   r->add_option("--camera", c.camera, "glTF: the camera to use, by name or index");
   r->add_flag("--allow-outside-paths", c.allow_outside_paths,
-              "glTF: allow buffer/image URIs outside the file's folder");
+              "allow files a scene or model refers to (meshes, maps, MTL, textures, glTF "
+              "buffers and images) outside its folder");
+  add_scene_limit_options(*r, c.limits, c.strict);
   r->add_flag("--stats", c.stats, "print what every stage did and how long it took");
   r->add_option("--debug-pixel", c.debug_pixel,
                 "replay pixel x,y (column, row from the top) through the renderer and print what "
@@ -252,7 +281,8 @@ int run_render(RenderCommand c) {
       const std::string out = c.output;
       const double every = c.write_every_s;
       o.preview_interval_s = std::min(0.5, every);
-      o.preview = [&, out, every](const Frame& preview) {
+      // The clocks by value: this block's locals are gone when the render calls back.
+      o.preview = [since_write, start, out, every](const Frame& preview) mutable {
         const auto now = std::chrono::steady_clock::now();
         std::fprintf(stderr, "\r%s: %u spp, %.1f s", renderer_name(preview.renderer),
                      preview.stats.spp, std::chrono::duration<double>(now - start).count());
@@ -264,32 +294,53 @@ int run_render(RenderCommand c) {
       o.progress = nullptr;
     }
 
+    // One view failing does not cost the others: each finished view's files are written (each
+    // atomically), the failure is reported naming the view, and the exit status says so.
     std::vector<double> view_ms;
+    std::vector<size_t> failed;
     for (size_t v = 0; v < cameras.size(); ++v) {
       o.camera = cameras[v];
-      Frame frame;
       try {
-        frame = render(scene, o);
+        Frame frame;
+        try {
+          frame = render(scene, o);
+        } catch (const Cancelled&) {
+          throw;
+        } catch (const Exception& e) {  // name the scene, as its loading errors do
+          if (!e.file().empty()) throw;
+          throw Exception(c.scene_path.empty() ? "built-in demo" : c.scene_path, 0, e.message());
+        }
+        printer.finish();
+        if (o.time_budget_s > 0) std::fprintf(stderr, "\n");
+        view_ms.push_back(frame.stats.ms_total);
+        write_outputs(frame, c, aovs, v, cameras.size());
+        if (c.stats) {
+          print_load(info);
+          print_load_stats(info.load);
+          std::fputs(frame.stats.report.c_str(), stderr);
+        }
       } catch (const Cancelled&) {
         throw;
-      } catch (const Exception& e) {  // name the scene, as its loading errors do
-        if (!e.file().empty()) throw;
-        throw Exception(c.scene_path.empty() ? "built-in demo" : c.scene_path, 0, e.message());
-      }
-      printer.finish();
-      if (o.time_budget_s > 0) std::fprintf(stderr, "\n");
-      view_ms.push_back(frame.stats.ms_total);
-      write_outputs(frame, c, aovs, v, cameras.size());
-      if (c.stats) {
-        print_load(info);
-        std::fputs(frame.stats.report.c_str(), stderr);
+      } catch (const Exception& e) {
+        printer.finish();
+        if (cameras.size() == 1) throw;
+        std::fprintf(stderr, "candela: view %zu of %s failed: %s\n", v, c.views_path.c_str(),
+                     e.what());
+        failed.push_back(v);
       }
     }
     if (cameras.size() > 1) {
       double total = 0;
       for (double ms : view_ms) total += ms;
-      std::fprintf(stderr, "views: %zu rendered, %.2f ms per view on average\n", cameras.size(),
-                   total / double(cameras.size()));
+      std::fprintf(stderr, "views: %zu rendered, %.2f ms per view on average\n", view_ms.size(),
+                   view_ms.empty() ? 0.0 : total / double(view_ms.size()));
+    }
+    if (!failed.empty()) {
+      std::string list;
+      for (size_t v : failed) list += (list.empty() ? "" : ", ") + std::to_string(v);
+      std::fprintf(stderr, "candela: %zu of %zu views failed (%s); the others were written\n",
+                   failed.size(), cameras.size(), list.c_str());
+      return 1;
     }
   } catch (const Exception& e) {
     return fail(e);

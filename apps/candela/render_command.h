@@ -25,6 +25,8 @@ struct RenderCommand {
   std::string views_path;
   std::string camera;  // glTF camera by name or index
   bool allow_outside_paths = false;
+  bool strict = false;
+  LoadLimits limits;  // --max-memory, --max-instances, --max-triangles
   bool stats = false;
   std::string time_budget;    // --time ("30s")
   double write_every_s = 10;  // progressive: image writes this often

@@ -14,6 +14,7 @@
 #include <candela/frame.h>
 #include <candela/image_io.h>
 #include <candela/light.h>
+#include <candela/limits.h>
 #include <candela/material.h>
 #include <candela/mesh.h>
 #include <candela/progress.h>

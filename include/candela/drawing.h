@@ -2,6 +2,7 @@
 // anti-aliasing (or aliased, the top-left fill rule) to 8-bit RGBA, straight alpha, sRGB.
 #pragma once
 #include <candela/export.h>
+#include <candela/limits.h>
 
 #include <cstdint>
 #include <string>
@@ -13,6 +14,9 @@ struct DrawOptions {
   int width = 0, height = 0;  // 0: the drawing's size; one given, the other keeps its aspect
   bool antialias = true;
   std::string background{};  // an SVG colour ("white", "#rrggbb"); "": transparent
+  // The memory the document and the canvas may take (docs/limits.md), refused before it is
+  // allocated.
+  uint64_t max_memory_bytes = LoadLimits{}.max_memory_bytes;
 };
 
 struct DrawingImage {
@@ -21,6 +25,10 @@ struct DrawingImage {
   std::vector<std::string> warnings{};
   std::string report{};  // counts and timings, as `candela draw --stats` prints them
 };
+
+// Whether text is an SVG colour draw_svg takes as a background (#rgb, #rrggbb, rgb(r, g, b),
+// a colour name).
+CANDELA_API bool is_svg_color(const std::string& text);
 
 CANDELA_API DrawingImage draw_svg(const std::string& path, const DrawOptions& options = {});
 

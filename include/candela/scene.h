@@ -6,11 +6,13 @@
 #include <candela/camera.h>
 #include <candela/export.h>
 #include <candela/light.h>
+#include <candela/limits.h>
 #include <candela/material.h>
 #include <candela/mesh.h>
 #include <candela/texture.h>
 #include <candela/types.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,8 +23,17 @@ struct LoadOptions {
   // glTF: the camera by name or index ("": the first one a node uses; none in the file: a
   // camera framing the scene).
   std::string camera{};
-  // glTF: allow buffer and image URIs outside the file's folder.
+  // Files a scene or model refers to (a JSON scene's meshes and maps, OBJ mtllib and map_Kd,
+  // glTF buffers and images) may lie outside the referring file's folder.
   bool allow_outside_paths = false;
+  // A model that draws nothing, or that drops faces, is an error instead of a warning.
+  bool strict = false;
+  LoadLimits limits{};
+  // Called now and then during a load (the file, the stage, done of total units of it);
+  // returning false cancels the load, which then throws "load cancelled".
+  std::function<bool(const std::string& file, const std::string& stage, uint64_t done,
+                     uint64_t total)>
+      progress{};
 };
 
 struct ObjectInfo {
@@ -48,6 +59,7 @@ struct SceneInfo {
   Float3 bounds_min{0, 0, 0}, bounds_max{0, 0, 0};  // world bounds of every drawn mesh
   bool bounds_empty = true;
   size_t faces_dropped = 0;             // faces with bad indices dropped on load
+  LoadReport load{};                    // what loading dropped, expanded and charged
   std::vector<std::string> warnings{};  // what loading noticed (missing MTL, unknown keys, ...)
 };
 
@@ -110,7 +122,10 @@ class CANDELA_API Scene {
 
 // The cameras of a views file (docs/scene-format.md, "Views": {"views": [camera, ...]}, each as
 // a scene file's "camera"). An orthographic camera given by its ortho_height gets the window of
-// that height for images of the given aspect (width / height).
-CANDELA_API std::vector<Camera> load_views(const std::string& path, float aspect = 4.0f / 3.0f);
+// that height for images of the given aspect (width / height). The file is read within limits;
+// warnings (misspelt keys) go to `warnings` when given.
+CANDELA_API std::vector<Camera> load_views(const std::string& path, float aspect = 4.0f / 3.0f,
+                                           const LoadLimits& limits = {},
+                                           std::vector<std::string>* warnings = nullptr);
 
 }  // namespace candela

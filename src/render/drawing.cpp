@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/fixed.h"
+#include "core/limits.h"
 #include "core/timer.h"
 #include "draw2d/render_drawing.h"
 #include "io/svg.h"
@@ -13,38 +15,48 @@
 
 namespace candela {
 
+bool is_svg_color(const std::string& text) {
+  return io::parse_svg_color(text).has_value();
+}
+
 DrawingImage draw_svg(const std::string& path, const DrawOptions& o) {
   Stopwatch total;
   if (o.width < 0 || o.height < 0) api::raise("draw: width and height must not be negative");
   DrawingImage out;
   io::SvgLoadStats load;
-  auto drawing = io::load_svg(path, &load);
+  Limits limits;
+  limits.max_memory_bytes = o.max_memory_bytes;
+  auto drawing = io::load_svg(path, &load, limits);
   out.warnings = load.warnings;
   if (load.warnings_dropped)
     out.warnings.push_back(std::to_string(load.warnings_dropped) + " more warnings");
   if (!drawing) api::raise(drawing.error());
   const double ms_load = total.milliseconds();
   const scene::Drawing& d = *drawing;
+  // Sizes in double, clamped before the conversion to int (beyond kMaxImageSize the canvas
+  // refuses them by name).
+  const auto side = [](double v) {
+    return int(std::clamp(std::ceil(v), 1.0, double(kMaxImageSize) + 1));
+  };
   int w = 0, h = 0;
   if (o.width && o.height)
     w = o.width, h = o.height;
   else if (o.width)
-    w = o.width, h = std::max(1, int(std::lround(o.width * d.height / d.width)));
+    w = o.width, h = side(std::round(o.width * d.height / d.width));
   else if (o.height)
-    h = o.height, w = std::max(1, int(std::lround(o.height * d.width / d.height)));
+    h = o.height, w = side(std::round(o.height * d.width / d.height));
   else
-    w = int(std::ceil(std::min(d.width, 1e9))), h = int(std::ceil(std::min(d.height, 1e9)));
+    w = side(d.width), h = side(d.height);
   draw2d::DrawingRenderOptions ro;
   ro.antialias = o.antialias;
+  ro.max_memory_bytes = o.max_memory_bytes;
   if (!o.background.empty()) {
-    const std::string probe =
-        "<svg xmlns='http://www.w3.org/2000/svg' width='1' height='1'><rect width='1' height='1' "
-        "fill='" +
-        o.background + "'/></svg>";
-    auto bg = io::parse_svg(probe, "background");
-    if (!bg || bg->items.empty() || !bg->items[0].fill)
-      api::raise("background: cannot read colour '" + o.background + "'");
-    ro.background = *bg->items[0].fill;
+    // Read as a colour value, never spliced into markup.
+    const auto bg = io::parse_svg_color(o.background);
+    if (!bg)
+      api::raise("background: cannot read colour '" + o.background +
+                 "' (#rgb, #rrggbb, rgb(r, g, b) or a colour name)");
+    ro.background = *bg;
   }
   draw2d::DrawingRenderStats rs;
   Stopwatch render_time;

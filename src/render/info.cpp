@@ -47,6 +47,7 @@ SceneInfo Scene::info() const {
   if (!world.empty())
     info.bounds_min = api::to_public(world.lo), info.bounds_max = api::to_public(world.hi);
   info.faces_dropped = impl_->faces_dropped;
+  info.load = impl_->load;
   info.warnings = impl_->warnings;
   return info;
 }

@@ -6,10 +6,12 @@
 #include <cmath>
 
 #include "core/fixed.h"
+#include "core/timer.h"
 #include "io/scene_file.h"
 #include "io/views_file.h"
 #include "render/convert.h"
 #include "render/errors.h"
+#include "render/limits_convert.h"
 #include "render/scene_impl.h"
 #include "scene/camera.h"
 #include "scene/demo.h"
@@ -43,13 +45,28 @@ Scene Scene::load(const std::string& path, const LoadOptions& options) {
   io::LoadOptions lo;
   lo.camera = options.camera;
   lo.allow_outside_paths = options.allow_outside_paths;
+  lo.strict = options.strict;
+  lo.limits = api::to_internal(options.limits);
+  if (options.progress)
+    lo.progress = [&options](const std::string& file, const char* stage, uint64_t done,
+                             uint64_t total) { return options.progress(file, stage, done, total); };
   io::LoadStats stats;
+  Stopwatch load_time;
   auto loaded = io::load_scene_file(path, lo, &stats);
   if (!loaded) raise(loaded.error());
   Scene s;
   s.impl_->scene = std::move(loaded).value();
   s.impl_->warnings = std::move(stats.warnings);
   s.impl_->faces_dropped = stats.faces_dropped;
+  LoadReport& r = s.impl_->load;
+  r.faces_bad_index = stats.faces_bad_index;
+  r.faces_too_few_corners = stats.faces_too_few_corners;
+  r.faces_too_many_corners = stats.faces_too_many_corners;
+  r.points_lines_dropped = stats.points_lines_dropped;
+  r.instances = stats.instances;
+  r.instanced_triangles = stats.instanced_triangles;
+  r.memory_bytes = stats.memory_bytes;
+  r.ms = load_time.milliseconds();
   if (s.impl_->scene.materials.empty()) s.impl_->scene.materials.push_back(scene::Material{});
   return s;
 }
@@ -239,9 +256,10 @@ void Scene::set_environment_map(const ImageData& image, float intensity, float r
   mutable_impl().scene.environment_map = std::move(e);
 }
 
-std::vector<Camera> load_views(const std::string& path, float aspect) {
+std::vector<Camera> load_views(const std::string& path, float aspect, const LoadLimits& limits,
+                               std::vector<std::string>* warnings) {
   if (!(aspect > 0) || !std::isfinite(aspect)) raise("load_views: the aspect must be positive");
-  auto views = io::load_views_file(path);
+  auto views = io::load_views_file(path, api::to_internal(limits), warnings);
   if (!views) raise(views.error());
   std::vector<Camera> out;
   for (const scene::Camera& c : *views) out.push_back(api::to_public(c, aspect));

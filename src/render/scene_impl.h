@@ -14,6 +14,7 @@ struct Scene::Impl {
   scene::Scene scene;
   std::vector<std::string> warnings;  // from loading
   size_t faces_dropped = 0;
+  LoadReport load;  // what the load dropped, expanded and charged
 };
 
 }  // namespace candela
