@@ -28,11 +28,10 @@ Color direct_light(const GiScene& g, const trace::SurfacePoint& sp, const Bsdf& 
   const Color f = bsdf_eval(b, wo, ls.wi);
   if (!(max_component(f) > 0)) return {};
   trace::Ray shadow;
-  shadow.o = trace::offset_ray_origin(sp.p, sp.p_error, b.ng, ls.wi);
-  if (std::isfinite(ls.dist)) {
-    shadow.d = ls.point - shadow.o;
-    shadow.t_max = 1 - 1e-4f;  // stop just short of the light's surface
+  if (std::isfinite(ls.dist)) {  // both ends offset by the one rule (ray_offset.h)
+    shadow = trace::ray_between(sp.p, sp.p_error, b.ng, ls.point, ls.normal);
   } else {
+    shadow.o = trace::offset_ray_origin(sp.p, sp.p_error, b.ng, ls.wi);
     shadow.d = ls.wi;
   }
   ++counts.shadow;

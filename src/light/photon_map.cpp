@@ -25,7 +25,7 @@ void trace_photons(const GiScene& g, const PhotonSettings& ps, uint32_t map_id, 
     Color power = e.power * inv_n;
     if (!(max_component(power) > 0)) continue;
     trace::Ray ray;
-    ray.o = e.p + e.n * (1e-5f * std::max(1.0f, length(e.p)));
+    ray.o = trace::offset_ray_origin(e.p, e.n, e.d);
     ray.d = e.d;
     bool specular_only = true;
     for (int bounce = 0; bounce < ps.max_bounces; ++bounce) {

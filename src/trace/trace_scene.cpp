@@ -251,6 +251,12 @@ SurfacePoint surface_point(const TraceScene& s, const Ray& ray, const SceneHit& 
     const Vec3 p0 = m.positions[idx[0]], p1 = m.positions[idx[1]], p2 = m.positions[idx[2]];
     p_obj = p0 * hit.b0 + p1 * hit.b1 + p2 * hit.b2;
     err_obj = (abs(p0 * hit.b0) + abs(p1 * hit.b1) + abs(p2 * hit.b2)) * gamma(7);
+    // The watertight test accepts any computed t > 0, and its t rounds by about gamma(32) of
+    // the vertices' distance from the origin: a ray leaving the triangle must start further
+    // off it than that, on every axis (the edge may lie on a coordinate plane).
+    const Vec3 reach = max(abs(p0 - p_obj), max(abs(p1 - p_obj), abs(p2 - p_obj)));
+    const float test_error = gamma(32) * max_component(reach);
+    err_obj = max(err_obj, Vec3{test_error, test_error, test_error});
     ng_obj = cross(p1 - p0, p2 - p0);
     ns_obj = ng_obj;
     if (m.normals.size() == m.positions.size()) {
@@ -278,6 +284,9 @@ SurfacePoint surface_point(const TraceScene& s, const Ray& ray, const SceneHit& 
   }
   sp.p_object = p_obj;
   sp.p = transform_point(ti.world_from_object, p_obj);
+  // A ray leaving from near sp.p is intersected in object space: its origin's rounding on the
+  // way back (object_from_world) counts as error of this point too.
+  err_obj += transform_point_error(ti.object_from_world, sp.p, Vec3{});
   sp.p_error = transform_point_error(ti.world_from_object, p_obj, err_obj);
   sp.ng = normalize(transform_vector(ti.normal_from_object, ng_obj));
   sp.ns = normalize(transform_vector(ti.normal_from_object, ns_obj));

@@ -101,7 +101,38 @@ TEST(RayOffset, OriginLeavesTheErrorBoxOnTheSideOfTheNewDirection) {
   EXPECT_GT(up.z, 3 + 1e-6f);
   EXPECT_LT(down.z, 3 - 1e-6f);
   EXPECT_EQ(up.x, 1.0f);
-  EXPECT_EQ(offset_ray_origin(p, {}, n, {0, 0, 1}).z, 3.0f);  // an exact point stays put
+  // A point with a zero bound still moves, by the floor relative to its largest coordinate
+  // (before the floor it stayed put, and a ray from a surface in a coordinate plane could hit
+  // that surface again), and by no more than the floor plus rounding.
+  const float lifted = offset_ray_origin(p, {}, n, {0, 0, 1}).z;
+  EXPECT_GT(lifted, 3 + 3 * kOffsetFloor * 0.99f);
+  EXPECT_LT(lifted, 3 + 3 * kOffsetFloor * 1.5f);
+}
+
+TEST(RayOffset, NeverZeroOnCoordinatePlanesNorAtTheOrigin) {
+  // The floor of y = 0 and the wall of x = 0, exact bounds of 0 on their axes.
+  const Vec3 on_floor = offset_ray_origin({0.3f, 0, 0.2f}, {1e-8f, 0, 1e-8f}, {0, 1, 0}, {0, 1, 0});
+  EXPECT_GT(on_floor.y, 0.3f * kOffsetFloor * 0.99f);
+  EXPECT_EQ(on_floor.x, 0.3f);
+  const Vec3 off_wall = offset_ray_origin({0, 0.5f, 0.5f}, {}, {1, 0, 0}, {-0.1f, 1, 0});
+  EXPECT_LT(off_wall.x, 0.0f);  // to the side the direction leaves through
+  EXPECT_GT(offset_ray_origin({}, {}, {0, 0, 1}, {0, 0, 1}).z, 0.0f);
+  EXPECT_LT(offset_ray_origin({}, {}, {0, 0, 1}, {0, 0, -1}).z, 0.0f);
+  EXPECT_GT(offset_distance({}, {}, {0, 0, 1}), 0.0f);
+  // The larger of the bound and the floor.
+  EXPECT_EQ(offset_distance({1, 2, 3}, {0, 0, 1e-3f}, {0, 0, 1}), 1e-3f);
+  EXPECT_EQ(offset_distance({1, 2, 3}, {}, {0, 0, 1}), 3 * kOffsetFloor);
+}
+
+TEST(RayOffset, RayBetweenTwoPointsStartsAndEndsOffTheirSurfaces) {
+  // From the floor y = 0 to a point on a light in y = 1 facing down.
+  const Ray r = ray_between({0.25f, 0, 0.5f}, {}, {0, 1, 0}, {0.25f, 1, 0.5f}, {0, -1, 0});
+  EXPECT_GT(r.o.y, 0.0f);
+  const Vec3 end = r.o + r.d * r.t_max;
+  EXPECT_LT(end.y, 1.0f);
+  EXPECT_GT(end.y, 0.999f);
+  EXPECT_LT(r.t_max, 1.0f);
+  EXPECT_EQ(r.t_max, 1 - kSegmentMargin);
 }
 
 TEST(Sampling, OneSampleIsThePixelCentreAndStrataAreCovered) {
