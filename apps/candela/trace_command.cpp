@@ -77,13 +77,13 @@ void add_trace_options(CLI::App& r, TraceOptions& o) {
       ->check(CLI::PositiveNumber);
   r.add_option("--hemicube", o.hemicube_res, "radiosity: hemicube face resolution in pixels (even)")
       ->check(CLI::Range(2, 4096));
-  r.add_option("--unshot", o.radiosity_threshold,
-               "radiosity: stop when the unshot power is below this fraction of the emitted power")
+  r.add_option(
+       "--unshot", o.radiosity_threshold,
+       "radiosity: stop when the unshot power is at most this fraction of the emitted power "
+       "(default 0.01; --stats prints the fraction reached)")
       ->check(CLI::Range(0.0f, 1.0f));
   r.add_option("--max-shots", o.max_shots,
                "radiosity: at most this many shots (0: 50 x the patch count)");
-  r.add_flag("--radiosity-ambient", o.radiosity_ambient,
-             "radiosity: add the ambient term (unshot energy) for display");
   r.add_option("--save-radiosity", o.save_radiosity,
                "radiosity: write the solution (patch geometry + radiance per vertex)");
   r.add_option("--load-radiosity", o.load_radiosity,
@@ -306,7 +306,6 @@ int run_radiosity(const scene::Scene& scene, const TraceOptions& o, const std::s
     rs.hemicube_res = o.hemicube_res;
     rs.threshold = o.radiosity_threshold;
     rs.max_shots = o.max_shots;
-    rs.ambient = o.radiosity_ambient;
     rs.threads = threads;
     auto r = light::solve_radiosity(scene, rs, &st);
     if (!r) return fail(r.error());
@@ -336,12 +335,11 @@ int run_radiosity(const scene::Scene& scene, const TraceOptions& o, const std::s
           "radiosity: %zu patches (max area %g), %zu surfaces, %zu vertices   subdivide %.2f ms\n"
           "solve:     %zu shots in %.2f ms: form factors %.2f ms, shooting %.2f ms\n"
           "hemicube:  %d px, %zu faces rendered (top %dx%d, sides %dx%d), %.3g fragments\n"
-          "unshot:    %.4g of the emitted power (threshold %g)   ambient %.4g %.4g %.4g\n",
+          "unshot:    %.4g of the emitted power (threshold %g)\n",
           st.patches, o.patch_area, st.surfaces, st.vertices, st.ms_subdivide, st.shots,
           st.ms_solve, st.ms_form_factors, st.ms_shoot, st.hemicube_res, st.hemicube_renders,
           st.hemicube_res, st.hemicube_res, st.hemicube_res, st.hemicube_res / 2,
-          double(st.hemicube_fragments), st.unshot_fraction(), o.radiosity_threshold, st.ambient.x,
-          st.ambient.y, st.ambient.z);
+          double(st.hemicube_fragments), st.unshot_fraction(), o.radiosity_threshold);
     std::fprintf(stderr, "display:   %dx%d Gouraud in %.2f ms\n", width, height, ms_draw);
   }
   return 0;

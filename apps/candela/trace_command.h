@@ -34,16 +34,15 @@ struct TraceOptions {
   // Radiosity (--renderer radiosity; docs/global-illumination.md).
   float patch_area = 0.0005f;         // --patch-area: maximum patch area, world units^2
   int hemicube_res = 128;             // --hemicube: pixels along a full hemicube face
-  float radiosity_threshold = 0.05f;  // --unshot: stop below this fraction of the emitted power
+  float radiosity_threshold = 0.01f;  // --unshot: stop below this fraction of the emitted power
   size_t max_shots = 0;               // --max-shots (0: 50 x patches)
-  bool radiosity_ambient = false;     // --radiosity-ambient: add the ambient term for display
   std::string save_radiosity, load_radiosity;  // --save-radiosity / --load-radiosity FILE
 };
 
 // Adds --renderer, --spp, --filter, --seed, --max-depth, --min-weight, --accel, --tessellate and
 // the GI options --time, --write-every, --hdr, --exposure, --tonemap, --dither, --photons,
 // --caustic-photons, --k-nearest, --gather, --photon-radius, and radiosity's --patch-area,
-// --hemicube, --unshot, --max-shots, --radiosity-ambient, --save-radiosity, --load-radiosity.
+// --hemicube, --unshot, --max-shots, --save-radiosity, --load-radiosity.
 // Wiring: run_render calls run_trace for every renderer other than "raster".
 void add_trace_options(CLI::App& render_subcommand, TraceOptions& options);
 

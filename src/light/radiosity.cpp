@@ -78,7 +78,7 @@ Result<RadiositySolution> solve_radiosity(const scene::Scene& scene, const Radio
       unshot += p;
       if (p > best_power) best_power = p, best = i;
     }
-    if (!(unshot > st.threshold * stats.emitted_power) || best_power <= 0) break;
+    if (unshot <= st.threshold * stats.emitted_power || best_power <= 0) break;
     stats.ms_shoot += shoot_clock.milliseconds();
     Stopwatch ff_clock;
     hemicube_form_factors(pm, uint32_t(best), *cube, F);
@@ -103,18 +103,7 @@ Result<RadiositySolution> solve_radiosity(const scene::Scene& scene, const Radio
   stats.hemicube_renders = cube->renders;
   stats.hemicube_fragments = cube->fragments;
 
-  std::vector<Color> shown = B;
-  if (st.ambient && pm.total_area > 0) {
-    Color unshot_c;
-    Color rho_mean;
-    for (size_t i = 0; i < n; ++i)
-      unshot_c += dB[i] * pm.patches[i].area,
-          rho_mean += pm.patches[i].reflectance * pm.patches[i].area;
-    rho_mean = rho_mean / float(pm.total_area);
-    for (int c = 0; c < 3; ++c)
-      stats.ambient[c] = float(unshot_c[c] / pm.total_area / (1 - rho_mean[c]));
-    for (size_t i = 0; i < n; ++i) shown[i] += pm.patches[i].reflectance * stats.ambient;
-  }
+  const std::vector<Color>& shown = B;
   stats.ms_solve = solve.milliseconds();
   if (patches_out) {
     patches_out->radiance = shown;

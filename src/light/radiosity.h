@@ -10,9 +10,11 @@
 // Units: everything is radiance (radiosity / pi), so the solution compares directly with the
 // path tracer. Each step shoots the patch with the most unshot power (luminance x area):
 //   dB_j = rho_j dB_i F_ij A_i / A_j,
-// until the unshot power is below threshold x the emitted power (or max_shots). The optional
-// ambient term (section 3 of the 1988 paper) adds rho_i x ambient for display, with
-// ambient = sum(dB_i A_i) / sum(A_i) / (1 - area-weighted mean reflectance).
+// until the unshot power is at most threshold x the emitted power (default 1%: the solution is
+// then missing at most 1% of the power it will ever hold; or max_shots). The 1988 paper's
+// ambient term is not offered: it spreads the unshot power uniformly over the area of a closed
+// environment, so in an open one (the Cornell box) it over-brightened dark faces by up to
+// +114%; stopping on the stated energy error replaces it.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -27,9 +29,8 @@ namespace candela::light {
 struct RadiositySettings {
   float max_patch_area = 0.0005f;  // world units^2; 4360 patches on the Cornell box (metres)
   int hemicube_res = 128;          // pixels along a full hemicube face
-  float threshold = 0.05f;         // stop when unshot power < threshold x emitted power
+  float threshold = 0.01f;         // stop when unshot power <= threshold x emitted power
   size_t max_shots = 0;            // 0: 50 x the patch count
-  bool ambient = false;            // add the ambient term to the displayed radiosity
   int threads = 0;                 // threads for the hemicube faces (0: all cores)
 };
 
@@ -40,12 +41,13 @@ struct RadiosityStats {
   size_t hemicube_renders = 0;    // faces drawn: 5 per shot (one full top, four half sides)
   size_t hemicube_fragments = 0;  // pixel centres covered on those faces
   // ms_solve = ms_form_factors (item buffers + summing F) + ms_shoot (choosing the shooter,
-  // distributing its power) + the ambient term.
+  // distributing its power).
   double ms_subdivide = 0, ms_solve = 0, ms_form_factors = 0, ms_shoot = 0;
   double emitted_power = 0;  // sum of luminance(emission) x area
   double unshot_power = 0;   // what is left when the solve stops
+  // The stated energy error of the solution: the power not yet distributed (it would only add
+  // light), as a fraction of the emitted power.
   double unshot_fraction() const { return emitted_power > 0 ? unshot_power / emitted_power : 0; }
-  Color ambient;
 };
 
 // The saved form (io/radiosity_file.h): one mesh per surface, world space, positions,

@@ -6,8 +6,8 @@
 //   analytic 0.19982 (Howell C-11) and reciprocity A_1 F_12 = A_2 F_21 within 2% [< 0.1 s];
 // - energy: emitted power <= sum B_i A_i <= emitted / (1 - max reflectance) on the Cornell box;
 // - radiosity vs path tracer mean colour of the walls of examples/cornell_diffuse.json (64x64;
-//   path 32 spp; radiosity patch area 0.004 m^2 (~550 patches), 64-pixel hemicube, unshot 5%,
-//   ambient term on): within 12% + 0.01 per channel [~1.5 s];
+//   path 32 spp; radiosity patch area 0.004 m^2 (~550 patches), 64-pixel hemicube, the default
+//   stop at <= 1% of the emitted power unshot): within 12% + 0.01 per channel [~2 s];
 // - save -> load round trip draws bit-identically.
 #include <gtest/gtest.h>
 
@@ -128,9 +128,7 @@ TEST(GiRadiosity, AgreesWithThePathTracerOnTheDiffuseCornellBox) {
   RadiositySettings rs;
   rs.max_patch_area = 0.004f;
   rs.hemicube_res = 64;
-  rs.threshold = 0.05f;
-  rs.ambient = true;
-  RadiosityStats st;
+  RadiosityStats st;  // the default stop: at most 1% of the emitted power unshot
   auto sol = solve_radiosity(*s, rs, &st);
   ASSERT_TRUE(sol.ok()) << sol.error().to_string();
   TraceImage rad;
@@ -161,6 +159,8 @@ TEST(GiRadiosity, AgreesWithThePathTracerOnTheDiffuseCornellBox) {
   }
   std::printf("patches %zu shots %zu solve %.1f ms unshot %.4f\n", st.patches, st.shots,
               st.ms_solve, st.unshot_fraction());
+  EXPECT_LE(st.unshot_fraction(), 0.01);
+  EXPECT_GT(st.unshot_fraction(), 0.0);
 }
 
 TEST(GiRadiosity, SaveLoadRoundTripDrawsIdentically) {
