@@ -35,7 +35,9 @@ void add_trace_options(CLI::App& r, TraceOptions& o) {
   r.add_option("--filter", o.filter, "ray tracer: pixel filter, box or tent")
       ->check(CLI::IsMember({"box", "tent"}));
   r.add_option("--seed", o.seed, "ray tracer: seed of the sample positions");
-  r.add_option("--max-depth", o.max_depth, "ray tracer: recursion depth (default 8)")
+  r.add_option("--max-depth", o.max_depth,
+               "ray tracer: recursion depth (default 8); path/photon: the safety cap on bounces "
+               "of paths and photons (default 64; Russian roulette ends them)")
       ->check(CLI::Range(0, trace::kMaxTraceDepth));
   r.add_option("--min-weight", o.min_weight, "ray tracer: path weight below which recursion stops")
       ->check(CLI::Range(0.0f, 1.0f));
@@ -98,7 +100,7 @@ trace::TraceSettings settings_from(const TraceOptions& o, int threads) {
   s.spp = o.spp;
   s.filter = o.filter == "tent" ? trace::PixelFilter::Tent : trace::PixelFilter::Box;
   s.seed = o.seed;
-  s.max_depth = o.max_depth;
+  if (o.max_depth >= 0) s.max_depth = o.max_depth;
   s.min_weight = o.min_weight;
   s.accel = o.accel == "grid"   ? trace::AccelKind::Grid
             : o.accel == "none" ? trace::AccelKind::None
@@ -144,7 +146,7 @@ light::GiSettings gi_settings_from(const TraceOptions& o, int threads) {
   g.spp = o.spp;
   g.seed = o.seed;
   g.filter = o.filter == "tent" ? trace::PixelFilter::Tent : trace::PixelFilter::Box;
-  g.path.max_depth = o.max_depth == 8 ? 16 : o.max_depth;  // GI default depth 16
+  if (o.max_depth >= 0) g.path.max_depth = g.photon.max_bounces = o.max_depth;
   g.accel = o.accel == "grid"   ? trace::AccelKind::Grid
             : o.accel == "none" ? trace::AccelKind::None
                                 : trace::AccelKind::Bvh;

@@ -17,7 +17,7 @@ struct TraceOptions {
   int spp = 1;
   std::string filter = "box";  // box or tent
   uint64_t seed = 0;
-  int max_depth = 8;
+  int max_depth = -1;  // -1: the renderer's default (Whitted 8, path/photon kGiMaxBounces)
   float min_weight = 1.0f / 256;
   std::string accel = "bvh";  // bvh, grid or none
   bool tessellate = false;

@@ -5,8 +5,10 @@
 // by either strategy is weighted by the power heuristic (Veach and Guibas 1995, "Optimally
 // combining sampling techniques"), so each light path is counted once. Delta lights and delta
 // lobes take their full weight. An escaping ray reads the environment, weighted against the
-// environment's own light sample by the same heuristic. Paths end at max_depth bounces, on
-// escape, or by Russian roulette after rr_depth bounces (survival = max throughput, <= 0.95).
+// environment's own light sample by the same heuristic. Paths end on escape or by Russian
+// roulette after rr_depth bounces (survival = max throughput, up to 1); max_depth is only a
+// safety cap (kGiMaxBounces by default, shared with the photon mapper), high enough that it
+// does not cut light in a bright closed room.
 // Surfaces come from find_surface (surface_shading.h): Mask cut-outs are skipped and a Blend
 // surface is passed with probability 1 - alpha, drawn from the sample's own stream. Textures are
 // filtered at the camera ray's cone while the path has only taken delta bounces, at level 0
@@ -23,22 +25,29 @@
 
 namespace candela::light {
 
-// Russian roulette (Arvo and Kirk 1990): a path survives with probability
-// q = min(0.95, max component of its throughput) and is reweighted by 1/q, so the estimate stays
-// unbiased; the cap keeps a bright path from living forever. False: terminate.
+// Russian roulette (Arvo and Kirk 1990; pbrt-v4): a path survives with probability
+// q = min(1, max component of its throughput) and is reweighted by 1/q, so the estimate stays
+// unbiased. A path still carrying full throughput (white walls) always survives: capping q
+// below 1 would add variance there and end no path that matters; the bounce cap stops it.
+// The random number is drawn either way, so the sample's stream does not depend on q.
+// False: terminate.
 inline bool survive_russian_roulette(Color& beta, SampleRng& rng) {
-  const float q = std::fmin(0.95f, max_component(beta));
+  const float q = std::fmin(1.0f, max_component(beta));
   if (!(rng.next() < q)) return false;
-  beta = beta / q;
+  if (q < 1) beta = beta / q;
   return true;
 }
+
+// The default safety cap on bounces for the path tracer and the photon mapper (both of their
+// paths and photons end by Russian roulette long before it in any scene that absorbs light).
+constexpr int kGiMaxBounces = 64;
 
 }  // namespace candela::light
 
 namespace candela::light {
 
 struct PathSettings {
-  int max_depth = 16;
+  int max_depth = kGiMaxBounces;  // safety cap; Russian roulette ends paths
   int rr_depth = 3;
   bool nee = true;  // false: BSDF sampling alone finds the lights (to measure what NEE buys)
 };

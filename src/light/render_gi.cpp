@@ -61,6 +61,10 @@ Result<std::unique_ptr<GiFrame>> prepare_gi(const scene::Scene& scene, const GiS
   if (settings.path.max_depth < 0 || settings.path.max_depth > trace::kMaxTraceDepth)
     return Error{"", 0,
                  "--max-depth must be between 0 and " + std::to_string(trace::kMaxTraceDepth)};
+  if (settings.photon.max_bounces < 0 || settings.photon.max_bounces > trace::kMaxTraceDepth)
+    return Error{"", 0,
+                 "photon bounces (--max-depth) must be between 0 and " +
+                     std::to_string(trace::kMaxTraceDepth)};
   auto camera = trace::make_camera_rays(scene.camera, width, height);
   if (!camera) return camera.error();
   auto frame = std::make_unique<GiFrame>();

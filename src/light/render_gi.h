@@ -27,7 +27,7 @@ struct PhotonSettings {
   int k_nearest = 100;           // photons per radiance estimate
   float max_radius = 0;          // search radius (0: 5% of the scene's radius)
   int gather_rays = 0;  // final-gather rays per camera sample (0: visualise the global map)
-  int max_bounces = 16;
+  int max_bounces = kGiMaxBounces;  // safety cap; Russian roulette ends photons
 };
 
 struct GiSettings {

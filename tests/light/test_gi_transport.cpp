@@ -3,9 +3,10 @@
 //   y = 0) rendered at the origin and translated by 1, 1e3 and 1e-3 (scene and camera) gives the
 //   same mean luminance per wall within 4 combined standard errors, with the walls as analytic
 //   planes and as triangles, for the path tracer (64x64, 32 spp) and the photon mapper (one
-//   final-gather ray per sample, 8 spp) [~10 s on a loaded machine]. A secondary ray that restarts on its own surface darkens
-//   the green wall by about 12% at the origin and not when translated.
-// - Direct irradiance: with the blocks taken out, a narrow camera inside the box looks at the centre of each wall; with
+//   final-gather ray per sample, 8 spp) [~10 s on a loaded machine]. A secondary ray that restarts
+//   on its own surface darkens the green wall by about 12% at the origin and not when translated.
+// - Direct irradiance: with the blocks taken out, a narrow camera inside the box looks at the
+// centre of each wall; with
 //   direct light only the pixel is rho / pi * Le * E, E the irradiance of the light rectangle by
 //   Lambert's polygon formula (the ceiling sees only the light's back: 0) [< 1 s].
 #include <gtest/gtest.h>
@@ -196,4 +197,85 @@ TEST(GiTransport, DirectIrradianceOnEveryWallMatchesLambertsFormula) {
         }
       }
     }
+}
+
+namespace {
+
+// Inside the closed unit box with every wall emitting Le and reflecting rho (diffuse), the
+// radiance everywhere is Le / (1 - rho): every bounce counts. A hard cap of N bounces gives
+// Le (1 - rho^(N+1)) / (1 - rho) instead (rho = 0.9, N = 16: -16.7%).
+scene::Scene glowing_closed_box(float rho, float le) {
+  scene::Scene s = closed_box();
+  s.materials[0].color = {rho, rho, rho};
+  s.materials[0].emissive = {le, le, le};
+  s.camera.eye = {0.5f, 0.5f, 0.5f};
+  s.camera.target = {0.3f, 0.4f, 1};
+  s.camera.fov_y_deg = 60;
+  return s;
+}
+
+}  // namespace
+
+TEST(GiTransport, BrightClosedBoxKeepsEveryBounceAtTheDefaults) {
+  const scene::Scene s = glowing_closed_box(0.9f, 0.1f);
+  const double expected = 0.1 / (1 - 0.9);
+  GiSettings g;
+  g.spp = 64;
+  const GiMean path = render_mean(s, g, 16, 16);
+  std::printf("closed box rho 0.9: expected %.4f path %.4f +- %.4f\n", expected, path.value,
+              path.stderr_);
+  // The default cap of 64 bounces leaves rho^65 = 0.1% of the light out.
+  EXPECT_NEAR(path.value, expected, 4 * path.stderr_ + 0.002 * expected);
+  EXPECT_LT(path.stderr_, 0.01 * expected);
+  g.method = GiMethod::Photon;
+  g.photon.global_photons = 20000;
+  g.photon.caustic_photons = 0;
+  g.photon.gather_rays = 1;
+  g.spp = 8;
+  const GiMean photon = render_mean(s, g, 8, 8);
+  std::printf("closed box rho 0.9: photon %.4f +- %.4f\n", photon.value, photon.stderr_);
+  EXPECT_NEAR(photon.value, expected, 4 * photon.stderr_ + 0.02 * expected);
+  // A cap that binds loses what the formula says.
+  g.method = GiMethod::Path;
+  g.spp = 64;
+  g.path.max_depth = 4;
+  const double capped_expected = 0.1 * (1 - std::pow(0.9, 5)) / (1 - 0.9);
+  const GiMean capped = render_mean(s, g, 16, 16);
+  std::printf("closed box rho 0.9, 4 bounces: expected %.4f path %.4f +- %.4f\n", capped_expected,
+              capped.value, capped.stderr_);
+  EXPECT_NEAR(capped.value, capped_expected, 4 * capped.stderr_ + 0.002 * capped_expected);
+}
+
+TEST(GiTransport, RouletteSurvivesFullThroughputAndReweightsTheRest) {
+  SampleRng rng = SampleRng::make(1, 2, 3, 4);
+  int survived = 0;
+  for (int i = 0; i < 4000; ++i) {
+    Color full{1, 0.5f, 0.2f};
+    ASSERT_TRUE(survive_russian_roulette(full, rng));
+    ASSERT_EQ(full, (Color{1, 0.5f, 0.2f}));  // q = 1: no reweighting
+    Color half{0.5f, 0.25f, 0};
+    if (survive_russian_roulette(half, rng)) {
+      ++survived;
+      ASSERT_EQ(half, (Color{1, 0.5f, 0}));
+    }
+  }
+  EXPECT_NEAR(survived / 4000.0, 0.5, 4 * std::sqrt(0.25 / 4000));
+}
+
+TEST(GiTransport, BounceCapsOutOfRangeAreErrors) {
+  const scene::Scene s = glowing_closed_box(0.5f, 1);
+  trace::TraceImage img;
+  GiSettings g;
+  g.photon.max_bounces = -1;
+  auto r = render_gi(s, g, 4, 4, img);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().to_string().find("between 0 and 64"), std::string::npos)
+      << r.error().to_string();
+  g.photon.max_bounces = 65;
+  EXPECT_FALSE(render_gi(s, g, 4, 4, img).ok());
+  g.photon.max_bounces = 64;
+  g.path.max_depth = 65;
+  EXPECT_FALSE(render_gi(s, g, 4, 4, img).ok());
+  g.path.max_depth = 64;
+  EXPECT_TRUE(render_gi(s, g, 4, 4, img).ok());
 }
