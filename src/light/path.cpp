@@ -19,8 +19,7 @@ float power_heuristic(float a, float b) {
 }  // namespace
 
 Color direct_light(const GiScene& g, const trace::SurfacePoint& sp, const Bsdf& b, Vec3 wo,
-                   SampleRng& rng, PathCounts& counts, bool mis) {
-  const float u0 = rng.next(), u1 = rng.next(), u2 = rng.next();
+                   float u0, float u1, float u2, PathCounts& counts, bool mis) {
   LightSample ls;
   if (!sample_light(g.lights, sp.p, u0, u1, u2, ls)) return {};
   const float cos_i = dot(ls.wi, b.n);
@@ -41,7 +40,8 @@ Color direct_light(const GiScene& g, const trace::SurfacePoint& sp, const Bsdf& 
 }
 
 Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray ray,
-                    trace::RayCone cone, SampleRng& rng, PathCounts& counts) {
+                    trace::RayCone cone, PathSampler& sampler, PathCounts& counts) {
+  SampleRng& rng = sampler.rng;  // alpha-blended surfaces
   const trace::TraceScene& s = *g.trace;
   Color L, beta{1, 1, 1};
   // The last bounce was a delta lobe (or the camera), or no light is sampled: no MIS on emission.
@@ -76,9 +76,14 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray r
     if (depth >= settings.max_depth) break;
     const Bsdf b = make_bsdf(s.phong[sp.material], sh.spec, sh.base, sp.ng, sh.ns, wo);
     if (b.black()) break;
-    if (settings.nee && b.has_smooth()) L += beta * direct_light(g, sp, b, wo, rng, counts, true);
-    const float ul = rng.next(), u1 = rng.next(), u2 = rng.next();
-    const std::optional<BsdfSample> bs = bsdf_sample(b, wo, ul, u1, u2);
+    // Four stratified pairs per vertex: (light pick, lobe pick), the light point, the BSDF
+    // direction, (roulette, unused); drawn whether or not they are used, so every vertex of
+    // every sample of a pixel reads the same pairs for the same purpose.
+    const Vec2 picks = sampler.next2d(), light_uv = sampler.next2d(), dir_uv = sampler.next2d();
+    const float u_roulette = sampler.next1d();
+    if (settings.nee && b.has_smooth())
+      L += beta * direct_light(g, sp, b, wo, picks.x, light_uv.x, light_uv.y, counts, true);
+    const std::optional<BsdfSample> bs = bsdf_sample(b, wo, picks.y, dir_uv.x, dir_uv.y);
     if (!bs) break;
     beta = beta * bs->weight;
     specular = bs->delta || !settings.nee;
@@ -89,7 +94,7 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray r
     ray.t_max = trace::kInfinity;
     cone = bs->delta ? trace::continue_cone(cone, h.distance) : trace::RayCone{};
     ++counts.bounce;
-    if (depth + 1 >= settings.rr_depth && !survive_russian_roulette(beta, rng)) break;
+    if (depth + 1 >= settings.rr_depth && !survive_russian_roulette(beta, u_roulette)) break;
   }
   if (!is_finite(L)) {
     ++counts.nonfinite;

@@ -19,6 +19,7 @@
 
 #include "core/rng.h"
 #include "light/light_sampler.h"
+#include "light/sobol.h"
 #include "trace/ray_cone.h"
 #include "trace/surface_shading.h"
 #include "trace/trace_scene.h"
@@ -31,11 +32,14 @@ namespace candela::light {
 // below 1 would add variance there and end no path that matters; the bounce cap stops it.
 // The random number is drawn either way, so the sample's stream does not depend on q.
 // False: terminate.
-inline bool survive_russian_roulette(Color& beta, SampleRng& rng) {
+inline bool survive_russian_roulette(Color& beta, float u) {
   const float q = std::fmin(1.0f, max_component(beta));
-  if (!(rng.next() < q)) return false;
+  if (!(u < q)) return false;
   if (q < 1) beta = beta / q;
   return true;
+}
+inline bool survive_russian_roulette(Color& beta, SampleRng& rng) {
+  return survive_russian_roulette(beta, rng.next());
 }
 
 // The default safety cap on bounces for the path tracer and the photon mapper (both of their
@@ -70,14 +74,21 @@ struct GiScene {
   LightSet lights;
 };
 
-// ray.d unit; cone: the camera ray's (ray_cone.h).
+// ray.d unit; cone: the camera ray's (ray_cone.h). Every vertex draws its light sample, BSDF
+// sample and roulette from the sampler's stratified pairs (sobol.h).
 Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray ray,
-                    trace::RayCone cone, SampleRng& rng, PathCounts& counts);
+                    trace::RayCone cone, PathSampler& sampler, PathCounts& counts);
 
 // Direct lighting at a surface by one light sample with MIS against the BSDF (shared with the
 // photon mapper): the NEE term of the path tracer.
 struct Bsdf;
+// u0 picks the light, (u1, u2) the point on it.
 Color direct_light(const GiScene& g, const trace::SurfacePoint& sp, const Bsdf& b, Vec3 wo,
-                   SampleRng& rng, PathCounts& counts, bool mis);
+                   float u0, float u1, float u2, PathCounts& counts, bool mis);
+inline Color direct_light(const GiScene& g, const trace::SurfacePoint& sp, const Bsdf& b, Vec3 wo,
+                          SampleRng& rng, PathCounts& counts, bool mis) {
+  const float u0 = rng.next(), u1 = rng.next(), u2 = rng.next();
+  return direct_light(g, sp, b, wo, u0, u1, u2, counts, mis);
+}
 
 }  // namespace candela::light

@@ -114,7 +114,7 @@ PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t
           Color sum;
           double sum_sq = 0;
           for (uint32_t i = 0; i < count; ++i) {
-            SampleRng rng = SampleRng::make(ux, uy, first + i, settings.seed ^ kPathSalt);
+            PathSampler sampler = PathSampler::make(ux, uy, first + i, settings.seed ^ kPathSalt);
             // Positions from the pixel's scrambled Sobol points, numbered across passes.
             Vec2 off = sobol_pixel_sample(ux, uy, first + i, settings.seed);
             off = settings.filter == trace::PixelFilter::Tent
@@ -125,8 +125,8 @@ PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t
             const trace::RayCone cone = trace::camera_ray_cone(camera_cone, ray);
             const Color c = settings.method == GiMethod::Photon
                                 ? photon_radiance(f.scene, *f.photons, settings.photon,
-                                                  settings.path, ray, cone, rng, counts)
-                                : path_radiance(f.scene, settings.path, ray, cone, rng, counts);
+                                                  settings.path, ray, cone, sampler.rng, counts)
+                                : path_radiance(f.scene, settings.path, ray, cone, sampler, counts);
             sum += c;
             const double l = luminance(c);
             sum_sq += l * l;

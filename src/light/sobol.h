@@ -49,4 +49,43 @@ inline Vec2 sobol_pixel_sample(uint32_t x, uint32_t y, uint32_t sample, uint64_t
   return {float(a >> 8) * 0x1p-24f, float(b >> 8) * 0x1p-24f};
 }
 
+// The random numbers of one path past its pixel position, every dimension stratified (Burley
+// 2020, "shuffled scrambled Sobol"): dimension pair k of sample i is the 2D Sobol point of the
+// index owen_scramble(i, seed_k), Owen-scrambled with seeds of its own. Scrambling the index
+// maps every prefix of 2^m samples onto an aligned block of 2^m Sobol indices, itself a
+// (0, m, 2)-net, so each pair stays stratified for any sample count, progressive passes
+// included, while different pairs see the samples in unrelated orders (no correlation between
+// the light sample, the BSDF sample and the next bounce). A 1D draw takes a pair's first
+// coordinate. Past kStratifiedPairs pairs (deep bounces) the per-sample stream `rng` takes over;
+// it also feeds what wants a plain stream (alpha-blended surfaces). Depends only on (pixel,
+// sample index, seed): bit-identical for any thread count.
+constexpr uint32_t kStratifiedPairs = 64;  // 16 path vertices of 4 pairs (path.cpp)
+
+struct PathSampler {
+  uint64_t key = 0;
+  uint32_t index = 0;
+  uint32_t pair = 0;
+  SampleRng rng{0};
+  static PathSampler make(uint32_t x, uint32_t y, uint32_t sample, uint64_t seed) {
+    PathSampler s;
+    s.key = mix64(mix64(seed ^ 0x9a7b5u) ^ ((uint64_t{y} << 32) | x));
+    s.index = sample;
+    s.rng = SampleRng::make(x, y, sample, seed);
+    return s;
+  }
+  Vec2 next2d() {
+    if (pair >= kStratifiedPairs) {
+      const float u = rng.next();
+      return {u, rng.next()};
+    }
+    const uint64_t h = mix64(key ^ (uint64_t{++pair} * 0x9e3779b97f4a7c15ull));
+    const uint64_t h2 = mix64(h);
+    const uint32_t j = owen_scramble(index, uint32_t(h));
+    const uint32_t a = owen_scramble(reverse_bits(j), uint32_t(h >> 32));
+    const uint32_t b = owen_scramble(sobol_dimension1(j), uint32_t(h2));
+    return {float(a >> 8) * 0x1p-24f, float(b >> 8) * 0x1p-24f};
+  }
+  float next1d() { return next2d().x; }
+};
+
 }  // namespace candela::light
