@@ -1,5 +1,5 @@
 // `candela bench --only radiosity`: the default radiosity solve of examples/cornell_diffuse.json
-// (RadiositySettings defaults: patch area 0.0005 m^2, 128-pixel hemicube, unshot 5%), one run
+// (RadiositySettings defaults: patch area 0.0005 m^2, 128-pixel hemicube, unshot 1%), one run
 // per thread count (a solve takes seconds, so one run is steady enough): solve seconds split
 // into form factors and shooting, patches, shots, hemicube faces drawn.
 #include <cstdio>
