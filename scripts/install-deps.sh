@@ -3,13 +3,19 @@
 # Run as root (or with sudo available). Safe to run again: it does nothing when all are present.
 # Usage: install-deps.sh [group ...]; the base group is always installed. Groups:
 #   dev   clang and clang-format (the Clang builds and the format check of CI)
+#   bench libembree-dev (the ray tracer's benchmark peer; optional)
 set -euo pipefail
 packages=(cmake ninja-build g++ pkg-config libtbb-dev libstb-dev libtinyobjloader-dev
           nlohmann-json3-dev libcli11-dev libpugixml-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libtinygltf-dev libtinyexr-dev zlib1g-dev libhwy-dev python3)
+          libtinygltf-dev libtinyexr-dev zlib1g-dev libhwy-dev python3
+          # the Python module (python/) and its tests
+          python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
+          # rendering across processes (src/distributed, mpirun in the tests); optional
+          libopenmpi-dev openmpi-bin)
 for group in "$@"; do
   case "$group" in
     dev) packages+=(clang clang-format) ;;
+    bench) packages+=(libembree-dev) ;;
     *) echo "install-deps: unknown group $group" >&2; exit 2 ;;
   esac
 done

@@ -33,7 +33,7 @@ Status parse_image(Context& c, const Json& j) {
 Result<std::vector<float>> numbers_at(const Json& v, const std::string& path, size_t rows,
                                       size_t cols) {
   std::vector<float> out;
-  if (!v.is_array() || v.size() != rows)
+  if (!v.is_array() || (rows > 1 && v.size() != rows))
     return fail(path, "expected " + std::to_string(rows) + " rows");
   for (size_t r = 0; r < rows; ++r) {
     const Json& row = rows == 1 ? v : v[r];

@@ -78,7 +78,14 @@ Result<RadiositySolution> solve_radiosity(const scene::Scene& scene, const Radio
       unshot += p;
       if (p > best_power) best_power = p, best = i;
     }
-    if (unshot <= st.threshold * stats.emitted_power || best_power <= 0) break;
+    if (!(unshot > st.threshold * stats.emitted_power) || best_power <= 0) break;
+    // Done: the shot budget, or the unshot power's way from all of the emission down to the
+    // threshold on a log scale (it falls about geometrically with the shots).
+    const double towards = std::log(unshot / stats.emitted_power) / std::log(double(st.threshold));
+    if (!report(st.progress,
+                std::clamp(std::max(double(stats.shots) / double(max_shots), towards), 0.0, 1.0),
+                "radiosity"))
+      return Error{"", 0, "cancelled"};
     stats.ms_shoot += shoot_clock.milliseconds();
     Stopwatch ff_clock;
     hemicube_form_factors(pm, uint32_t(best), *cube, F);
@@ -113,6 +120,7 @@ Result<RadiositySolution> solve_radiosity(const scene::Scene& scene, const Radio
       patches_out->area[i] = pm.patches[i].area, patches_out->emission[i] = pm.patches[i].emission;
   }
   RadiositySolution sol = to_vertices(pm, shown);
+  report(st.progress, 1, "radiosity");
   if (stats_out) *stats_out = stats;
   return sol;
 }

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/progress.h"
 #include "core/result.h"
 #include "scene/scene.h"
 #include "trace/render.h"
@@ -32,6 +33,7 @@ struct RadiositySettings {
   float threshold = 0.01f;         // stop when unshot power <= threshold x emitted power
   size_t max_shots = 0;            // 0: 50 x the patch count
   int threads = 0;                 // threads for the hemicube faces (0: all cores)
+  Progress* progress = nullptr;    // told how far the solve is (shots, unshot power); can cancel
 };
 
 struct RadiosityStats {
