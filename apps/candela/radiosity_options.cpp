@@ -12,12 +12,10 @@ void add_radiosity_options(CLI::App& r, RadiosityOptions& o) {
   add_int(r, "--hemicube", o.hemicube_res, 2, 4096,
           "radiosity: hemicube face resolution in pixels, even (default 128)");
   add_float(r, "--unshot", o.threshold, 0, 1,
-            "radiosity: stop when the unshot power is below this fraction of the emitted power "
-            "(default 0.05)");
+            "radiosity: stop when the unshot power is at most this fraction of the emitted power "
+            "(default 0.01; --stats prints the fraction reached)");
   r.add_option("--max-shots", o.max_shots,
                "radiosity: at most this many shots (0: 50 x the patch count)");
-  r.add_flag("--radiosity-ambient", o.ambient,
-             "radiosity: add the ambient term (unshot energy) for display");
   r.add_option("--save-radiosity", o.save_solution,
                "radiosity: write the solution (patch geometry + radiance per vertex)");
   r.add_option("--load-radiosity", o.load_solution,

@@ -89,7 +89,6 @@ std::string flag_of(const std::string& api) {
       {"radiosity.hemicube_res", "--hemicube"},
       {"radiosity.threshold", "--unshot"},
       {"radiosity.max_shots", "--max-shots"},
-      {"radiosity.ambient", "--radiosity-ambient"},
       {"radiosity.load_solution", "--load-radiosity"},
       {"radiosity.save_solution", "--save-radiosity"}};
   for (const auto& [name, flag] : kFlags)

@@ -13,7 +13,8 @@ void add_trace_options(CLI::App& r, RenderOptions& o) {
            "ray tracers: pixel filter", "box");
   r.add_option("--seed", o.seed, "ray tracers: seed of the sample positions and paths");
   add_int(r, "--max-depth", o.max_depth, 0, 64,
-          "ray tracers: bounces (default 8 whitted, 16 path and photon)");
+          "ray tracers: bounces (default 8 whitted; path and photon: 64, a safety cap, as "
+          "Russian roulette ends paths and photons)");
   add_enum(r, "--accel", t.accel,
            {{"bvh", Accel::Bvh}, {"grid", Accel::Grid}, {"none", Accel::None}},
            "ray tracers: acceleration structure (none: brute force)", "bvh");

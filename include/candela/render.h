@@ -65,9 +65,8 @@ struct PhotonOptions {
 struct RadiosityOptions {
   float max_patch_area = 0.0005f;  // world units^2
   int hemicube_res = 128;
-  float threshold = 0.05f;  // stop below this fraction of the emitted power unshot
+  float threshold = 0.01f;  // stop at or below this fraction of the emitted power unshot
   size_t max_shots = 0;     // 0: 50 x the patch count
-  bool ambient = false;     // add the ambient term (unshot energy) for display
   std::string load_solution{},
       save_solution{};  // files of a solved radiosity (skip / keep the solve)
 };
@@ -82,7 +81,7 @@ struct RenderOptions {
   Antialias antialias = Antialias::None;  // raster (the ray tracers sample with spp)
   std::vector<Aov> aovs{};
   ToneMapping tone{};        // of Frame::to_srgb8 (colour stays linear)
-  int max_depth = -1;        // bounces; -1: 8 (whitted), 16 (path, photon)
+  int max_depth = -1;        // bounces; -1: 8 (whitted), 64 (path, photon: a safety cap)
   double time_budget_s = 0;  // path, photon: > 0 renders passes of spp until it runs out
   ProgressCallback progress{};
   // Path and photon with a time budget: called with the frame so far after a pass, at most

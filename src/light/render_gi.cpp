@@ -60,6 +60,10 @@ Result<std::unique_ptr<GiFrame>> prepare_gi(const scene::Scene& scene, const GiS
   if (settings.path.max_depth < 0 || settings.path.max_depth > trace::kMaxTraceDepth)
     return Error{"", 0,
                  "--max-depth must be between 0 and " + std::to_string(trace::kMaxTraceDepth)};
+  if (settings.photon.max_bounces < 0 || settings.photon.max_bounces > trace::kMaxTraceDepth)
+    return Error{"", 0,
+                 "photon bounces (--max-depth) must be between 0 and " +
+                     std::to_string(trace::kMaxTraceDepth)};
   auto camera =
       trace::make_camera_rays(settings.camera ? *settings.camera : scene.camera, width, height);
   if (!camera) return camera.error();
@@ -87,7 +91,7 @@ Result<std::unique_ptr<GiFrame>> prepare_gi(const scene::Scene& scene, const GiS
 
 Color gi_sample(const GiFrame& f, const GiSettings& settings, const trace::CameraCone& camera_cone,
                 uint32_t x, uint32_t y, uint32_t index, PathCounts& counts) {
-  SampleRng rng = SampleRng::make(x, y, index, settings.seed ^ kPathSalt);
+  PathSampler sampler = PathSampler::make(x, y, index, settings.seed ^ kPathSalt);
   // Positions from the pixel's scrambled Sobol points, numbered across passes.
   Vec2 off = sobol_pixel_sample(x, y, index, settings.seed);
   off = settings.filter == trace::PixelFilter::Tent
@@ -97,9 +101,9 @@ Color gi_sample(const GiFrame& f, const GiSettings& settings, const trace::Camer
                                            static_cast<float>(y) + 0.5f + off.y);
   const trace::RayCone cone = trace::camera_ray_cone(camera_cone, ray);
   return settings.method == GiMethod::Photon
-             ? photon_radiance(f.scene, *f.photons, settings.photon, settings.path, ray, cone, rng,
-                               counts)
-             : path_radiance(f.scene, settings.path, ray, cone, rng, counts);
+             ? photon_radiance(f.scene, *f.photons, settings.photon, settings.path, ray, cone,
+                               sampler.rng, counts)
+             : path_radiance(f.scene, settings.path, ray, cone, sampler, counts);
 }
 
 PathCounts render_gi_pass(const GiFrame& f, const GiSettings& settings, uint32_t count,

@@ -177,7 +177,7 @@ void describe_gi(const Job& job, int wx, int wy, std::string& out) {
   g.seed = o.seed;
   g.filter =
       o.trace.filter == PixelFilter::Tent ? trace::PixelFilter::Tent : trace::PixelFilter::Box;
-  g.path.max_depth = o.max_depth >= 0 ? o.max_depth : 16;
+  g.path.max_depth = g.photon.max_bounces = o.max_depth >= 0 ? o.max_depth : light::kGiMaxBounces;
   g.photon.global_photons = o.photon.global_photons;
   g.photon.caustic_photons = o.photon.caustic_photons;
   g.photon.k_nearest = o.photon.k_nearest;

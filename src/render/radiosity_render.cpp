@@ -25,7 +25,6 @@ void render_radiosity(const Job& job, Frame& frame) {
     rs.hemicube_res = o.hemicube_res;
     rs.threshold = o.threshold;
     rs.max_shots = o.max_shots;
-    rs.ambient = o.ambient;
     rs.threads = job.options.threads;
     rs.progress = job.progress;
     solution = take_checked(light::solve_radiosity(job.scene, rs, &stats), job, "radiosity");

@@ -109,7 +109,6 @@ std::vector<std::string> unused_options(const RenderOptions& o) {
   add(!rad, q.hemicube_res != d.radiosity.hemicube_res, "radiosity.hemicube_res");
   add(!rad, q.threshold != d.radiosity.threshold, "radiosity.threshold");
   add(!rad, q.max_shots != d.radiosity.max_shots, "radiosity.max_shots");
-  add(!rad, q.ambient != d.radiosity.ambient, "radiosity.ambient");
   add(!rad, !q.load_solution.empty(), "radiosity.load_solution");
   add(!rad, !q.save_solution.empty(), "radiosity.save_solution");
   return out;

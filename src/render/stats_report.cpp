@@ -118,9 +118,8 @@ std::string radiosity_report(const RadiosityReport& r) {
     append(o, "hemicube:  %d px, %zu faces rendered (top %dx%d, sides %dx%d), %.3g fragments\n",
            st.hemicube_res, st.hemicube_renders, st.hemicube_res, st.hemicube_res, st.hemicube_res,
            st.hemicube_res / 2, double(st.hemicube_fragments));
-    append(o, "unshot:    %.4g of the emitted power (threshold %g)   ambient %.4g %.4g %.4g\n",
-           st.unshot_fraction(), double(r.threshold), double(st.ambient.x), double(st.ambient.y),
-           double(st.ambient.z));
+    append(o, "unshot:    %.4g of the emitted power (threshold %g)\n", st.unshot_fraction(),
+           double(r.threshold));
   }
   append(o, "display:   %dx%d Gouraud in %.2f ms\n", r.width, r.height, r.ms_draw);
   return o;

@@ -88,7 +88,7 @@ light::GiSettings gi_settings(const Job& job) {
   g.spp = o.spp > 0 ? o.spp : 16;
   g.seed = o.seed;
   g.filter = filter_of(job);
-  g.path.max_depth = o.max_depth >= 0 ? o.max_depth : 16;
+  g.path.max_depth = g.photon.max_bounces = o.max_depth >= 0 ? o.max_depth : light::kGiMaxBounces;
   g.accel = accel_of(job);
   g.photon.global_photons = o.photon.global_photons;
   g.photon.caustic_photons = o.photon.caustic_photons;
