@@ -12,7 +12,8 @@ if(NOT pybind11_FOUND OR NOT Python3_Development.Module_FOUND)
   return()
 endif()
 
-pybind11_add_module(_candela ${CMAKE_CURRENT_SOURCE_DIR}/candela_module.cpp)
+pybind11_add_module(_candela ${CMAKE_CURRENT_SOURCE_DIR}/candela_module.cpp
+                    ${CMAKE_CURRENT_SOURCE_DIR}/bind_scene_types.cpp)
 target_link_libraries(_candela PRIVATE candela_render)
 set(candela_python_dir ${CMAKE_BINARY_DIR}/python/candela)
 set_target_properties(_candela PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${candela_python_dir})
