@@ -5,8 +5,8 @@ BUILD       ?= build
 BUILD_ASAN  ?= build-asan
 BUILD_RELEASE ?= build-release
 BUILD_FUZZ  ?= build-fuzz
-# make fuzz: seconds each fuzz target runs, or total:N for N seconds of fuzzing in all
-# (.ci/run: total:150, shared by the targets however many cores run them).
+# make fuzz: seconds each fuzz target runs, or total:N for N seconds of wall time shared by all
+# targets however many cores run them (.ci/run: total:300, 60 s a target on two cores).
 FUZZ_SECONDS ?= 30
 JOBS        ?= $(shell nproc)
 # CI and developers: make test WERROR=ON (warnings are errors); a user's build never is.
