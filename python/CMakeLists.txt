@@ -34,7 +34,9 @@ set(CANDELA_PYTHON_INSTALL_DIR
 install(TARGETS _candela LIBRARY DESTINATION ${CANDELA_PYTHON_INSTALL_DIR}/candela)
 install(FILES ${candela_python_files} DESTINATION ${CANDELA_PYTHON_INSTALL_DIR}/candela)
 
-if(CANDELA_TESTS)
+# Not in the sanitizer build: a sanitized module cannot load into an unsanitized interpreter
+# (the ASan runtime must come first); the module's code is the API's, tested there.
+if(CANDELA_TESTS AND NOT CANDELA_SANITIZE)
   add_test(NAME Python.pytest
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_SOURCE_DIR}/tests/python)

@@ -71,8 +71,11 @@ foreach(mode views tiles data faults)
 endforeach()
 
 # The installed package: cmake --install into a temporary prefix, a program built against it
-# (CMake and pkg-config), the installed CLI and Python module, no build-machine paths.
-add_test(NAME Install.APackageOutsideTheTreeBuildsAndRenders
-         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.py
-                 ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${Python3_EXECUTABLE})
-set_tests_properties(Install.APackageOutsideTheTreeBuildsAndRenders PROPERTIES TIMEOUT 600)
+# (CMake and pkg-config), the installed CLI and Python module, no build-machine paths. Not in
+# the sanitizer build: the consumer program and Python are built without the ASan runtime.
+if(NOT CANDELA_SANITIZE)
+  add_test(NAME Install.APackageOutsideTheTreeBuildsAndRenders
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.py
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR} ${Python3_EXECUTABLE})
+  set_tests_properties(Install.APackageOutsideTheTreeBuildsAndRenders PROPERTIES TIMEOUT 600)
+endif()
