@@ -24,7 +24,11 @@ Status write_file_atomically(const std::string& path, std::string_view bytes,
   for (int attempt = 0; attempt < 16 && fd < 0; ++attempt) {
     char suffix[24];
     std::snprintf(suffix, sizeof suffix, ".tmp-%08x", unsigned(entropy()));
-    temp = (folder / ("." + dest.filename().string() + suffix)).string();
+    // Built by appends: GCC 12 at -O3 warns falsely (-Wrestrict) on "." + string + suffix.
+    std::string name = ".";
+    name += dest.filename().string();
+    name += suffix;
+    temp = (folder / name).string();
     fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0 && errno != EEXIST) break;
   }
