@@ -145,8 +145,12 @@ std::string svg_100k_segments() {
       s += cmds[kind];
       if (kind == 3) s += "10,7 0 0 1";
       const int pairs = kind == 0 || kind == 3 ? 1 : kind == 1 ? 2 : 3;
-      for (int q = 0; q < pairs; ++q)
-        s += " " + std::to_string(step(rng)) + "," + std::to_string(step(rng));
+      for (int q = 0; q < pairs; ++q) {  // appends: GCC 12 -O3 warns falsely (-Wrestrict) on +
+        s += ' ';
+        s += std::to_string(step(rng));
+        s += ',';
+        s += std::to_string(step(rng));
+      }
     }
     s += " z'/>";
   }
