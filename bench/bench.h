@@ -52,4 +52,8 @@ int run_trace_scaling(const TraceBenchOptions& options);
 // per-frame cost on 100 views of the bunny with every AOV, and a 1080p frame's peak memory.
 int run_api_bench(const BenchOptions& options, bool views, bool memory);
 
+// `candela bench --only npr` (opt-in; npr_bench.cpp): frame time of the mesh workload plain and
+// with each non-photorealistic pass (toon, lines, image edges, hatching, all).
+int run_npr_bench(const BenchOptions& options);
+
 }  // namespace candela::bench

@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
       "trace-verify opt-in"};
   BenchOptions bo;
   cli.add_option("--only", bo.only,
-                 "benchmarks to run: mesh, fill, setup, trace, radiosity; opt-in: helmet, "
+                 "benchmarks to run: mesh, fill, setup, trace, radiosity; opt-in: helmet, npr, "
                  "trace-verify, trace-scaling, gi (or gi-path, gi-rms, gi-photon)")
       ->delimiter(',');
   cli.add_option("--threads", bo.threads, "thread counts")

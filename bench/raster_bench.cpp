@@ -168,6 +168,7 @@ int run_bench(const BenchOptions& o) {
     g.photon = named("gi") || named("gi-photon");
     rc |= run_gi_bench(g);
   }
+  if (named("npr")) rc |= run_npr_bench(o);  // opt-in
   if (named("api-views") || named("api-memory"))
     rc |= run_api_bench(o, named("api-views"), named("api-memory"));
   if (named("trace-verify"))  // opt-in: slow

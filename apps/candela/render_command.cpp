@@ -208,6 +208,7 @@ CLI::App* add_render_command(CLI::App& app, RenderCommand& c) {
                 "share of the meshes, z-composited by binary swap); one process renders as usual");
   add_int(*r, "--tile-size", c.tile_size, 8, 4096, "--distribute tiles: tile side in pixels");
   add_raster_options(*r, o);
+  add_npr_options(*r, o);
   add_trace_options(*r, o);
   add_gi_options(*r, c);
   add_radiosity_options(*r, o.radiosity);

@@ -50,6 +50,7 @@ int run_render_distributed(RenderCommand& c, const std::vector<Aov>& aovs);
 
 // The per-renderer option groups (one file each).
 void add_raster_options(CLI::App& render, RenderOptions& o);
+void add_npr_options(CLI::App& render, RenderOptions& o);
 void add_trace_options(CLI::App& render, RenderOptions& o);
 void add_gi_options(CLI::App& render, RenderCommand& c);
 void add_radiosity_options(CLI::App& render, RadiosityOptions& o);

@@ -32,6 +32,19 @@ enum class PixelFilter : uint8_t { Box, Tent };
 enum class Accel : uint8_t { Bvh, Grid, None };
 enum class LightPick : uint8_t { Power, Uniform };
 
+// Non-photorealistic rendering in the rasterizer (docs/npr.md). Materials may be toon-shaded by
+// the scene file ("model": "toon"); toon_bands turns every other material into toon too.
+struct NprOptions {
+  int toon_bands = 0;        // 0: off; 2 to 16: every non-toon material with that many bands
+  bool lines = false;        // silhouette, crease and boundary edges of the meshes (object space)
+  bool image_edges = false;  // depth and normal discontinuities of the picture (image space)
+  bool hatching = false;     // pencil hatching by tonal art maps (screen space)
+  int line_width = 1;        // pixels, 1 to 16
+  float crease_angle_deg = 60;  // (0, 180): object-space creases and image-space normal edges
+  float hatch_scale = 1;        // screen pixels per tonal-art-map texel, 0.25 to 16
+  Float3 line_color{0, 0, 0};   // linear
+};
+
 struct RasterOptions {
   Cull cull = Cull::Back;
   FrontFace front_face = FrontFace::CounterClockwise;
@@ -44,6 +57,7 @@ struct RasterOptions {
   // Keep the z-buffer in Frame::window_depth, for z-compositing pictures of parts of a scene
   // (sort-last, candela/distributed.h): the values the depth test compared.
   bool keep_window_depth = false;
+  NprOptions npr{};
 };
 
 // The ray tracers (whitted, path, photon).

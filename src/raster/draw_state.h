@@ -3,8 +3,12 @@
 // (TriangleSetup::draw).
 #pragma once
 #include <cstdint>
+#include <optional>
+#include <span>
 
 #include "scene/scene.h"
+#include "shading/phong.h"
+#include "shading/toon.h"
 
 namespace candela::raster {
 
@@ -67,8 +71,18 @@ struct DrawState {
   const scene::MetalRoughnessModel* metal_roughness = nullptr;
   const scene::Texture* metallic_roughness_texture = nullptr;
   const scene::Texture* occlusion_texture = nullptr;
+  // Toon shading (shading/toon.h): the material's own ToonModel, or the one --npr toon makes of
+  // its Phong terms; replaces the Phong (and glTF) lighting at every shading frequency.
+  std::optional<scene::ToonModel> toon;
   uint32_t node = 0;
   uint32_t material_index = 0;
 };
+
+// The draw's lighting with its own terms (Phong or toon) at p with normal n, toward v.
+inline Color lit_color(const DrawState& d, Color base, Vec3 p, Vec3 n, Vec3 v,
+                       std::span<const shading::ShadingLight> lights, Color ambient) {
+  if (d.toon) return shading::toon(*d.toon, base, p, n, v, lights, ambient);
+  return shading::phong(d.phong, base, p, n, v, lights, ambient);
+}
 
 }  // namespace candela::raster

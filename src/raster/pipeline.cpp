@@ -22,6 +22,9 @@
 #include "raster/geometry/assemble.h"
 #include "raster/geometry/cull.h"
 #include "raster/geometry/vertex_transform.h"
+#include "raster/npr/feature_lines.h"
+#include "raster/npr/hatching.h"
+#include "raster/npr/image_edges.h"
 #include "raster/rasterize/bin.h"
 #include "raster/rasterize/scan.h"
 #include "raster/rasterize/scanline.h"
@@ -301,6 +304,16 @@ DrawState make_draw(const scene::Scene& scene, const scene::Instance& inst, cons
     return ref.valid() && ref.texture < scene.textures.size() ? &scene.textures[ref.texture]
                                                               : nullptr;
   };
+  if (const scene::ToonModel* t = draw.material->toon()) {
+    draw.toon = *t;
+  } else if (settings.npr.toon_bands > 0) {
+    scene::ToonModel t;
+    t.bands = settings.npr.toon_bands;
+    t.ka = draw.phong.ka, t.kd = draw.phong.kd, t.ks = draw.phong.ks;
+    t.shininess = draw.phong.shininess, t.specular_color = draw.phong.specular_color;
+    draw.toon = t;
+  }
+  if (draw.toon) draw.metal_roughness = nullptr;  // toon replaces the glTF lighting too
   draw.color_texture = texture_of(draw.material->color_texture);
   draw.emissive_texture = texture_of(draw.material->emissive_texture);
   if (draw.shading == scene::ShadingMode::Phong) {
@@ -344,6 +357,45 @@ void transform_instance(const scene::Mesh& mesh, const scene::Instance& inst,
   transform_vertices(mesh, vin, executor, tv);
 }
 
+// Image-space edges read linear depth and view normals: planes the caller did not ask for are
+// added for the frame and dropped after (the returned bits say which).
+uint32_t add_edge_planes(Framebuffer& fb) {
+  const uint32_t missing = (kAovDepth | kAovNormalView) & ~fb.aov.enabled;
+  const size_t n = fb.depth.size();
+  if (missing & kAovDepth) fb.aov.depth.assign(n, 0.0f);
+  if (missing & kAovNormalView)
+    for (std::vector<float>& c : fb.aov.normal_view) c.assign(n, 0.0f);
+  fb.aov.enabled |= missing;
+  return missing;
+}
+
+void drop_planes(Framebuffer& fb, uint32_t added) {
+  if (added & kAovDepth) std::vector<float>().swap(fb.aov.depth);
+  if (added & kAovNormalView)
+    for (std::vector<float>& c : fb.aov.normal_view) std::vector<float>().swap(c);
+  fb.aov.enabled &= ~added;
+}
+
+// The non-photorealistic passes after the surfaces, in their order: hatching replaces the
+// shaded tones, then edges and lines are drawn over it.
+void npr_passes(const scene::Scene& scene, const scene::CameraMatrices& cam, bool ortho,
+                const RasterSettings& settings, Framebuffer& fb, RasterStats& stats) {
+  const npr::NprSettings& n = settings.npr;
+  Stopwatch sw;
+  if (n.hatching)
+    stats.npr_hatched_pixels = apply_hatching(npr::make_tonal_art_map(), fb, n.hatch_scale);
+  if (n.image_edges)
+    stats.npr_image_edge_pixels = npr::paint_mask(
+        fb, npr::detect_image_edges(fb, n.depth_threshold, n.crease_angle_deg), n.line_color);
+  if (n.lines) {
+    const npr::FeatureLineStats l =
+        npr::draw_feature_lines(scene, cam, ortho, settings.front_face, n, settings.line_clip, fb);
+    stats.npr_silhouettes = l.silhouettes, stats.npr_creases = l.creases;
+    stats.npr_boundaries = l.boundaries, stats.npr_line_pixels = l.pixels;
+  }
+  stats.ms_npr = sw.milliseconds();
+}
+
 }  // namespace
 
 Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& settings,
@@ -357,6 +409,7 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   if (!cam) return cam.error();
   if (scene.materials.empty())
     return Error{"", 0, "scene has no materials (index 0 is the default)"};
+  if (Status ok = npr::check(settings.npr); !ok) return ok.error();
 
   parallel::Executor executor(settings.threads);
   const std::vector<shading::ShadingLight> lights =
@@ -373,6 +426,7 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   const Frustum frustum = frustum_planes(cam->clip_from_world);
   const Viewport viewport{fb.width, fb.height};
   const bool ortho = camera.projection == scene::Projection::Orthographic;
+  const uint32_t added_planes = settings.npr.image_edges ? add_edge_planes(fb) : 0;
 
   std::vector<DrawState> draws;
   draws.reserve(flat.instances.size());  // storage reserved: ctx.draws stays valid
@@ -382,8 +436,10 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   const bool exact_depth = (fb.aov.enabled & (kAovDepth | kAovDistance)) != 0;
   for (size_t inst_index = 0; inst_index < flat.instances.size(); ++inst_index) {
     const scene::Instance& inst = flat.instances[inst_index];
-    if (!report(settings.progress, double(inst_index) / double(flat.instances.size()), "raster"))
+    if (!report(settings.progress, double(inst_index) / double(flat.instances.size()), "raster")) {
+      drop_planes(fb, added_planes);
       return Error{"", 0, "cancelled"};
+    }
     const scene::Mesh& mesh = scene.meshes[inst.mesh];
     if (!instance_visible(frustum, inst, mesh, stats)) continue;
     const DrawState& draw =
@@ -411,6 +467,9 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   }
   frame.finish();
   resolve_samples(fb);
+  if (settings.npr.hatching || settings.npr.image_edges || settings.npr.lines)
+    npr_passes(scene, *cam, ortho, settings, fb, stats);
+  drop_planes(fb, added_planes);
   if (settings.edges == EdgeMode::Overlay) {
     const WireframeStats w =
         draw_wireframe(scene, *cam, fb, true, settings.edge_color, settings.line_clip);

@@ -1,7 +1,8 @@
 // The rasterization pipeline: the one place that knows the stage order.
 //   scene graph -> instances -> [object cull] -> vertex transform and lighting ->
 //   [triangle cull] -> clip (homogeneous) -> divide + viewport + snap -> setup -> bin ->
-//   scan (tiled or scanline) -> interpolate -> depth test -> shade -> framebuffer
+//   scan (tiled or scanline) -> interpolate -> depth test -> shade -> framebuffer ->
+//   [non-photorealistic passes: hatching -> image-space edges -> feature lines]
 // In: a Scene and settings. Out: the framebuffer and what every stage did (RasterStats).
 // The picture is bit-identical for any thread count: geometry runs in submission order and
 // every tile applies its triangles in that order.
@@ -15,6 +16,7 @@
 #include "raster/framebuffer.h"
 #include "raster/geometry/clip_line.h"
 #include "raster/geometry/cull.h"
+#include "raster/npr/npr_settings.h"
 #include "raster/rasterize/triangle_setup.h"
 #include "scene/scene.h"
 
@@ -52,6 +54,7 @@ struct RasterSettings {
   EdgeMode edges = EdgeMode::None;
   Color edge_color{1, 1, 1};
   LineClip line_clip = LineClip::LiangBarsky;  // the clipper of the edges' 3D lines
+  npr::NprSettings npr;  // toon shading, feature lines, image-space edges, hatching (docs/npr.md)
   bool count_overdraw = false;   // count fragments per pixel (watertightness tests, --overdraw)
   Progress* progress = nullptr;  // told the fraction of instances drawn; can cancel
   const scene::Camera* camera = nullptr;  // when set, drawn from instead of scene.camera
@@ -75,7 +78,10 @@ struct RasterStats {
   size_t fragments_discarded = 0;  // alpha test (MASK materials)
   size_t fragments_shaded = 0;
   size_t edges_drawn = 0, edge_pixels = 0;  // --wireframe / --edges
-  double ms_vertex = 0, ms_geometry = 0, ms_raster = 0, ms_total = 0;
+  // --npr: feature edges drawn by kind, their pixels, image-space edge and hatched pixels.
+  size_t npr_silhouettes = 0, npr_creases = 0, npr_boundaries = 0, npr_line_pixels = 0;
+  size_t npr_image_edge_pixels = 0, npr_hatched_pixels = 0;
+  double ms_vertex = 0, ms_geometry = 0, ms_raster = 0, ms_npr = 0, ms_total = 0;
 };
 
 struct FrameMemory;  // frame_memory.h

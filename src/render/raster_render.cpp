@@ -80,6 +80,13 @@ raster::RasterSettings raster_settings(const Job& job) {
                                         : raster::EdgeMode::None;
   s.line_clip = o.line_clip == LineClip::CohenSutherland ? raster::LineClip::CohenSutherland
                                                          : raster::LineClip::LiangBarsky;
+  const NprOptions& n = o.npr;
+  s.npr.toon_bands = n.toon_bands;
+  s.npr.lines = n.lines, s.npr.image_edges = n.image_edges, s.npr.hatching = n.hatching;
+  s.npr.line_width = n.line_width;
+  s.npr.crease_angle_deg = n.crease_angle_deg;
+  s.npr.hatch_scale = n.hatch_scale;
+  s.npr.line_color = {n.line_color[0], n.line_color[1], n.line_color[2]};
   s.progress = job.progress;
   s.camera = &job.camera;
   return s;

@@ -90,6 +90,13 @@ std::vector<std::string> unused_options(const RenderOptions& o) {
   add(!raster, ra.edges != d.raster.edges, "raster.edges");
   add(!raster, ra.line_clip != d.raster.line_clip, "raster.line_clip");
   add(!raster, ra.keep_window_depth, "raster.keep_window_depth");
+  const NprOptions& n = ra.npr;
+  add(!raster,
+      n.toon_bands != d.raster.npr.toon_bands || n.lines || n.image_edges || n.hatching ||
+          n.line_width != d.raster.npr.line_width ||
+          n.crease_angle_deg != d.raster.npr.crease_angle_deg ||
+          n.hatch_scale != d.raster.npr.hatch_scale || n.line_color != d.raster.npr.line_color,
+      "raster.npr");
   const TraceOptions& t = o.trace;
   add(!rays, t.filter != d.trace.filter, "trace.filter");
   add(!whitted, t.min_weight != d.trace.min_weight, "trace.min_weight");

@@ -44,6 +44,12 @@ std::string raster_report(const raster::RasterStats& s, int threads) {
          "fragment:  %zu covered, %zu failed the depth test, %zu discarded (alpha), %zu shaded\n",
          s.fragments_covered, s.depth_failures, s.fragments_discarded, s.fragments_shaded);
   append(o, "edges:     %zu drawn, %zu pixels\n", s.edges_drawn, s.edge_pixels);
+  if (s.ms_npr > 0)
+    append(o,
+           "npr:       %zu silhouette, %zu crease, %zu boundary edges, %zu line pixels, %zu "
+           "image-edge pixels, %zu hatched %8.2f ms\n",
+           s.npr_silhouettes, s.npr_creases, s.npr_boundaries, s.npr_line_pixels,
+           s.npr_image_edge_pixels, s.npr_hatched_pixels, s.ms_npr);
   append(o, "total:     %.2f ms\n", s.ms_total);
   return o;
 }

@@ -2,6 +2,7 @@
 // scene graph. A Scene owns all of its data in contiguous vectors; nodes refer to meshes and
 // materials by index. It is built by io/ (scene files, OBJ) or by code, then only read.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -94,8 +95,30 @@ struct MetalRoughnessModel {
   float ior = 1.5f;
 };
 
+// Toon (cel) shading, the lecture notes' non-photorealistic look (shading/toon.h): per light,
+// the diffuse intensity N.L (times its attenuation) is quantised into `bands` levels, band k of
+// bands - 1 lighting at k / (bands - 1); an optional flat specular band where N.H^shininess
+// reaches specular_threshold, and a rim of constant colour where 1 - N.V reaches rim_threshold.
+//   I = ka*Ia*C + sum_lights (kd*band(N.L)*C + ks*[N.H^n >= t_s]*S) * light + rim*[1-N.V >= t_r]*S
+// The global-illumination renderers shade it as the Phong model of the same ka, kd, ks, n, S.
+constexpr int kMaxToonBands = 16;
+struct ToonModel {
+  int bands = 3;  // 2 .. kMaxToonBands
+  // Band k starts where N.L reaches thresholds[k - 1] (ascending, in (0, 1)); without
+  // explicit_thresholds the bands are even: thresholds k / bands.
+  std::array<float, kMaxToonBands - 1> thresholds{};
+  bool explicit_thresholds = false;
+  float ka = 1.0f, kd = 1.0f;
+  Color specular_color{1, 1, 1};  // S, of the specular band and the rim
+  float ks = 0.0f;                // specular band strength (0: none)
+  float shininess = 32.0f;
+  float specular_threshold = 0.5f;
+  float rim = 0.0f;  // rim strength (0: none)
+  float rim_threshold = 0.7f;
+};
+
 // The closed set of surface models.
-using SurfaceModel = std::variant<PhongModel, MetalRoughnessModel>;
+using SurfaceModel = std::variant<PhongModel, MetalRoughnessModel, ToonModel>;
 
 // What every surface model shares: colour and its texture, normal map, emission, transparency
 // by alpha, shading frequency, sidedness, and the procedural checker.
@@ -124,6 +147,7 @@ struct Material {
   const MetalRoughnessModel* metal_roughness() const {
     return std::get_if<MetalRoughnessModel>(&model);
   }
+  const ToonModel* toon() const { return std::get_if<ToonModel>(&model); }
 };
 
 // Light sources. Intensity is linear radiance-like units times colour. Point and spot lights fall

@@ -23,6 +23,12 @@ SpecularTerms metal_roughness_specular(Color base, float metallic, float roughne
 
 scene::PhongModel phong_model(const scene::Material& m) {
   if (const scene::PhongModel* p = m.phong()) return *p;
+  if (const scene::ToonModel* t = m.toon()) {  // its smooth twin, for the GI renderers
+    scene::PhongModel p;
+    p.ka = t->ka, p.kd = t->kd, p.ks = t->ks, p.shininess = t->shininess, p.blinn = true;
+    p.specular_color = t->specular_color;
+    return p;
+  }
   const scene::MetalRoughnessModel& mr = *m.metal_roughness();
   const SpecularTerms spec = metal_roughness_specular(m.color, mr.metallic, mr.roughness);
   scene::PhongModel p;

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "shading/gltf_brdf.h"
+#include "shading/toon.h"
 #include "trace/optics.h"
 #include "trace/ray_offset.h"
 #include "trace/surface_shading.h"
@@ -90,7 +91,9 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
     visible_lights(s, sp, ng, ns, lights, counts);
     lights_seen = lights.size();
     const Color ambient = s.scene->ambient_light;
-    if (m.metal_roughness() && !(kt > 0)) {  // glTF: its own BRDF (transmission: Phong's)
+    if (const scene::ToonModel* toon = m.toon()) {  // banded, with the shadows Whitted casts
+      result = shading::toon(*toon, base, sp.p, ns, v, lights, ambient);
+    } else if (m.metal_roughness() && !(kt > 0)) {  // glTF: its own BRDF (transmission: Phong's)
       result = shading::gltf_shade(shading::gltf_brdf(base, sh.metallic, sh.roughness), base,
                                    sh.occlusion, sp.p, ns, v, lights, ambient);
     } else if (kt < 1) {

@@ -9,7 +9,7 @@ Color flat_face_color(const DrawState& d, Vec3 p0, Vec3 p1, Vec3 p2, Color base,
   const Vec3 v = view_direction(centroid, d.orthographic);
   Vec3 n = normalize(cross(p1 - p0, p2 - p0));
   if (dot(n, v) < 0 && d.material->two_sided) n = -n;
-  return shading::phong(d.phong, base, centroid, n, v, lights, ambient);
+  return lit_color(d, base, centroid, n, v, lights, ambient);
 }
 
 }  // namespace candela::raster

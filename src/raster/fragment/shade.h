@@ -40,13 +40,13 @@ inline Vec3 perturb_normal(Vec3 n, Vec3 dp_dx, Vec3 dp_dy, Vec2 duv_dx, Vec2 duv
   return shading::apply_normal_map(t, b, n, 1.0f / std::sqrt(scale2), texel);
 }
 
-// Per-pixel Phong at the interpolated position with shading normal n; `base` is the
+// Per-pixel Phong (or toon) at the interpolated position with shading normal n; `base` is the
 // interpolated base colour already multiplied by any colour texture.
 inline Color shade_phong_fragment(const DrawState& d, const float* var, Color base, Vec3 n,
                                   std::span<const shading::ShadingLight> lights, Color ambient) {
   const VaryingLayout& l = d.layout;
   const Vec3 p{var[l.position], var[l.position + 1], var[l.position + 2]};
-  return shading::phong(d.phong, base, p, n, view_direction(p, d.orthographic), lights, ambient);
+  return lit_color(d, base, p, n, view_direction(p, d.orthographic), lights, ambient);
 }
 
 // The same with per-fragment specular terms and ambient occlusion (metal-roughness and

@@ -54,7 +54,7 @@ void transform_vertices(const scene::Mesh& mesh, const VertexTransformInput& in,
             const Vec3 v = view_direction(p_view, draw.orthographic);
             // A vertex has no face to ask, so two-sided materials light the side facing the eye.
             const Vec3 n_lit = mat.two_sided && dot(n_view, v) < 0 ? -n_view : n_view;
-            put(l.color, shading::phong(draw.phong, base, p_view, n_lit, v, in.lights, in.ambient));
+            put(l.color, lit_color(draw, base, p_view, n_lit, v, in.lights, in.ambient));
           }
         }
       }

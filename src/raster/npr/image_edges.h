@@ -1,0 +1,28 @@
+// Image-space edges: a post-process over the depth and normal buffers (Saito and Takahashi
+// 1990's G-buffer lines). In: the framebuffer's linear view depth (AOV depth, 0 on background)
+// and view-space normals. Out: a mask over the framebuffer's slots, 1 on edge pixels.
+//   depth:  the inverse depth u = 1/z is affine in screen space over any plane, so its second
+//           difference along a row, a column or a diagonal, |u(a) - 2 u(c) + u(b)|, is zero on
+//           every plane however tilted (a first-derivative Sobel on depth would mark a tilted
+//           floor) and large at a step. Pixel c is a depth edge when that difference exceeds
+//           depth_threshold * u(c) in any of the four directions; background is u = 0, so a
+//           surface's outline toward the background is found too.
+//   normal: the Roberts cross on the normals: c is a normal edge when the normals of
+//           either diagonal pair of the 2x2 cell at c differ by more than the crease angle.
+// Only surface pixels (depth > 0) are marked; pixels at the image border compare with what
+// exists. Bit-identical for any thread count (a pure function of the buffers).
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "raster/framebuffer.h"
+
+namespace candela::raster::npr {
+
+std::vector<uint8_t> detect_image_edges(const Framebuffer& fb, float depth_threshold,
+                                        float crease_angle_deg);
+
+// Colours the marked pixels; returns how many.
+size_t paint_mask(Framebuffer& fb, const std::vector<uint8_t>& mask, Color color);
+
+}  // namespace candela::raster::npr
