@@ -357,12 +357,11 @@ void transform_instance(const scene::Mesh& mesh, const scene::Instance& inst,
   transform_vertices(mesh, vin, executor, tv);
 }
 
-// Image-space edges read linear depth and view normals: planes the caller did not ask for are
-// added for the frame and dropped after (the returned bits say which).
+// Image-space edges read the view normals: when the caller did not ask for them, they are
+// added for the frame and dropped after (the returned bits say so).
 uint32_t add_edge_planes(Framebuffer& fb) {
-  const uint32_t missing = (kAovDepth | kAovNormalView) & ~fb.aov.enabled;
+  const uint32_t missing = kAovNormalView & ~fb.aov.enabled;
   const size_t n = fb.depth.size();
-  if (missing & kAovDepth) fb.aov.depth.assign(n, 0.0f);
   if (missing & kAovNormalView)
     for (std::vector<float>& c : fb.aov.normal_view) c.assign(n, 0.0f);
   fb.aov.enabled |= missing;
@@ -370,7 +369,6 @@ uint32_t add_edge_planes(Framebuffer& fb) {
 }
 
 void drop_planes(Framebuffer& fb, uint32_t added) {
-  if (added & kAovDepth) std::vector<float>().swap(fb.aov.depth);
   if (added & kAovNormalView)
     for (std::vector<float>& c : fb.aov.normal_view) std::vector<float>().swap(c);
   fb.aov.enabled &= ~added;
@@ -386,7 +384,10 @@ void npr_passes(const scene::Scene& scene, const scene::CameraMatrices& cam, boo
     stats.npr_hatched_pixels = apply_hatching(npr::make_tonal_art_map(), fb, n.hatch_scale);
   if (n.image_edges)
     stats.npr_image_edge_pixels = npr::paint_mask(
-        fb, npr::detect_image_edges(fb, n.depth_threshold, n.crease_angle_deg), n.line_color);
+        fb,
+        npr::detect_image_edges(fb, {ortho, cam.clip_from_view.m[2][2], cam.clip_from_view.m[2][3]},
+                                n.depth_threshold, n.crease_angle_deg),
+        n.line_color);
   if (n.lines) {
     const npr::FeatureLineStats l =
         npr::draw_feature_lines(scene, cam, ortho, settings.front_face, n, settings.line_clip, fb);

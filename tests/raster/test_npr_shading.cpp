@@ -109,13 +109,18 @@ TEST(Toon, TheOptionTurnsPhongMaterialsIntoBands) {
   EXPECT_GE(values.size(), 4u);  // the darkest band may hide behind the limb
 }
 
-// A framebuffer whose linear depth is given per pixel, normals all facing the eye.
+// A perspective projection's depth row (near 0.1, far 100), and a framebuffer whose window
+// depth is that of the view depth given per pixel, normals all facing the eye.
+constexpr float kNear = 0.1f, kFar = 100;
+const DepthRow kRow{false, -(kFar + kNear) / (kFar - kNear), -2 * kFar* kNear / (kFar - kNear)};
+
 Framebuffer depth_image(int w, int h, auto depth_at) {
-  Framebuffer fb = *make_framebuffer(w, h, false, kAovDepth | kAovNormalView);
+  Framebuffer fb = *make_framebuffer(w, h, false, kAovNormalView);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const size_t i = fb.index(x, y);
-      fb.aov.depth[i] = depth_at(x, y);
+      const float z_ndc = kRow.p23 / depth_at(x, y) - kRow.p22;
+      fb.depth[i] = (z_ndc + 1) / 2;
       fb.aov.normal_view[0][i] = 0, fb.aov.normal_view[1][i] = 0, fb.aov.normal_view[2][i] = 1;
     }
   return fb;
@@ -124,14 +129,14 @@ Framebuffer depth_image(int w, int h, auto depth_at) {
 TEST(ImageEdges, FoundAlongADepthStepAndNotOnATiltedPlane) {
   // Left half at depth 2, right half at 3: the columns next to the step are edges, no other.
   const Framebuffer step = depth_image(48, 32, [](int x, int) { return x < 24 ? 2.0f : 3.0f; });
-  const std::vector<uint8_t> m = detect_image_edges(step, 0.05f, 60);
+  const std::vector<uint8_t> m = detect_image_edges(step, kRow, 0.05f, 60);
   for (int y = 0; y < 32; ++y)
     for (int x = 0; x < 48; ++x)
       EXPECT_EQ(m[step.index(x, y)] != 0, x == 23 || x == 24) << x << "," << y;
   // A plane seen in perspective: inverse depth affine in the pixel, a steep slope.
   const Framebuffer plane = depth_image(
       48, 32, [](int x, int y) { return 1.0f / (0.9f - 0.015f * float(x) + 0.004f * float(y)); });
-  for (uint8_t e : detect_image_edges(plane, 0.05f, 60)) EXPECT_EQ(e, 0);
+  for (uint8_t e : detect_image_edges(plane, kRow, 0.05f, 60)) EXPECT_EQ(e, 0);
 }
 
 TEST(ImageEdges, NormalsThatTurnPastTheCreaseAngleAreEdges) {
@@ -141,7 +146,7 @@ TEST(ImageEdges, NormalsThatTurnPastTheCreaseAngleAreEdges) {
       const size_t i = fb.index(x, y);
       fb.aov.normal_view[0][i] = 1, fb.aov.normal_view[2][i] = 0;
     }
-  const std::vector<uint8_t> m = detect_image_edges(fb, 0.05f, 60);
+  const std::vector<uint8_t> m = detect_image_edges(fb, kRow, 0.05f, 60);
   for (int y = 0; y < 15; ++y)
     for (int x = 0; x < 16; ++x) EXPECT_EQ(m[fb.index(x, y)] != 0, x == 7) << x << "," << y;
 }
@@ -162,7 +167,7 @@ TEST(ImageEdges, ARenderedFloorHasNoneAndABoxOnItHasItsOutline) {
   ASSERT_TRUE(floor);
   // The floor reaches the horizon, where it meets the background: only that row is an edge.
   EXPECT_LE(floor->npr_image_edge_pixels, 2u * 160u);
-  EXPECT_TRUE(fb->aov.depth.empty());  // the planes added for the pass are gone
+  EXPECT_TRUE(fb->aov.normal_view[0].empty());  // the planes added for the pass are gone
   sc.nodes.push_back({"box", translate({0, 0.5f, 0}) * rotate_euler_xyz({0, 30, 0}), 1, 0, {}});
   sc.roots.push_back(1);
   auto with_box = render(sc, rs, *fb);

@@ -1,31 +1,38 @@
-// Feature-edge extraction (see feature_edges.h): a weld by exact position, an edge map keyed
-// by welded vertex pairs, the dihedral test once per mesh and the facing test per view.
+// Feature-edge extraction (see feature_edges.h): a weld by exact position, the half-edges
+// sorted by welded vertex pair (each run one edge), the dihedral test once per mesh and the
+// facing test per view.
 #include "raster/npr/feature_edges.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cmath>
-#include <unordered_map>
 
 namespace candela::raster::npr {
 namespace {
 
-struct PositionKey {
-  uint32_t x, y, z;
-  bool operator==(const PositionKey&) const = default;
-};
-struct PositionHash {
-  size_t operator()(const PositionKey& k) const {
-    return size_t(mix(mix(uint64_t{k.x} * 0x9e3779b97f4a7c15ull ^ k.y) ^ k.z));
-  }
-  static uint64_t mix(uint64_t z) {
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    return z ^ (z >> 31);
-  }
-};
 // -0 and +0 are one position (the poles of a uv sphere carry both).
 uint32_t bits_of(float v) {
   return std::bit_cast<uint32_t>(v + 0.0f);
+}
+
+// Per vertex, the first vertex at the same position: a sort by position bits (no hashing, so
+// the weld costs one sort of the vertices).
+std::vector<uint32_t> weld_by_position(const std::vector<Vec3>& positions) {
+  using Key = std::array<uint32_t, 3>;
+  const size_t nv = positions.size();
+  std::vector<std::pair<Key, uint32_t>> order(nv);
+  for (size_t i = 0; i < nv; ++i) {
+    const Vec3 p = positions[i];
+    order[i] = {Key{bits_of(p.x), bits_of(p.y), bits_of(p.z)}, static_cast<uint32_t>(i)};
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<uint32_t> weld(nv);
+  for (size_t k = 0; k < nv; ++k) {
+    const bool same = k > 0 && order[k].first == order[k - 1].first;
+    weld[order[k].second] = same ? weld[order[k - 1].second] : order[k].second;
+  }
+  return weld;
 }
 
 }  // namespace
@@ -33,24 +40,20 @@ uint32_t bits_of(float v) {
 MeshEdges build_mesh_edges(const scene::Mesh& mesh, float crease_angle_deg) {
   MeshEdges out;
   const size_t nv = mesh.positions.size(), nt = mesh.triangle_count();
-  std::vector<uint32_t> weld(nv);
-  std::unordered_map<PositionKey, uint32_t, PositionHash> first;
-  first.reserve(nv);
-  for (size_t i = 0; i < nv; ++i) {
-    const Vec3 p = mesh.positions[i];
-    weld[i] = first
-                  .try_emplace(PositionKey{bits_of(p.x), bits_of(p.y), bits_of(p.z)},
-                               static_cast<uint32_t>(i))
-                  .first->second;
-  }
+  const std::vector<uint32_t> weld = weld_by_position(mesh.positions);
   out.face_normals.resize(nt);
   out.face_valid.assign(nt, 0);
-  // Per welded edge: its slot in out.edges and how many faces it has seen.
-  std::unordered_map<uint64_t, uint32_t> slot;
-  slot.reserve(nt * 2);
-  std::vector<uint32_t> face_count;
-  const float cos_crease = std::cos(radians(crease_angle_deg));
-  std::vector<uint8_t> crease_seen;  // 1 when some pair of faces exceeds the angle
+  // Every half-edge as (welded pair, face * 3 + corner), sorted: equal pairs are one edge, its
+  // faces in index order, so the first half-edge is the first appearance.
+  struct HalfEdge {
+    uint64_t key;
+    uint32_t face_corner;
+    bool operator<(const HalfEdge& o) const {
+      return key != o.key ? key < o.key : face_corner < o.face_corner;
+    }
+  };
+  std::vector<HalfEdge> halves;
+  halves.reserve(nt * 3);
   for (size_t f = 0; f < nt; ++f) {
     const uint32_t i[3] = {mesh.indices[3 * f], mesh.indices[3 * f + 1], mesh.indices[3 * f + 2]};
     if (i[0] >= nv || i[1] >= nv || i[2] >= nv) {
@@ -67,27 +70,30 @@ MeshEdges build_mesh_edges(const scene::Mesh& mesh, float crease_angle_deg) {
     }
     out.face_normals[f] = n;
     out.face_valid[f] = 1;
-    for (int k = 0; k < 3; ++k) {
+    for (uint32_t k = 0; k < 3; ++k) {
       const uint32_t a = w[k], b = w[(k + 1) % 3];
-      const uint64_t key = uint64_t{std::min(a, b)} << 32 | std::max(a, b);
-      const auto [it, fresh] = slot.try_emplace(key, static_cast<uint32_t>(out.edges.size()));
-      const auto face = static_cast<uint32_t>(f);
-      if (fresh) {
-        out.edges.push_back({i[k], i[(k + 1) % 3], face, face, 0});
-        face_count.push_back(1);
-        crease_seen.push_back(0);
-        continue;
-      }
-      MeshEdges::Edge& e = out.edges[it->second];
-      if (++face_count[it->second] == 2) e.face1 = face;
-      const Vec3 n0 = out.face_normals[e.face0];
-      // The angle between the normals exceeds the crease angle: cos below its cosine.
-      if (dot(n0, n) < cos_crease * std::sqrt(dot(n0, n0) * dot(n, n))) crease_seen[it->second] = 1;
+      halves.push_back(
+          {uint64_t{std::min(a, b)} << 32 | std::max(a, b), static_cast<uint32_t>(f * 3 + k)});
     }
   }
-  for (size_t k = 0; k < out.edges.size(); ++k) {
-    if (face_count[k] != 2) out.edges[k].fixed_kinds |= kBoundary;
-    if (face_count[k] == 2 && crease_seen[k]) out.edges[k].fixed_kinds |= kCrease;
+  std::sort(halves.begin(), halves.end());
+  const float cos_crease = std::cos(radians(crease_angle_deg));
+  for (size_t k = 0; k < halves.size();) {
+    size_t end = k + 1;
+    while (end < halves.size() && halves[end].key == halves[k].key) ++end;
+    const uint32_t f0 = halves[k].face_corner / 3, c0 = halves[k].face_corner % 3;
+    MeshEdges::Edge e{mesh.indices[3 * size_t(f0) + c0],
+                      mesh.indices[3 * size_t(f0) + (c0 + 1) % 3], f0, f0, 0};
+    if (end - k == 2) {
+      e.face1 = halves[k + 1].face_corner / 3;
+      const Vec3 n0 = out.face_normals[e.face0], n1 = out.face_normals[e.face1];
+      // The angle between the normals exceeds the crease angle: cos below its cosine.
+      if (dot(n0, n1) < cos_crease * std::sqrt(dot(n0, n0) * dot(n1, n1))) e.fixed_kinds |= kCrease;
+    } else {
+      e.fixed_kinds |= kBoundary;
+    }
+    out.edges.push_back(e);
+    k = end;
   }
   return out;
 }

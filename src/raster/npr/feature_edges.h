@@ -30,7 +30,7 @@ struct MeshEdges {
     uint32_t face0 = 0, face1 = 0;  // adjacent faces; face1 == face0 when only one
     uint8_t fixed_kinds = 0;        // kCrease and/or kBoundary
   };
-  std::vector<Edge> edges;          // in order of first appearance in the index list
+  std::vector<Edge> edges;          // sorted by welded vertex pair
   std::vector<Vec3> face_normals;   // per triangle, unnormalised (p1 - p0) x (p2 - p0)
   std::vector<uint8_t> face_valid;  // 0: left out (degenerate)
   size_t faces_degenerate = 0;

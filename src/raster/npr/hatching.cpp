@@ -26,14 +26,19 @@ int level_size(int level) {
 }
 
 // One texel wide at the level's own resolution, so that a stroke darkens every level alike.
-void draw_stroke(std::vector<float>& tex, int size, const Stroke& s) {
+// Returns how many texels it turned from paper to ink.
+size_t draw_stroke(std::vector<float>& tex, int size, const Stroke& s) {
   const int n = std::max(1, static_cast<int>(std::lround(s.length * float(size))));
   const int u0 = static_cast<int>(s.u * float(size)), v0 = static_cast<int>(s.v * float(size));
+  size_t inked = 0;
   for (int k = 0; k < n; ++k) {
     const int x = s.vertical ? u0 : (u0 + k) % size;
     const int y = s.vertical ? (v0 + k) % size : v0;
-    tex[size_t(y) * size_t(size) + size_t(x)] = 0;
+    float& t = tex[size_t(y) * size_t(size) + size_t(x)];
+    inked += t != 0;
+    t = 0;
   }
+  return inked;
 }
 
 float coverage(const std::vector<float>& tex) {
@@ -63,15 +68,21 @@ TonalArtMap make_tonal_art_map() {
       levels[size_t(level)] =
           tone == 0 ? std::vector<float>(n, 1.0f) : tam.texels[size_t(tone - 1)][size_t(level)];
     }
+    // Ink texels per level, kept as strokes are drawn (the texels are 0 or 1).
+    std::array<size_t, kTamLevels> ink{};
+    for (int level = 0; level < kTamLevels; ++level)
+      ink[size_t(level)] = static_cast<size_t>(
+          std::lround(coverage(levels[size_t(level)]) * double(levels[size_t(level)].size())));
     for (int level = kTamLevels - 1; level >= 0; --level) {  // coarsest first
-      for (int k = 0;
-           k < kMaxStrokesPerLevel && coverage(levels[size_t(level)]) < kTamCoverage[size_t(tone)];
+      const double texels = double(levels[size_t(level)].size());
+      for (int k = 0; k < kMaxStrokesPerLevel &&
+                      double(ink[size_t(level)]) < double(kTamCoverage[size_t(tone)]) * texels;
            ++k) {
         const bool vertical = tone >= kTamCrossTone && (k % 2 == 1);
         const Stroke s{rng.next(), rng.next(), kStrokeMin + (kStrokeMax - kStrokeMin) * rng.next(),
                        vertical};
         for (int finer = level; finer >= 0; --finer)
-          draw_stroke(levels[size_t(finer)], level_size(finer), s);
+          ink[size_t(finer)] += draw_stroke(levels[size_t(finer)], level_size(finer), s);
       }
     }
   }

@@ -5,18 +5,17 @@
 
 namespace candela::raster::npr {
 
-std::vector<uint8_t> detect_image_edges(const Framebuffer& fb, float depth_threshold,
-                                        float crease_angle_deg) {
+std::vector<uint8_t> detect_image_edges(const Framebuffer& fb, const DepthRow& row,
+                                        float depth_threshold, float crease_angle_deg) {
   std::vector<uint8_t> mask(fb.depth.size(), 0);
-  const std::vector<float>& depth = fb.aov.depth;
-  if (depth.empty()) return mask;
+  // The planar quantity per slot, 0 on background.
+  std::vector<float> depth(fb.depth.size());
+  for (size_t i = 0; i < depth.size(); ++i)
+    depth[i] = fb.depth[i] < 1 ? planar_depth(row, fb.depth[i]) : 0.0f;
   const bool normals = !fb.aov.normal_view[0].empty();
   const float cos_crease = std::cos(radians(crease_angle_deg));
   const int w = fb.width, h = fb.height;
-  const auto inv = [&](int x, int y) {
-    const float z = depth[fb.index(x, y)];
-    return z > 0 ? 1.0f / z : 0.0f;
-  };
+  const auto inv = [&](int x, int y) { return depth[fb.index(x, y)]; };
   const auto normal = [&](int x, int y) {
     const size_t i = fb.index(x, y);
     return Vec3{fb.aov.normal_view[0][i], fb.aov.normal_view[1][i], fb.aov.normal_view[2][i]};
