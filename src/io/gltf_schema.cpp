@@ -7,6 +7,7 @@
 
 #include <climits>
 #include <cmath>
+#include <cstdint>
 #include <span>
 #include <string_view>
 
@@ -300,12 +301,47 @@ std::optional<std::string> check(const json& v, const Type& t, const std::string
   return std::nullopt;
 }
 
+// A count the types above have already checked (an integer in 0 .. 2^53), or `otherwise`.
+uint64_t count(const json& object, const char* key, uint64_t otherwise = 0) {
+  const auto it = object.find(key);
+  return it == object.end() ? otherwise : uint64_t(it->get<double>());
+}
+
+// The byte ranges the specification bounds (section 3.6.1.1): a buffer and a buffer view hold
+// at least one byte, and a view lies inside its buffer. tinygltf reads an image from
+// `&buffer.data[byteOffset]` for `byteLength` bytes without checking either.
+std::optional<std::string> check_views(const json& document) {
+  const auto buffers = document.find("buffers");
+  const size_t nbuffers = buffers == document.end() ? 0 : buffers->size();
+  for (size_t i = 0; i < nbuffers; ++i)
+    if (count((*buffers)[i], "byteLength") < 1)
+      return "buffers[" + std::to_string(i) + "].byteLength: expected at least 1, got 0";
+  const auto views = document.find("bufferViews");
+  if (views == document.end()) return std::nullopt;
+  for (size_t i = 0; i < views->size(); ++i) {
+    const json& v = (*views)[i];
+    const std::string at = "bufferViews[" + std::to_string(i) + "]";
+    const uint64_t b = count(v, "buffer"), offset = count(v, "byteOffset"),
+                   length = count(v, "byteLength");
+    if (b >= nbuffers)
+      return at + ".buffer: " + std::to_string(b) + " names no buffer (the file has " +
+             std::to_string(nbuffers) + ")";
+    if (length < 1) return at + ".byteLength: expected at least 1, got 0";
+    const uint64_t size = count((*buffers)[b], "byteLength");
+    if (offset > size || length > size - offset)
+      return at + ": bytes " + std::to_string(offset) + " .. " + std::to_string(offset + length) +
+             " run past the end of buffers[" + std::to_string(b) + "] (byteLength " +
+             std::to_string(size) + ")";
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<std::string> check_gltf_schema(const json& document) {
   if (!document.is_object()) return std::string("the glTF JSON is not an object");
   if (auto e = check(document, kRoot, "")) return "schema: " + *e;
-  return std::nullopt;
+  return check_views(document);
 }
 
 }  // namespace candela::io

@@ -4,8 +4,9 @@
 // wrong type is skipped and its default used, so a file whose `primitives` is an object or whose
 // texture index is -1 would draw something other than what it says. This check runs first and
 // refuses such a file, naming the JSON path ("meshes[0].primitives: expected an array, got an
-// object"). Only types, required properties and fixed array lengths are checked; ranges of
-// indices are the loader's (tinygltf and gltf_accessor) business.
+// object"). Types, required properties and fixed array lengths are checked, and that every
+// buffer view lies inside its buffer (tinygltf copies an image's view unchecked); other ranges
+// of indices are the loader's (tinygltf and gltf_accessor) business.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <optional>

@@ -119,6 +119,10 @@ run_one() {  # run_one TARGET: fuzz for $seconds; prints a summary line, fails o
   if [ $rc -ne 0 ]; then
     echo "--- $t: finding (log $log) ---"
     grep -E 'ERROR|SUMMARY|runtime error|Test unit written' "$log" | head -20
+    # The first stack's frames outside the C++ library and the sanitizer, so a CI log alone
+    # says where the problem is.
+    awk '/^ *#[0-9]+ / { if (done) next; seen = 1; if ($0 !~ /c\+\+\/12|__asan|__ubsan|libFuzzer|compiler-rt|fuzzer::/ && n++ < 12) print; next }
+         seen { done = 1 }' "$log"
     return 1
   fi
 }

@@ -171,6 +171,10 @@ TEST(Gltf, WronglyTypedPropertiesAreRefusedNamingTheirPath) {
        "accessors[0].count: expected an integer >= 0, got the string \"4\""},
       {R"({"version": "2.0"})", R"({"generator": "x"})",
        "asset: missing the required property \"version\""},
+      {R"("buffer": 0, "byteLength": 80)", R"("buffer": 0, "byteOffset": 8, "byteLength": 80)",
+       "bufferViews[0]: bytes 8 .. 88 run past the end of buffers[0] (byteLength 80)"},
+      {R"("buffer": 0,)", R"("buffer": 3,)",
+       "bufferViews[0].buffer: 3 names no buffer (the file has 1)"},
   };
   for (const Case& c : cases) {
     std::string j = square_gltf(4);
@@ -187,6 +191,30 @@ TEST(Gltf, WronglyTypedPropertiesAreRefusedNamingTheirPath) {
   j.replace(j.find(R"("mode": 4)"), 9, R"("mode": 4.0, "extras": [1], "somethingNew": {"a": 1})");
   auto ok = load_gltf(write("schema_ok.gltf", j).string());
   EXPECT_TRUE(ok) << ok.error().to_string();
+}
+
+// A .glb whose image is a buffer view running past its buffer: tinygltf hands the image loader
+// `byteLength` bytes from inside the buffer unchecked (a heap overflow found by fuzz_glb; input in
+// tests/fuzz/regressions/glb/), so the view's range is refused first.
+TEST(Gltf, ImageViewPastItsBufferIsRefusedInAGlb) {
+  std::string json = R"({"asset": {"version": "2.0"}, "buffers": [{"byteLength": 8}],
+    "bufferViews": [{"buffer": 0, "byteOffset": 4, "byteLength": 100000}],
+    "images": [{"bufferView": 0, "mimeType": "image/png"}]})";
+  while (json.size() % 4) json += ' ';
+  std::vector<uint8_t> glb{'g', 'l', 'T', 'F'};
+  append<uint32_t>(glb, {2, uint32_t(12 + 8 + json.size() + 8 + 8), uint32_t(json.size())});
+  glb.insert(glb.end(), {'J', 'S', 'O', 'N'});
+  glb.insert(glb.end(), json.begin(), json.end());
+  append<uint32_t>(glb, {8, 0x004E4942u});
+  append<uint8_t>(glb, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'});
+  const fs::path p = write("view_past_buffer.glb", std::string(glb.begin(), glb.end()));
+  auto s = load_gltf(p.string());
+  ASSERT_FALSE(s);
+  EXPECT_EQ(s.error().file, p.string());
+  EXPECT_NE(s.error().message.find("bufferViews[0]: bytes 4 .. 100004 run past the end of "
+                                   "buffers[0] (byteLength 8)"),
+            std::string::npos)
+      << s.error().message;
 }
 
 TEST(Gltf, CamerasByNameOrIndexAndLights) {
