@@ -380,6 +380,10 @@ PYBIND11_MODULE(_candela, m) {
           },
           py::arg("pixels"), py::arg("intensity") = 1.0f, py::arg("rotation_deg") = 0.0f)
       .def("info", &Scene::info)
+      .def(
+          "ignored_features",
+          [](const Scene& s, Renderer r) { return ignored_scene_features(s, r); },
+          py::arg("renderer"))
       .def("render", &render_scene, py::arg("options"), py::arg("progress") = py::none());
 
   m.def(

@@ -267,6 +267,8 @@ int run_render(RenderCommand c) {
     const SceneInfo info = scene.info();
     for (const std::string& w : info.warnings)
       std::fprintf(stderr, "candela: warning: %s\n", w.c_str());
+    for (const std::string& w : ignored_scene_features(scene, o.renderer))
+      std::fprintf(stderr, "candela: warning: %s\n", w.c_str());
     const std::vector<std::optional<Camera>> cameras = load_cameras(c, info);
     if (!c.debug_pixel.empty()) return run_debug_pixel(scene, o, c.debug_pixel);
 

@@ -118,6 +118,11 @@ CANDELA_API std::array<int, 2> render_size(const Scene& scene, const RenderOptio
 // defaults that `options.renderer` does not use.
 CANDELA_API std::vector<std::string> unused_options(const RenderOptions& options);
 
+// What of `scene` the renderer ignores, one sentence each (a light's attenuation in path and
+// photon, which fall off as 1/d^2; the punctual lights in radiosity, where only surfaces emit),
+// so that a caller can warn about it. Empty when the renderer uses everything.
+CANDELA_API std::vector<std::string> ignored_scene_features(const Scene& scene, Renderer renderer);
+
 CANDELA_API const char* renderer_name(Renderer renderer);  // "raster", "whitted", ...
 CANDELA_API std::optional<Renderer> parse_renderer(const std::string& name);
 

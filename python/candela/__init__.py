@@ -254,7 +254,8 @@ class Scene:
         photon tracing; progress: a callable(fraction, stage) returning False to cancel, or True
         for a tqdm bar. Renderer options as keywords: cull, shading, pixel_filter, accel,
         tessellate, light_pick, photons, caustic_photons, gather, patch_area. Options the
-        renderer does not use give a warning. The GIL is released while it renders."""
+        renderer does not use, and parts of the scene it ignores (a light's attenuation in
+        path and photon), give a warning. The GIL is released while it renders."""
         o = _c.RenderOptions()
         o.renderer = _enum(_c.Renderer, renderer, "renderer")
         o.width, o.height, o.spp, o.threads, o.seed = width, height, spp, threads, seed
@@ -279,6 +280,8 @@ class Scene:
         for name in o.unused():
             warnings.warn(f"candela: {name} does not apply to the {renderer} renderer (ignored)",
                           stacklevel=2)
+        for sentence in self._s.ignored_features(o.renderer):
+            warnings.warn(f"candela: {sentence}", stacklevel=2)
         report, close = _progress_callable(progress)
         try:
             return Frame(self._s.render(o, report))

@@ -66,6 +66,8 @@ Color path_radiance(const GiScene& g, const PathSettings& settings, trace::Ray r
             specular ? 1.0f : power_heuristic(prev_pdf, environment_light_pdf(g.lights, w));
         L += beta * escaped_radiance(g.lights, w) * mis;
         if (e) e->emitted = beta * escaped_radiance(g.lights, w) * mis;
+      } else if (depth == 0) {
+        L += s.scene->image.background;  // seen by the camera only: it lights nothing
       }
       end("escaped");
       break;

@@ -123,8 +123,12 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
     }
     trace::SurfaceHit h;
     if (!find_surface(s, ray, cone, &rng, h, counts.alpha)) {
-      L += beta * escaped_radiance(g.lights, normalize(ray.d));
-      if (e) e->emitted = beta * escaped_radiance(g.lights, normalize(ray.d)), e->end = "escaped";
+      // Without an environment the camera sees the background, which lights nothing.
+      const Color escaped = g.lights.environment || depth > 0
+                                ? beta * escaped_radiance(g.lights, normalize(ray.d))
+                                : s.scene->image.background;
+      L += escaped;
+      if (e) e->emitted = escaped, e->end = "escaped";
       break;
     }
     const trace::SurfacePoint sp = trace::surface_point(s, h.segment, h.hit);

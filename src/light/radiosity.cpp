@@ -131,7 +131,7 @@ Status draw_radiosity(const RadiositySolution& sol, const scene::Scene& view, in
   scene::Scene s;
   s.camera = view.camera;
   s.image.width = width, s.image.height = height;
-  s.image.background = view.environment.value_or(Color{0, 0, 0});
+  s.image.background = view.environment.value_or(view.image.background);
   s.ambient_light = {0, 0, 0};
   scene::Material m;
   m.name = "radiosity";

@@ -31,9 +31,10 @@ void render_radiosity(const Job& job, Frame& frame) {
   }
   if (!o.save_solution.empty())
     check(io::save_radiosity(o.save_solution, solution.surfaces), job, "radiosity");
-  scene::Scene view;  // what draw_radiosity reads of the scene: camera and environment
+  scene::Scene view;  // what draw_radiosity reads of the scene: camera, environment, background
   view.camera = job.camera;
   view.environment = job.scene.environment;
+  view.image.background = job.scene.image.background;
   trace::TraceImage image;
   double ms_draw = 0;
   check(light::draw_radiosity(solution, view, job.width, job.height, job.options.threads, image,

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <variant>
+#include <vector>
 
 #include "core/fixed.h"
 #include "core/timer.h"
@@ -62,6 +65,32 @@ std::optional<Renderer> parse_renderer(const std::string& name) {
   for (const RendererName& n : kRenderers)
     if (name == n.name) return n.renderer;
   return std::nullopt;
+}
+
+std::vector<std::string> ignored_scene_features(const Scene& scene, Renderer r) {
+  const scene::Scene& s = scene.impl().scene;
+  std::vector<std::string> out;
+  size_t attenuated = 0, punctual = s.lights.size();
+  for (const scene::Light& l : s.lights)
+    std::visit(
+        [&](const auto& light) {
+          if constexpr (requires { light.attenuation; }) {
+            const scene::Attenuation& a = light.attenuation;
+            attenuated += a.constant != 1 || a.linear != 0 || a.quadratic != 0;
+          }
+        },
+        l);
+  const auto count = [](size_t n, const char* what) {
+    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+  };
+  if ((r == Renderer::Path || r == Renderer::Photon) && attenuated > 0)
+    out.push_back("the attenuation of " + count(attenuated, "light") + " is ignored: --renderer " +
+                  renderer_name(r) + " falls off as 1/d^2, as light does");
+  if (r == Renderer::Radiosity && punctual > 0)
+    out.push_back(count(punctual, "point, spot or directional light") +
+                  (punctual == 1 ? " casts" : " cast") +
+                  " no light in radiosity, where only emitting surfaces shine");
+  return out;
 }
 
 std::vector<std::string> unused_options(const RenderOptions& o) {

@@ -178,6 +178,13 @@ def test_unused_options_warn():
         square_scene().render("raster", spp=4)
 
 
+def test_ignored_scene_features_warn():
+    s = square_scene(width=8, height=6)
+    s.add_light(candela.PointLight(position=(0, 0, 3), attenuation=(1, 0.1, 0.01)))
+    with pytest.warns(UserWarning, match="attenuation of 1 light is ignored"):
+        s.render("path", spp=1)
+
+
 def test_the_same_picture_for_any_thread_count():
     s = boxes_scene()
     for renderer in ("raster", "whitted", "path"):

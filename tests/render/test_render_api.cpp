@@ -98,6 +98,49 @@ TEST(RenderApi, UnusedOptionsAreNamed) {
   EXPECT_EQ(unused_options(o), (std::vector<std::string>{"antialias", "photon.k_nearest"}));
 }
 
+// Every renderer shows the scene's background where camera rays miss; in the GI renderers it
+// lights nothing (the environment does that) and an environment, when set, is what they see.
+TEST(RenderApi, EveryRendererShowsTheBackgroundWhereCameraRaysMiss) {
+  Scene s = square_scene(0.5f);
+  s.set_background({0.2f, 0.4f, 0.6f});
+  for (Renderer r : {Renderer::Raster, Renderer::Whitted, Renderer::Path, Renderer::Photon,
+                     Renderer::Radiosity}) {
+    RenderOptions o;
+    o.renderer = r, o.width = 16, o.height = 12, o.spp = 2, o.threads = 1;
+    o.photon.global_photons = o.photon.caustic_photons = 1000;
+    o.radiosity.max_patch_area = 0.05f;
+    const Frame f = render(s, o);
+    for (int c = 0; c < 3; ++c)  // the top-left pixel
+      EXPECT_FLOAT_EQ(f.color[c], (std::array{0.2f, 0.4f, 0.6f}[c])) << renderer_name(r);
+  }
+  s.set_environment({0.5f, 0.5f, 0.5f});
+  for (Renderer r : {Renderer::Path, Renderer::Photon, Renderer::Radiosity}) {
+    RenderOptions o;
+    o.renderer = r, o.width = 16, o.height = 12, o.spp = 2, o.threads = 1;
+    o.photon.global_photons = o.photon.caustic_photons = 1000;
+    o.radiosity.max_patch_area = 0.05f;
+    const Frame f = render(s, o);
+    for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(f.color[c], 0.5f) << renderer_name(r);
+  }
+}
+
+TEST(RenderApi, SceneFeaturesARendererIgnoresAreNamed) {
+  Scene s = square_scene();
+  EXPECT_TRUE(ignored_scene_features(s, Renderer::Path).empty());  // a directional light
+  EXPECT_EQ(ignored_scene_features(s, Renderer::Radiosity),
+            (std::vector<std::string>{"1 point, spot or directional light casts no light in "
+                                      "radiosity, where only emitting surfaces shine"}));
+  PointLight p;
+  p.attenuation = {1, 0.1f, 0.02f};
+  s.add_light(p);
+  s.add_light(p);
+  EXPECT_TRUE(ignored_scene_features(s, Renderer::Raster).empty());
+  EXPECT_TRUE(ignored_scene_features(s, Renderer::Whitted).empty());
+  EXPECT_EQ(ignored_scene_features(s, Renderer::Photon),
+            (std::vector<std::string>{"the attenuation of 2 lights is ignored: --renderer photon "
+                                      "falls off as 1/d^2, as light does"}));
+}
+
 TEST(RenderApi, WritersPickTheFormatByExtensionOrRefuse) {
   const Scene s = square_scene();
   RenderOptions o;
