@@ -110,8 +110,9 @@ Color photon_estimate(const PhotonKdTree& map, const PhotonSettings& ps, float r
 }
 
 Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSettings& ps,
-                      const PathSettings& path, trace::Ray ray, trace::RayCone cone, SampleRng& rng,
-                      PathCounts& counts) {
+                      const PathSettings& path, trace::Ray ray, trace::RayCone cone,
+                      PathSampler& sampler, PathCounts& counts) {
+  SampleRng& rng = sampler.rng;  // alpha-blended surfaces, bounces inside a gather ray
   const trace::TraceScene& s = *g.trace;
   Color L, beta{1, 1, 1};
   ++counts.camera;
@@ -146,17 +147,22 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
     const Bsdf b = surface_bsdf(s, sp, sh, wo);
     cone = trace::continue_cone(cone, h.distance);  // used only if a delta lobe continues the path
     if (b.black()) break;
+    // Stratified pairs, drawn whether or not they are used: (light pick, continuation lobe),
+    // the light point, the continuation direction, then a (lobe, unused) and a direction pair
+    // per gather ray.
+    const Vec2 picks = sampler.next2d(), light_uv = sampler.next2d(), dir_uv = sampler.next2d();
     if (b.has_smooth()) {
       const float p_smooth = b.p_diffuse + b.p_glossy;
-      Color here = direct_light(g, sp, b, wo, rng, counts, false);
+      Color here = direct_light(g, sp, b, wo, picks.x, light_uv.x, light_uv.y, counts, false);
       here += photon_estimate(maps.caustic, ps, maps.radius, b, sp.p, wo);
       if (ps.gather_rays <= 0) {
         here = photon_estimate(maps.global, ps, maps.radius, b, sp.p, wo);  // the map alone
       } else {
         for (int k = 0; k < ps.gather_rays; ++k) {
           // A gather ray from the non-delta lobes only (rescaled so that u covers them).
-          const float ul = rng.next() * p_smooth, u1 = rng.next(), u2 = rng.next();
-          const std::optional<BsdfSample> bs = bsdf_sample(b, wo, ul, u1, u2);
+          const float ul = sampler.next1d() * p_smooth;
+          const Vec2 u = sampler.next2d();
+          const std::optional<BsdfSample> bs = bsdf_sample(b, wo, ul, u.x, u.y);
           if (!bs || bs->delta) continue;
           Color w = bs->weight * p_smooth;  // the lobe pick was forced into the smooth lobes
           trace::Ray gr{trace::offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi), bs->wi,
@@ -191,8 +197,8 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
       if (e) e->direct = beta * here;
       // Delta lobes of a mixed material continue the camera path; smooth ones were gathered.
       if (p_smooth >= 1) break;
-      const float ul = p_smooth + rng.next() * (1 - p_smooth);
-      const std::optional<BsdfSample> bs = bsdf_sample(b, wo, ul, rng.next(), rng.next());
+      const float ul = p_smooth + picks.y * (1 - p_smooth);
+      const std::optional<BsdfSample> bs = bsdf_sample(b, wo, ul, dir_uv.x, dir_uv.y);
       if (!bs) break;
       beta = beta * bs->weight * (1 - p_smooth);
       ray = trace::Ray{trace::offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi), bs->wi,
@@ -200,7 +206,7 @@ Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSett
       ++counts.bounce;
       continue;
     }
-    const std::optional<BsdfSample> bs = bsdf_sample(b, wo, rng.next(), rng.next(), rng.next());
+    const std::optional<BsdfSample> bs = bsdf_sample(b, wo, picks.y, dir_uv.x, dir_uv.y);
     if (!bs) break;
     beta = beta * bs->weight;
     ray = trace::Ray{trace::offset_ray_origin(sp.p, sp.p_error, b.ng, bs->wi), bs->wi,

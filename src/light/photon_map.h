@@ -35,8 +35,12 @@ struct Bsdf;
 Color photon_estimate(const PhotonKdTree& map, const PhotonSettings& settings, float radius,
                       const Bsdf& b, Vec3 p, Vec3 wo);
 
+// The radiance along a camera ray: emission, direct light (one light sample, as the path
+// tracer's), the caustic map, and the global map seen through `gather_rays` final-gather rays;
+// delta lobes continue the camera path. Every vertex draws its light pick, light point, gather
+// directions and continuation from the sampler's stratified pairs, as path_radiance does.
 Color photon_radiance(const GiScene& g, const PhotonMaps& maps, const PhotonSettings& settings,
-                      const PathSettings& path, trace::Ray ray, trace::RayCone cone, SampleRng& rng,
-                      PathCounts& counts);
+                      const PathSettings& path, trace::Ray ray, trace::RayCone cone,
+                      PathSampler& sampler, PathCounts& counts);
 
 }  // namespace candela::light

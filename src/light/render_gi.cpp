@@ -102,7 +102,7 @@ Color gi_sample(const GiFrame& f, const GiSettings& settings, const trace::Camer
   const trace::RayCone cone = trace::camera_ray_cone(camera_cone, ray);
   return settings.method == GiMethod::Photon
              ? photon_radiance(f.scene, *f.photons, settings.photon, settings.path, ray, cone,
-                               sampler.rng, counts)
+                               sampler, counts)
              : path_radiance(f.scene, settings.path, ray, cone, sampler, counts);
 }
 
