@@ -5,6 +5,7 @@
 #   dev   clang and clang-format (the Clang builds and the format check of CI)
 #   bench the benchmark's peers (Mesa's OSMesa: llvmpipe; libembree-dev: Embree, optional)
 #   fuzz  clang-14 and its runtimes (make fuzz: libFuzzer, ASan, UBSan)
+#   cycles Blender, whose Cycles is the GI renderers' reference (bench/cycles_cornell.py; 700 MB)
 set -euo pipefail
 packages=(cmake ninja-build g++ pkg-config libtbb-dev libstb-dev libtinyobjloader-dev
           nlohmann-json3-dev libcli11-dev libpugixml-dev libgtest-dev libgmock-dev libbenchmark-dev
@@ -18,6 +19,7 @@ for group in "$@"; do
     dev) packages+=(clang clang-format) ;;
     bench) packages+=(libosmesa6-dev libembree-dev) ;;
     fuzz) packages+=(clang-14 libclang-rt-14-dev) ;;
+    cycles) packages+=(blender) ;;
     *) echo "install-deps: unknown group $group" >&2; exit 2 ;;
   esac
 done
