@@ -39,9 +39,15 @@ int run_trace_bench(const TraceBenchOptions& options);
 // examples/cornell_diffuse.json at each thread count. Returns 0, or 1 when the scene is missing.
 int run_radiosity_bench(const std::string& examples_dir, const std::vector<int>& threads);
 
-// `candela bench --only trace-verify` (opt-in, about a minute): BVH, grid and brute force on
-// 100,000 seeded random rays on the bunny (ray_bench.h, verify_accels). Returns 0 when all agree.
+// `candela bench --only trace-verify` (opt-in, about a minute): BVH, grid, kd-tree and brute force
+// on 100,000 seeded random rays on the bunny (ray_bench.h, verify_accels). Returns 0 when all
+// agree.
 int run_trace_verify(const std::string& data_dir, int threads);
+
+// `candela bench --only trace-accel` (opt-in; accel_bench.cpp): BVH, grid and kd-tree side by
+// side on the trace bench's meshes: build ms, primary and incoherent AO Mrays/s. Returns 1 when
+// a mesh fails to load or the structures' primary hit counts differ.
+int run_accel_bench(const TraceBenchOptions& options);
 
 // `candela bench --only trace-scaling` (opt-in, minutes): spot subdivided 0 to 4 times (5,856 to
 // 1.5M triangles): build time, bytes per triangle and the ray rates beside Embree, at the last

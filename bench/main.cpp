@@ -18,7 +18,7 @@ int main(int argc, char** argv) {
   BenchOptions bo;
   cli.add_option("--only", bo.only,
                  "benchmarks to run: mesh, fill, setup, trace, radiosity; opt-in: helmet, "
-                 "trace-verify, trace-scaling, gi (or gi-path, gi-rms, gi-photon)")
+                 "trace-verify, trace-accel, trace-scaling, gi (or gi-path, gi-rms, gi-photon)")
       ->delimiter(',');
   cli.add_option("--threads", bo.threads, "thread counts")
       ->delimiter(',')

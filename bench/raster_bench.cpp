@@ -172,6 +172,8 @@ int run_bench(const BenchOptions& o) {
     rc |= run_api_bench(o, named("api-views"), named("api-memory"));
   if (named("trace-verify"))  // opt-in: slow
     rc |= run_trace_verify(o.data_dir, o.threads.empty() ? 0 : o.threads.back());
+  if (named("trace-accel"))  // opt-in: the structures side by side
+    rc |= run_accel_bench({o.threads, o.frames, o.warmup, o.data_dir, ""});
   if (named("trace-scaling"))  // opt-in: minutes
     rc |= run_trace_scaling({o.threads, o.frames, o.warmup, o.data_dir, ""});
   return rc;

@@ -144,9 +144,12 @@ RayBenchResult bench_incoherent(const trace::MeshAccel& m, const PrimaryHits& hi
 
 AccelAgreement verify_accels(const scene::Mesh& mesh, uint64_t rays, uint32_t seed,
                              parallel::Executor& ex) {
-  const trace::MeshAccel accel[3] = {trace::build_mesh_accel(mesh, trace::AccelKind::Bvh, ex),
-                                     trace::build_mesh_accel(mesh, trace::AccelKind::Grid, ex),
-                                     trace::build_mesh_accel(mesh, trace::AccelKind::None, ex)};
+  constexpr int kStructures = 4;
+  const trace::MeshAccel accel[kStructures] = {
+      trace::build_mesh_accel(mesh, trace::AccelKind::Bvh, ex),
+      trace::build_mesh_accel(mesh, trace::AccelKind::Grid, ex),
+      trace::build_mesh_accel(mesh, trace::AccelKind::None, ex),
+      trace::build_mesh_accel(mesh, trace::AccelKind::Kd, ex)};
   const Vec3 c = accel[0].bounds.center(), e = accel[0].bounds.diagonal() * 0.6f;
   const auto make_ray = [&](uint64_t i) {
     SampleRng rng =
@@ -171,10 +174,10 @@ AccelAgreement verify_accels(const scene::Mesh& mesh, uint64_t rays, uint32_t se
     uint32_t triangle;
     bool any;
   };
-  std::vector<Answer> answers[3];
+  std::vector<Answer> answers[kStructures];
   AccelAgreement out;
   out.rays = rays;
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < kStructures; ++k) {
     answers[k].resize(rays);
     Stopwatch sw;
     ex.parallel_for(rays, 256, [&](size_t lo, size_t hi) {
@@ -193,7 +196,7 @@ AccelAgreement verify_accels(const scene::Mesh& mesh, uint64_t rays, uint32_t se
   for (size_t i = 0; i < rays; ++i) {
     const Answer& b = answers[0][i];
     out.hits += b.triangle != trace::kNoHit;
-    for (int k = 1; k < 3; ++k) {
+    for (int k = 1; k < kStructures; ++k) {
       const Answer& a = answers[k][i];
       // The any-hit bound comes from each structure's own nearest hit, so compare it only
       // where the nearest hits agree.

@@ -63,7 +63,7 @@ struct AccelAgreement {
   uint64_t rays = 0, hits = 0;
   uint64_t nearest_mismatches = 0;  // rays where some structure's (hit?, t, triangle) differs
   uint64_t any_mismatches = 0;      // rays where some structure's any-hit answer differs
-  double ms[3] = {0, 0, 0};         // nearest + any-hit query time: BVH, grid, brute force
+  double ms[4] = {0, 0, 0, 0};      // nearest + any-hit query time: BVH, grid, brute force, kd
 };
 AccelAgreement verify_accels(const scene::Mesh& mesh, uint64_t rays, uint32_t seed,
                              parallel::Executor& ex);

@@ -253,9 +253,9 @@ int run_trace_verify(const std::string& data_dir, int threads) {
   const AccelAgreement a = verify_accels(sc.meshes[0], 100000, 1, ex);
   std::printf(
       "trace verify: %llu rays on the bunny, %llu hit; BVH %.0f ms, grid %.0f ms, brute force %.0f "
-      "ms\n"
+      "ms, kd-tree %.0f ms\n"
       "  nearest (t, triangle) mismatches %llu, any-hit mismatches %llu: %s\n",
-      (unsigned long long)a.rays, (unsigned long long)a.hits, a.ms[0], a.ms[1], a.ms[2],
+      (unsigned long long)a.rays, (unsigned long long)a.hits, a.ms[0], a.ms[1], a.ms[2], a.ms[3],
       (unsigned long long)a.nearest_mismatches, (unsigned long long)a.any_mismatches,
       a.nearest_mismatches + a.any_mismatches == 0 ? "all agree" : "MISMATCH");
   return a.nearest_mismatches + a.any_mismatches == 0 ? 0 : 1;

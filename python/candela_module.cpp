@@ -211,6 +211,7 @@ PYBIND11_MODULE(_candela, m) {
   py::enum_<Accel>(m, "Accel")
       .value("bvh", Accel::Bvh)
       .value("grid", Accel::Grid)
+      .value("kd", Accel::Kd)
       .value("none", Accel::None);
   py::enum_<LightPick>(m, "LightPick")
       .value("power", LightPick::Power)

@@ -16,8 +16,8 @@ void add_trace_options(CLI::App& r, RenderOptions& o) {
           "ray tracers: bounces (default 8 whitted; path and photon: 64, a safety cap, as "
           "Russian roulette ends paths and photons)");
   add_enum(r, "--accel", t.accel,
-           {{"bvh", Accel::Bvh}, {"grid", Accel::Grid}, {"none", Accel::None}},
-           "ray tracers: acceleration structure (none: brute force)", "bvh");
+           {{"bvh", Accel::Bvh}, {"grid", Accel::Grid}, {"kd", Accel::Kd}, {"none", Accel::None}},
+           "ray tracers: acceleration structure (kd: SAH kd-tree; none: brute force)", "bvh");
   add_float(r, "--min-weight", t.min_weight, 0, 1,
             "whitted: path weight below which recursion stops (default 1/256)");
   r.add_flag("--tessellate", t.tessellate,

@@ -29,7 +29,7 @@ enum class HiddenSurface : uint8_t { ZBuffer, Painter };
 enum class Edges : uint8_t { None, Wireframe, Overlay };
 enum class LineClip : uint8_t { LiangBarsky, CohenSutherland };  // of the edges' 3D lines
 enum class PixelFilter : uint8_t { Box, Tent };
-enum class Accel : uint8_t { Bvh, Grid, None };
+enum class Accel : uint8_t { Bvh, Grid, None, Kd };
 enum class LightPick : uint8_t { Power, Uniform };
 
 struct RasterOptions {

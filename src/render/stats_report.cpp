@@ -51,7 +51,10 @@ std::string raster_report(const raster::RasterStats& s, int threads) {
 std::string whitted_report(const trace::TraceStats& s, Accel accel) {
   const trace::RayCounts& r = s.rays;
   const trace::SceneBuildStats& b = s.build;
-  const char* accel_name = accel == Accel::Grid ? "grid" : accel == Accel::None ? "none" : "bvh";
+  const char* accel_name = accel == Accel::Grid   ? "grid"
+                           : accel == Accel::None ? "none"
+                           : accel == Accel::Kd   ? "kd"
+                                                  : "bvh";
   std::string o;
   append(o,
          "scene:     %zu instances (%zu analytic, %zu dropped), %zu meshes built, %zu graph edges "

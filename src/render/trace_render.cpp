@@ -22,9 +22,17 @@ trace::PixelFilter filter_of(const Job& job) {
 }
 
 trace::AccelKind accel_of(const Job& job) {
-  return job.options.trace.accel == Accel::Grid   ? trace::AccelKind::Grid
-         : job.options.trace.accel == Accel::None ? trace::AccelKind::None
-                                                  : trace::AccelKind::Bvh;
+  switch (job.options.trace.accel) {
+    case Accel::Grid:
+      return trace::AccelKind::Grid;
+    case Accel::None:
+      return trace::AccelKind::None;
+    case Accel::Kd:
+      return trace::AccelKind::Kd;
+    case Accel::Bvh:
+      break;
+  }
+  return trace::AccelKind::Bvh;
 }
 
 // pixels / samples (GiAccumulator::mean's division, so pictures match render_gi's).

@@ -74,6 +74,26 @@ TEST(Cli, HugeImageIsRefusedNotAllocated) {
   EXPECT_NE(r.output.find("expected 1 to 16384, got 1000000"), std::string::npos) << r.output;
 }
 
+// --accel kd (the SAH kd-tree) draws the built-in demo's meshes exactly as the default BVH does;
+// a structure the program does not know is a usage error naming the option.
+TEST(Cli, KdTreeGivesTheBvhsPicture) {
+  const fs::path bvh = temp("accel_bvh.png"), kd = temp("accel_kd.png");
+  const std::string common = "render --renderer whitted --width 96 --height 54 ";
+  const CliRun a = run(common + "--accel bvh -o " + bvh.string());
+  ASSERT_EQ(a.status, 0) << a.output;
+  const CliRun b = run(common + "--accel kd --stats -o " + kd.string());
+  ASSERT_EQ(b.status, 0) << b.output;
+  EXPECT_NE(b.output.find("accel:     kd"), std::string::npos) << b.output;
+  auto ia = io::read_png(bvh.string()), ib = io::read_png(kd.string());
+  ASSERT_TRUE(ia && ib);
+  ASSERT_EQ(ia->width, ib->width);
+  ASSERT_EQ(ia->height, ib->height);
+  EXPECT_EQ(ia->pixels, ib->pixels);
+  const CliRun bad = run(common + "--accel kdtree -o " + kd.string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("--accel"), std::string::npos) << bad.output;
+}
+
 TEST(Cli, UsageErrorsAreExitTwo) {
   EXPECT_EQ(run("render --rasterizer nonsense").status, 2);
   EXPECT_EQ(run("render --cull sideways").status, 2);

@@ -1,4 +1,4 @@
-// Acceleration structures: BVH, uniform grid and brute force return identical nearest hits
+// Acceleration structures: BVH, uniform grid, kd-tree and brute force return identical nearest hits
 // (t and triangle) and identical any-hit answers on every SIMD target; the binary BVH's nodes
 // are 32 bytes, its depth is bounded and its build (and the wide BVH made from it) is the same
 // for any thread count; the wide slab test matches its scalar twin; degenerate and NaN triangles
@@ -26,8 +26,10 @@ namespace {
 
 // Seeded rays between random points of the mesh's slightly enlarged box (so they start inside,
 // outside, graze and miss), in both directions.
-// BVH and grid are compared on every ray, brute force on every `brute_every`-th.
-void compare_structures(const scene::Mesh& mesh, int rays, uint32_t seed, int brute_every) {
+// BVH, grid and kd-tree (built once by the caller: it runs no SIMD kernel) are compared on
+// every ray, brute force on every `brute_every`-th.
+void compare_structures(const scene::Mesh& mesh, const MeshAccel& kd, int rays, uint32_t seed,
+                        int brute_every) {
   parallel::Executor ex(2);
   const MeshAccel bvh = build_mesh_accel(mesh, AccelKind::Bvh, ex);
   const MeshAccel grid = build_mesh_accel(mesh, AccelKind::Grid, ex);
@@ -43,25 +45,30 @@ void compare_structures(const scene::Mesh& mesh, int rays, uint32_t seed, int br
     const Vec3 d = (i % 2) ? random_unit(rng)
                            : normalize(c + Vec3{u(rng) * e.x, u(rng) * e.y, u(rng) * e.z} - o);
     const MeshRay r = make_mesh_ray(o, d);
-    MeshHit hb, hg, hn;
+    MeshHit hb, hg, hn, hk;
     const bool brute = i % brute_every == 0;
     const bool fb = intersect_mesh(bvh, r, hb), fg = intersect_mesh(grid, r, hg);
+    const bool fk = intersect_mesh(kd, r, hk);
     const bool fn = brute ? intersect_mesh(none, r, hn) : fb;
     if (!brute) hn = hb;
     ASSERT_EQ(fb, fn) << "ray " << i;
     ASSERT_EQ(fg, fn) << "ray " << i;
+    ASSERT_EQ(fk, fn) << "ray " << i;
     if (fn) {
       ++hits;
       ASSERT_EQ(hb.tri.t, hn.tri.t) << "ray " << i;
       ASSERT_EQ(hb.triangle, hn.triangle) << "ray " << i;
       ASSERT_EQ(hg.tri.t, hn.tri.t) << "ray " << i;
       ASSERT_EQ(hg.triangle, hn.triangle) << "ray " << i;
+      ASSERT_EQ(hk.tri.t, hn.tri.t) << "ray " << i;
+      ASSERT_EQ(hk.triangle, hn.triangle) << "ray " << i;
     }
     const float t_max = fn ? hn.tri.t * 1.5f : 1.0f;
     const bool ob = occluded_mesh(bvh, r, t_max), og = occluded_mesh(grid, r, t_max);
     const bool on = brute ? occluded_mesh(none, r, t_max) : ob;
     ASSERT_EQ(ob, on) << "ray " << i;
     ASSERT_EQ(og, on) << "ray " << i;
+    ASSERT_EQ(occluded_mesh(kd, r, t_max), on) << "ray " << i;
   }
   EXPECT_GT(hits, size_t(rays) / 10);
 }
@@ -72,32 +79,37 @@ TEST(Bvh, NodesAre32Bytes) {
   EXPECT_EQ(sizeof(BvhNode), 32u);
 }
 
-TEST(Accel, BvhGridAndBruteForceAgreeOnATorus) {
+TEST(Accel, BvhGridKdTreeAndBruteForceAgreeOnATorus) {
+  const scene::Mesh torus = scene::make_torus(1, 0.3f, 48, 24);
+  parallel::Executor ex(1);
+  const MeshAccel kd = build_mesh_accel(torus, AccelKind::Kd, ex);
   for (const simd::Target& t : simd::available_targets()) {
     simd::ScopedTarget force(t);
     SCOPED_TRACE(t.name);
 #if defined(__SANITIZE_ADDRESS__)  // ~10x slower: fewer rays
-    compare_structures(scene::make_torus(1, 0.3f, 48, 24), 4000, 1, 1);
+    compare_structures(torus, kd, 4000, 1, 1);
 #else
-    compare_structures(scene::make_torus(1, 0.3f, 48, 24), 20000, 1, 1);
+    compare_structures(torus, kd, 20000, 1, 1);
 #endif
   }
 }
 
 // The issue asks for 100,000 rays; here BVH and grid are compared on 20,000 and brute force
 // (69,451 triangle tests a ray) on every 20th of them, 1,000, to stay at a few seconds.
-TEST(Accel, BvhGridAndBruteForceAgreeOnTheBunny) {
+TEST(Accel, BvhGridKdTreeAndBruteForceAgreeOnTheBunny) {
   scene::Scene sc;
   sc.materials.push_back({});
   const std::string path = std::string(CANDELA_SHARED_DATA) + "/meshes/stanford-bunny.obj";
   if (!load_obj_for_test(sc, path)) GTEST_SKIP() << path << " not present";
+  parallel::Executor ex(1);
+  const MeshAccel kd = build_mesh_accel(sc.meshes[0], AccelKind::Kd, ex);
   for (const simd::Target& t : simd::available_targets()) {
     simd::ScopedTarget force(t);
     SCOPED_TRACE(t.name);
 #if defined(__SANITIZE_ADDRESS__)
-    compare_structures(sc.meshes[0], 2000, 2, 100);
+    compare_structures(sc.meshes[0], kd, 2000, 2, 100);
 #else
-    compare_structures(sc.meshes[0], 20000, 2, 20);
+    compare_structures(sc.meshes[0], kd, 20000, 2, 20);
 #endif
   }
 }
@@ -256,7 +268,7 @@ TEST(Accel, DegenerateAndNanTrianglesAreDroppedAndCounted) {
   m.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 0}, {nan, 0, 0}, {0, 0, kInfinity}};
   m.indices = {0, 1, 2, 0, 1, 3, 0, 4, 2, 5, 1, 2, 0, 1, 99, 0, 0, 2};
   parallel::Executor ex(1);
-  for (AccelKind k : {AccelKind::Bvh, AccelKind::Grid, AccelKind::None}) {
+  for (AccelKind k : {AccelKind::Bvh, AccelKind::Grid, AccelKind::Kd, AccelKind::None}) {
     const MeshAccel a = build_mesh_accel(m, k, ex);
     EXPECT_EQ(a.size(), 1u);
     EXPECT_EQ(a.dropped_degenerate, 2u);  // collinear and repeated index

@@ -129,8 +129,12 @@ TEST(Render, AllAccelerationStructuresGiveTheSamePicture) {
   const TraceImage b = render(sc, s, 64, 36);
   s.accel = AccelKind::None;
   const TraceImage c = render(sc, s, 64, 36);
+  s.accel = AccelKind::Kd;
+  const TraceImage k = render(sc, s, 64, 36);
   EXPECT_EQ(0, std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(Color)));
   EXPECT_EQ(0, std::memcmp(a.pixels.data(), c.pixels.data(), a.pixels.size() * sizeof(Color)));
+  ASSERT_EQ(a.pixels.size(), k.pixels.size());
+  EXPECT_EQ(0, std::memcmp(a.pixels.data(), k.pixels.data(), a.pixels.size() * sizeof(Color)));
 }
 
 TEST(Render, HugeAndTinySceneScalesGiveThePicture) {

@@ -1,7 +1,7 @@
 // Per-mesh acceleration (see mesh_accel.h): validation, build, the blocks, and the query
 // dispatch. The BVH and brute-force queries run the SIMD kernels of the build's target
-// (wide_traverse.h); the grid walk tests its cells' lanes with the scalar test, which every
-// kernel lane reproduces bit for bit. Validation and block filling run over fixed chunks of
+// (wide_traverse.h); the grid and kd-tree walks test their cells' lanes with the scalar test, which
+// every kernel lane reproduces bit for bit. Validation and block filling run over fixed chunks of
 // triangles, concatenated in order, so the result is the same for any thread count.
 #include "trace/accel/mesh_accel.h"
 
@@ -80,7 +80,7 @@ bool test_lanes(const MeshAccel& m, const TriangleRay& r, const uint32_t* items,
     float p[9];
     triangle4_lane(m.blocks[slot / 4], static_cast<int>(slot % 4), p);
     TriangleHit h;
-    if (intersect_triangle(r, p, next_float_up(hit.tri.t), h))
+    if (intersect_triangle(r, p, tie_bound(hit.tri.t), h))
       found |= take_hit(h, m.triangles[slot], slot, hit);
   }
   return found;
@@ -103,7 +103,8 @@ bool any_lane(const MeshAccel& m, const TriangleRay& r, const uint32_t* items, u
 size_t MeshAccel::bytes() const {
   return blocks.size() * sizeof(Triangle4) + triangles.size() * sizeof(uint32_t) +
          bvh.nodes.size() * sizeof(WideNode) +
-         (grid.cell_start.size() + grid.items.size()) * sizeof(uint32_t);
+         (grid.cell_start.size() + grid.items.size()) * sizeof(uint32_t) +
+         kd.nodes.size() * sizeof(KdNode) + kd.items.size() * sizeof(uint32_t);
 }
 
 MeshAccel build_mesh_accel(const scene::Mesh& mesh, AccelKind kind, parallel::Executor& executor) {
@@ -150,11 +151,19 @@ MeshAccel build_mesh_accel(const scene::Mesh& mesh, AccelKind kind, parallel::Ex
     m.blocks.resize(lanes / 4);
     m.triangles.resize(lanes);
     for (size_t l = 0; l < lanes; ++l) fill_lane(m, mesh, l, kept[std::min(l, m.kept - 1)]);
-    if (kind == AccelKind::Grid) {
+    if (kind == AccelKind::Grid || kind == AccelKind::Kd) {
       std::vector<Vec3> v(3 * m.kept);
       for (size_t i = 0; i < m.kept; ++i)
         for (int k = 0; k < 3; ++k) v[3 * i + k] = m.vertex(static_cast<uint32_t>(i), k);
-      m.grid = build_grid(v);
+      if (kind == AccelKind::Grid) {
+        m.grid = build_grid(v);
+      } else {
+        m.kd = build_kd_tree(v);
+        m.build.nodes = m.kd.stats.nodes;
+        m.build.leaves = m.kd.stats.leaves;
+        m.build.max_depth = m.kd.stats.max_depth;
+        m.build.sah_cost = m.kd.stats.sah_cost;
+      }
     }
   }
   m.build.ms = sw.milliseconds();
@@ -168,6 +177,14 @@ bool intersect_mesh(const MeshAccel& m, const MeshRay& r, MeshHit& hit) {
     case AccelKind::Grid: {
       bool found = false;
       walk_grid(m.grid, r.o, r.d, hit.tri.t, [&](const uint32_t* items, uint32_t count) {
+        found |= test_lanes(m, r.tri, items, count, hit);
+        return false;
+      });
+      return found;
+    }
+    case AccelKind::Kd: {
+      bool found = false;
+      walk_kd(m.kd, r.o, r.d, hit.tri.t, [&](const uint32_t* items, uint32_t count) {
         found |= test_lanes(m, r.tri, items, count, hit);
         return false;
       });
@@ -228,6 +245,13 @@ bool occluded_mesh(const MeshAccel& m, const MeshRay& r, float t_max) {
     case AccelKind::Grid: {
       bool hit = false;
       walk_grid(m.grid, r.o, r.d, t_max, [&](const uint32_t* items, uint32_t count) {
+        return hit = any_lane(m, r.tri, items, count, t_max);
+      });
+      return hit;
+    }
+    case AccelKind::Kd: {
+      bool hit = false;
+      walk_kd(m.kd, r.o, r.d, t_max, [&](const uint32_t* items, uint32_t count) {
         return hit = any_lane(m, r.tri, items, count, t_max);
       });
       return hit;

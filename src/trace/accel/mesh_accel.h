@@ -3,10 +3,10 @@
 // vertices, indices in range, non-zero area; the rest are dropped and counted), stored once, in
 // blocks of four as structure of arrays (Triangle4) with each lane's original triangle index,
 // and an 8-wide BVH over them (wide_bvh.h; blocks in leaf order, each leaf its own blocks), a
-// uniform grid (blocks in input order, the grid's items name lanes) or nothing (brute force over
-// the blocks in input order). Nearest-hit queries break ties in t by the smaller triangle index,
-// and every structure runs the same triangle test, so all three return the same (t, triangle)
-// for every ray, on every SIMD target.
+// uniform grid or an SAH kd-tree (kd_tree.h; blocks in input order, the grid's and the tree's
+// items name lanes) or nothing (brute force over the blocks in input order). Nearest-hit queries
+// break ties in t by the smaller triangle index, and every structure runs the same triangle test,
+// so all three return the same (t, triangle) for every ray, on every SIMD target.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -16,12 +16,13 @@
 #include "trace/accel/bvh_build.h"
 #include "trace/accel/grid.h"
 #include "trace/accel/intersect_triangle4.h"
+#include "trace/accel/kd_tree.h"
 #include "trace/accel/wide_bvh.h"
 #include "trace/accel/wide_traverse.h"
 
 namespace candela::trace {
 
-enum class AccelKind : uint8_t { Bvh, Grid, None };
+enum class AccelKind : uint8_t { Bvh, Grid, None, Kd };
 
 struct MeshAccel {
   AccelKind kind = AccelKind::Bvh;
@@ -29,6 +30,7 @@ struct MeshAccel {
   std::vector<uint32_t> triangles;  // original triangle index of each lane, four a block
   WideBvh bvh;                      // nodes (its lanes are spent filling the blocks)
   Grid grid;                        // its items are lanes
+  KdTree kd;                        // its items are lanes
   BvhBuildStats build;
   Bounds3 bounds;
   size_t kept = 0;
@@ -41,7 +43,7 @@ struct MeshAccel {
   Vec3 vertex(uint32_t slot, int k) const {
     return triangle4_vertex(blocks[slot / 4], static_cast<int>(slot % 4), k);
   }
-  // Bytes held: nodes, blocks, lane indices and grid.
+  // Bytes held: nodes, blocks, lane indices, grid and kd-tree.
   size_t bytes() const;
 };
 
@@ -63,9 +65,17 @@ struct MeshHit {
   uint32_t slot = kNoHit;      // its lane (MeshAccel::vertex)
 };
 
-// The rule every structure applies to a triangle that the test (with bound
-// next_float_up(hit.tri.t)) hits: it becomes the hit when it is nearer, or as near with a smaller
-// index.
+// The bound a structure tests a triangle with while hit.tri.t is its best: four floats above it.
+// The test compares t * det in its scaled form and rounds t = t_scaled / det only after, so a
+// triangle whose rounded t equals the best can fail a bound of one float above; four admit every
+// such tie, take_hit then decides it by the index, and the answer (the least (t, triangle) over
+// all triangles) does not depend on the order in which the leaves are visited.
+inline float tie_bound(float t) {
+  return next_float_up(next_float_up(next_float_up(next_float_up(t))));
+}
+
+// The rule every structure applies to a triangle that the test (with bound tie_bound(hit.tri.t))
+// hits: it becomes the hit when it is nearer, or as near with a smaller index.
 [[gnu::always_inline]] inline bool take_hit(const TriangleHit& h, uint32_t triangle, uint32_t slot,
                                             MeshHit& hit) {
   if (!(h.t < hit.tri.t || (h.t == hit.tri.t && triangle < hit.triangle))) return false;

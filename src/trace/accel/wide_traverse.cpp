@@ -135,11 +135,11 @@ HWY_INLINE bool blocks_nearest(const MeshAccel& m, const TriangleRay& r, uint32_
   for (uint32_t b = first; b < first + count; ++b) {
     const Triangle4& q = m.blocks[b];
     BlockLanes bl;
-    test_block<true>(r, q, next_float_up(hit.tri.t), bl);
+    test_block<true>(r, q, tie_bound(hit.tri.t), bl);
     for (unsigned lanes = bl.hit | bl.edge; lanes != 0; lanes &= lanes - 1) {
       const int lane = std::countr_zero(lanes);
       const uint32_t slot = 4 * b + static_cast<uint32_t>(lane);
-      const float bound = next_float_up(hit.tri.t);
+      const float bound = tie_bound(hit.tri.t);
       TriangleHit h;
       if (bl.edge >> lane & 1) {
         float p[9];
@@ -270,7 +270,7 @@ HWY_INLINE unsigned packet_blocks_nearest(const MeshAccel& m, const PacketRays& 
   const int kx = pr.kx, ky = pr.ky, kz = pr.kz;
   alignas(64) float bound[kPacketRays], u[kPacketRays], v[kPacketRays], w[kPacketRays],
       det[kPacketRays], ts[kPacketRays];
-  for (int i = 0; i < kPacketRays; ++i) bound[i] = next_float_up(tmax[i]);
+  for (int i = 0; i < kPacketRays; ++i) bound[i] = tie_bound(tmax[i]);
   const auto zero = hn::Zero(d);
   unsigned found = 0;
   for (uint32_t b = first; b < first + blocks; ++b) {
@@ -322,7 +322,7 @@ HWY_INLINE unsigned packet_blocks_nearest(const MeshAccel& m, const PacketRays& 
       const uint32_t slot = 4 * b + static_cast<uint32_t>(lane);
       for (uint32_t k = (hit | edge) & active; k != 0; k &= k - 1) {
         const int i = std::countr_zero(k);
-        const float bnd = next_float_up(hits[i].tri.t);
+        const float bnd = tie_bound(hits[i].tri.t);
         TriangleHit h;
         if (edge >> i & 1) {
           float p[9];
