@@ -132,11 +132,11 @@ HWY_INLINE bool blocks_nearest(const MeshAccel& m, const TriangleRay& r, uint32_
   for (uint32_t b = first; b < first + count; ++b) {
     const Triangle4& q = m.blocks[b];
     BlockLanes bl;
-    test_block<true>(r, q, next_float_up(hit.tri.t), bl);
+    test_block<true>(r, q, tie_bound(hit.tri.t), bl);
     for (unsigned lanes = bl.hit | bl.edge; lanes != 0; lanes &= lanes - 1) {
       const int lane = std::countr_zero(lanes);
       const uint32_t slot = 4 * b + static_cast<uint32_t>(lane);
-      const float bound = next_float_up(hit.tri.t);
+      const float bound = tie_bound(hit.tri.t);
       TriangleHit h;
       if (bl.edge >> lane & 1) {
         float p[9];

@@ -40,7 +40,7 @@ HWY_INLINE unsigned packet_blocks_nearest(const MeshAccel& m, const PacketRays& 
   const int kx = pr.kx, ky = pr.ky, kz = pr.kz;
   alignas(64) float bound[kPacketRays], u[kPacketRays], v[kPacketRays], w[kPacketRays],
       det[kPacketRays], ts[kPacketRays];
-  for (int i = 0; i < kPacketRays; ++i) bound[i] = next_float_up(tmax[i]);
+  for (int i = 0; i < kPacketRays; ++i) bound[i] = tie_bound(tmax[i]);
   const auto zero = hn::Zero(d);
   unsigned found = 0;
   for (uint32_t b = first; b < first + blocks; ++b) {
@@ -92,7 +92,7 @@ HWY_INLINE unsigned packet_blocks_nearest(const MeshAccel& m, const PacketRays& 
       const uint32_t slot = 4 * b + static_cast<uint32_t>(lane);
       for (uint32_t k = (hit | edge) & active; k != 0; k &= k - 1) {
         const int i = std::countr_zero(k);
-        const float bnd = next_float_up(hits[i].tri.t);
+        const float bnd = tie_bound(hits[i].tri.t);
         TriangleHit h;
         if (edge >> i & 1) {
           float p[9];
