@@ -58,10 +58,10 @@ size_t coverage_fill(const Polygon& polygon, FillRule rule, const PixelRect& cli
     for (size_t k = 0, n = ring.size(); k < n; ++k) {
       Vec2d a = ring[k], b = ring[k + 1 == n ? 0 : k + 1];
       if (a.y == b.y) continue;
-      int dir = 1;
+      int dir = -1;  // the sign convention of polygon_fill.cpp's build_edges
       if (a.y > b.y) {
         std::swap(a, b);
-        dir = -1;
+        dir = 1;
       }
       s.edges.push_back({a.x, a.y, (b.x - a.x) / (b.y - a.y), b.y, dir});
       y_min = std::min(y_min, a.y);
@@ -127,7 +127,7 @@ size_t coverage_fill(const Polygon& polygon, FillRule rule, const PixelRect& cli
       double start = 0;
       for (const auto& c : s.crossings) {
         winding += c.dir;
-        const bool now = rule == FillRule::EvenOdd ? (winding & 1) != 0 : winding != 0;
+        const bool now = scene::winding_inside(winding, rule);
         if (now == inside) continue;
         inside = now;
         if (now) {

@@ -14,10 +14,6 @@
 namespace candela::draw2d {
 namespace {
 
-bool inside_by_rule(int winding, FillRule rule) {
-  return rule == FillRule::EvenOdd ? (winding & 1) != 0 : winding != 0;
-}
-
 void build_edges(const Polygon& rings, const PixelRect& clip,
                  std::vector<FillScratch::Edge>& edges) {
   edges.clear();
@@ -27,11 +23,13 @@ void build_edges(const Polygon& rings, const PixelRect& clip,
       int64_t xa = snap_to_fixed(ring[k].x), ya = snap_to_fixed(ring[k].y);
       int64_t xb = snap_to_fixed(ring[(k + 1) % n].x), yb = snap_to_fixed(ring[(k + 1) % n].y);
       if (ya == yb) continue;  // horizontal edges never cross a row centre
-      int dir = 1;
+      // Counted at centres to its right: a ring running down there turns clockwise in y-up
+      // axes around them (winding -1, scene/drawing.h).
+      int dir = -1;
       if (ya > yb) {
         std::swap(xa, xb);
         std::swap(ya, yb);
-        dir = -1;
+        dir = 1;
       }
       FillScratch::Edge e{xa, ya, xb - xa, yb - ya, 0, 0, dir};
       e.j_first =
@@ -87,7 +85,7 @@ FillStats scanline_fill(const Polygon& polygon, FillRule rule, const PixelRect& 
     for (size_t c = 0; c < s.crossings.size();) {
       const int64_t i = s.crossings[c].i;
       while (c < s.crossings.size() && s.crossings[c].i == i) winding += s.crossings[c++].dir;
-      const bool now = inside_by_rule(winding, rule);
+      const bool now = scene::winding_inside(winding, rule);
       if (now == inside) continue;
       if (now) {
         start = i;
@@ -112,11 +110,11 @@ void for_each_counted_edge(Vec2d p, const Polygon& polygon, F&& f) {
   for (const Ring& ring : polygon) {
     for (size_t k = 0, n = ring.size(); k < n; ++k) {
       Vec2d a = ring[k], b = ring[(k + 1) % n];
-      int dir = 1;
+      int dir = -1;  // as in build_edges
       if (a.y == b.y) continue;
       if (a.y > b.y) {
         std::swap(a, b);
-        dir = -1;
+        dir = 1;
       }
       if (!(a.y <= p.y && p.y < b.y)) continue;
       if ((p.x - a.x) * (b.y - a.y) >= (p.y - a.y) * (b.x - a.x)) f(dir);

@@ -5,15 +5,16 @@
 // covered pixels of a row, x_end exclusive, rows in increasing order.
 // Coverage rule, the one of the 3D rasterizer (raster/rasterize/triangle_setup.h) in 2D form:
 // vertices are snapped to 1/256 pixel (core/fixed.h); pixel (i, j) is covered iff its centre
-// (i + 1/2, j + 1/2) has an inside winding number (nonzero) or an odd crossing count
-// (even-odd), where an edge counts when it spans the centre's row half-open, y0 <= yc < y1, and
-// crosses it at or to the left of the centre, x_cross <= xc. So a centre exactly on an edge
-// belongs to the region to the right of it, and one exactly on a horizontal boundary to the
-// region below it: on screen (rows top first) the top-left rule, as the triangle rasterizer
-// applies it; polygons sharing edges neither overlap nor leave gaps. All arithmetic after
-// snapping is exact in 64-bit integers (crossing = ceiling of an exact quotient).
-// Rings reaching more than kFillKeepMargin pixels beyond the clip rectangle are first clipped
-// to it grown by 2 pixels (polygon_clip.h clip_rings_rect), which keeps every winding number.
+// (i + 1/2, j + 1/2) has a winding number the rule keeps (scene::winding_inside; the sign
+// convention of scene/drawing.h: +1 inside a ring of positive signed_area), where an edge counts
+// when it spans the centre's row half-open, y0 <= yc < y1, and crosses it at or to the left of the
+// centre, x_cross <= xc. So a centre exactly on an edge belongs to the region to the right of it,
+// and one exactly on a horizontal boundary to the region below it: on screen (rows top first) the
+// top-left rule, as the triangle rasterizer applies it; polygons sharing edges neither overlap nor
+// leave gaps. All arithmetic after snapping is exact in 64-bit integers (crossing = ceiling of an
+// exact quotient). Rings reaching more than kFillKeepMargin pixels beyond the clip rectangle are
+// first clipped to it grown by 2 pixels (polygon_clip.h clip_rings_rect), which keeps every winding
+// number.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -28,7 +29,7 @@ struct FillScratch {
   struct Edge {
     int64_t x0, y0, dx, dy;  // fixed point, dy > 0
     int j_first, j_end;      // rows whose centre lies in [y0, y0 + dy)
-    int dir;                 // +1 when the ring runs down (increasing y) here, -1 up
+    int dir;                 // -1 when the ring runs down (increasing y) here, +1 up
   };
   struct Crossing {
     int64_t i;  // first pixel whose centre is at or right of the crossing
@@ -50,8 +51,8 @@ FillStats scanline_fill(const Polygon& polygon, FillRule rule, const PixelRect& 
                         FillScratch& scratch, const SpanFn& span);
 
 // Reference inside tests at a point, with the same half-open conventions as the fill
-// (exact for coordinates on the 1/256 grid): the crossing count (even-odd rule: odd is inside)
-// and the winding number (nonzero rule: non-zero is inside) of the polygon around p.
+// (exact for coordinates on the 1/256 grid): the crossing count and the winding number
+// (+1 inside a ring of positive signed_area) of the polygon around p.
 int crossing_number(Vec2d p, const Polygon& polygon);
 int winding_number(Vec2d p, const Polygon& polygon);
 

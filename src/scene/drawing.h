@@ -53,7 +53,25 @@ struct Contour {
   bool closed = false;  // closed by Z (strokes join the last point to the first)
 };
 
-enum class FillRule : uint8_t { NonZero, EvenOdd };
+// Which winding numbers are inside (GLU's GLU_TESS_WINDING_*; SVG's fill-rule names the first
+// two). The winding number of a point counts the times the contours go around it in the
+// positive sense, the sense of (0,0) (1,0) (1,1) (0,1) (positive scene::cross).
+enum class FillRule : uint8_t { NonZero, EvenOdd, Positive, Negative, AbsGeqTwo };
+constexpr bool winding_inside(int winding, FillRule rule) {
+  switch (rule) {
+    case FillRule::NonZero:
+      return winding != 0;
+    case FillRule::EvenOdd:
+      return (winding & 1) != 0;
+    case FillRule::Positive:
+      return winding > 0;
+    case FillRule::Negative:
+      return winding < 0;
+    case FillRule::AbsGeqTwo:
+      return winding >= 2 || winding <= -2;
+  }
+  return false;
+}
 enum class LineJoin : uint8_t { Miter, Bevel, Round };
 enum class LineCap : uint8_t { Butt, Square, Round };
 
