@@ -8,9 +8,10 @@
 //   reader (the folder rule, checked reading). Every corner's indices are checked against the
 //   attribute arrays. A bad position index (out of range, or a relative index before the first
 //   vertex) drops the face, counted; a bad normal or texcoord index drops only that attribute
-//   (normals are then computed). Then polygons are fan-triangulated here (corners - 2
-//   triangles each, exact counts; correct for the convex polygons exporters write), counted in
-//   polygons_triangulated.
+//   (normals are then computed). Then polygons are triangulated (obj_polygon.h: convex ones
+//   fanned, corners - 2 triangles; concave ones tessellated in their plane with the file's
+//   vertices only; self-intersecting ones dropped, counted in faces_self_intersecting),
+//   counted in polygons_triangulated.
 // - Non-finite coordinates are kept: the pipeline drops and counts such triangles, and
 //   compute_vertex_normals ignores them.
 // - One Mesh per material used. Vertices are de-duplicated by (position, normal, texcoord)
@@ -40,6 +41,7 @@
 
 #include "io/file_access.h"
 #include "io/obj_material.h"
+#include "io/obj_polygon.h"
 #include "io/obj_prepass.h"
 #include "io/scene_checks.h"
 #include "scene/shapes.h"
@@ -202,7 +204,7 @@ Result<scene::NodeId> load(scene::Scene& scene, const std::string& path,
     return (optional && i == -1) || (i >= 0 && i < n);
   };
 
-  size_t bad_attributes = 0;
+  size_t bad_attributes = 0, self_intersecting = 0;
   std::map<int, Group> groups;  // by tinyobjloader material id (-1: none), in id order
   for (const tinyobj::shape_t& shape : shapes) {
     const tinyobj::mesh_t& m = shape.mesh;
@@ -229,9 +231,14 @@ Result<scene::NodeId> load(scene::Scene& scene, const std::string& path,
       int mat = f < m.material_ids.size() ? m.material_ids[f] : -1;
       if (mat < 0 || static_cast<size_t>(mat) >= materials.size()) mat = -1;
       Group& g = groups[mat];
+      const auto how = obj_detail::triangulate_polygon(attrib.vertices, c, count, g.corners);
+      if (how == obj_detail::PolygonResult::SelfIntersecting) {
+        ++stats.faces_dropped;
+        ++stats.faces_self_intersecting;
+        ++self_intersecting;
+        continue;
+      }
       if (count > 3) ++stats.polygons_triangulated;
-      for (size_t k = 1; k + 1 < count; ++k)
-        g.corners.insert(g.corners.end(), {c[0], c[k], c[k + 1]});
       for (size_t k = 0; k < count; ++k) {
         g.all_normals &= c[k].normal_index >= 0;
         g.all_uvs &= c[k].texcoord_index >= 0;
@@ -239,6 +246,9 @@ Result<scene::NodeId> load(scene::Scene& scene, const std::string& path,
     }
   }
 
+  if (self_intersecting)
+    stats.warnings.push_back(path + ": " + std::to_string(self_intersecting) +
+                             " polygons crossing themselves dropped");
   if (bad_attributes)
     stats.warnings.push_back(path + ": " + std::to_string(bad_attributes) +
                              " out-of-range normal or texcoord indices ignored");

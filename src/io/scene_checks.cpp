@@ -59,6 +59,7 @@ Status report_model_drops(const std::string& path, const LoadStats& before, Load
   const size_t bad = stats.faces_bad_index - before.faces_bad_index;
   const size_t few = stats.faces_too_few_corners - before.faces_too_few_corners;
   const size_t many = stats.faces_too_many_corners - before.faces_too_many_corners;
+  const size_t crossing = stats.faces_self_intersecting - before.faces_self_intersecting;
   const size_t points = stats.points_lines_dropped - before.points_lines_dropped;
   const size_t triangles = stats.triangles_loaded - before.triangles_loaded;
   std::string why;
@@ -68,6 +69,7 @@ Status report_model_drops(const std::string& path, const LoadStats& before, Load
   add(bad, "faces with bad indices");
   add(few, "faces with fewer than 3 corners");
   add(many, "faces with more than 255 corners");
+  add(crossing, "polygons crossing themselves");
   add(points, "point or line elements (not drawn)");
   if (triangles == 0) {
     const std::string msg =
@@ -76,7 +78,8 @@ Status report_model_drops(const std::string& path, const LoadStats& before, Load
     stats.warnings.push_back(path + ": " + msg);
     return {};
   }
-  if (strict && bad + few + many > 0) return Error{path, 0, "dropped " + why + " (--strict)"};
+  if (strict && bad + few + many + crossing > 0)
+    return Error{path, 0, "dropped " + why + " (--strict)"};
   return {};
 }
 

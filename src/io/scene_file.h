@@ -17,10 +17,11 @@ struct LoadStats {
   size_t triangles_loaded = 0;
   // Faces dropped, in total and by reason (OBJ faces, glTF triangles).
   size_t faces_dropped = 0;
-  size_t faces_bad_index = 0;         // an index of 0, out of range or not a number
-  size_t faces_too_few_corners = 0;   // fewer than 3 corners (a partial triangle)
-  size_t faces_too_many_corners = 0;  // more than 255 corners (OBJ)
-  size_t points_lines_dropped = 0;    // point and line elements and primitives, not drawn
+  size_t faces_bad_index = 0;          // an index of 0, out of range or not a number
+  size_t faces_too_few_corners = 0;    // fewer than 3 corners (a partial triangle)
+  size_t faces_too_many_corners = 0;   // more than 255 corners (OBJ)
+  size_t faces_self_intersecting = 0;  // OBJ polygons crossing themselves (io/obj_polygon.h)
+  size_t points_lines_dropped = 0;     // point and line elements and primitives, not drawn
   size_t polygons_triangulated = 0;
   // The scene graph expanded (counted before it is, so that a graph which would explode is
   // refused instead): instances and the triangles they draw.
