@@ -109,6 +109,9 @@ Status parse_nodes(Context& c, const Json& j);
 // Pieces of a node (scene_json_nodes.cpp, scene_json_shapes.cpp).
 Result<Mat4> parse_transform(const Json& j, const std::string& path);
 Result<scene::MeshId> parse_shape(Context& c, const Json& j, const std::string& path);
+// The "path" shape (scene_json_path.cpp): the mesh, and its cache key in `key`.
+Result<scene::Mesh> parse_path_shape(Context& c, const Json& o, const std::string& path,
+                                     std::string& key);
 // A file named in the scene under `key`, relative to the scene file's folder, by the folder rule
 // (io/file_access.h); the Error's message starts with the key.
 Result<std::string> resolve(const Context& c, const std::string& file, const std::string& key);

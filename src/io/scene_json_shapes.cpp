@@ -43,7 +43,8 @@ Status charge_shape(Context& c, const std::string& path, const std::string& type
 Result<MeshId> parse_shape(Context& c, const Json& j, const std::string& path) {
   CANDELA_TRY(const Json* o, object_at(j, path));
   const Json* t = member(*o, "type");
-  if (!t) return fail(path, "missing \"type\" (cube, sphere, plane, disk, cylinder, cone, torus)");
+  if (!t)
+    return fail(path, "missing \"type\" (cube, sphere, plane, disk, cylinder, cone, torus, path)");
   CANDELA_TRY(const std::string type, string_value(*t, join(path, "type")));
   const auto segs = [](int lo) {
     return [lo](const Json& v, const std::string& p) { return integer_in(v, p, lo, kMaxSegments); };
@@ -121,9 +122,15 @@ Result<MeshId> parse_shape(Context& c, const Json& j, const std::string& path) {
     if (auto hit = c.shape_cache.find(key.str()); hit != c.shape_cache.end()) return hit->second;
     CANDELA_CHECK(charge_shape(c, path, type, major_segments, minor_segments));
     mesh = scene::make_torus(major, minor, major_segments, minor_segments);
+  } else if (type == "path") {
+    std::string path_key;
+    CANDELA_TRY(mesh, parse_path_shape(c, *o, path, path_key));
+    key.str(path_key);
+    if (auto hit = c.shape_cache.find(key.str()); hit != c.shape_cache.end()) return hit->second;
   } else {
-    return fail(join(path, "type"), "unknown shape \"" + type +
-                                        "\" (cube, sphere, plane, disk, cylinder, cone, torus)");
+    return fail(
+        join(path, "type"),
+        "unknown shape \"" + type + "\" (cube, sphere, plane, disk, cylinder, cone, torus, path)");
   }
   const MeshId id = static_cast<MeshId>(c.scene.meshes.size());
   c.scene.meshes.push_back(std::move(mesh));

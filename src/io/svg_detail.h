@@ -180,6 +180,10 @@ struct PathBuilder {
   void arc(double rx, double ry, double phi_deg, bool large, bool sweep, Vec2d p);
 };
 
+// Parses path data d into b. Returns an empty string, or what went wrong and where (the path
+// keeps what came before the error). Also the scene file's "path" shape (scene_json_path.cpp).
+std::string parse_path_data(const char* d, PathBuilder& b);
+
 // Builds the element's contours; returns an error message for unusable attributes (for path
 // data, "path data: ..." with what came before the error kept in b).
 std::string shape_contours(const pugi::xml_node& n, const std::string& kind, PathBuilder& b);

@@ -15,6 +15,8 @@ namespace {
 
 constexpr double kKappa = 0.5522847498307936;  // 4/3 (sqrt(2) - 1): quarter circle as a cubic
 
+}  // namespace
+
 // Parses d into b. Returns an empty string, or what went wrong and where (the path keeps what
 // came before the error).
 std::string parse_path_data(const char* d, PathBuilder& b) {
@@ -114,6 +116,8 @@ std::string parse_path_data(const char* d, PathBuilder& b) {
   }
   return {};
 }
+
+namespace {
 
 void ellipse_contours(PathBuilder& b, double cx, double cy, double rx, double ry) {
   const double kx = rx * kKappa, ky = ry * kKappa;
