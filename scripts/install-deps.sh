@@ -3,7 +3,8 @@
 # Run as root (or with sudo available). Safe to run again: it does nothing when all are present.
 # Usage: install-deps.sh [group ...]; the base group is always installed. Groups:
 #   dev   clang and clang-format (the Clang builds and the format check of CI)
-#   bench the benchmark's peers (Mesa's OSMesa: llvmpipe; libembree-dev: Embree, optional)
+#   bench the benchmark's peers (Mesa's OSMesa: llvmpipe; libembree-dev: Embree, optional;
+#         libglu1-mesa-dev: GLU's tessellator)
 #   fuzz  clang-14 and its runtimes (make fuzz: libFuzzer, ASan, UBSan)
 set -euo pipefail
 packages=(cmake ninja-build g++ pkg-config libtbb-dev libstb-dev libtinyobjloader-dev
@@ -16,7 +17,7 @@ packages=(cmake ninja-build g++ pkg-config libtbb-dev libstb-dev libtinyobjloade
 for group in "$@"; do
   case "$group" in
     dev) packages+=(clang clang-format) ;;
-    bench) packages+=(libosmesa6-dev libembree-dev) ;;
+    bench) packages+=(libosmesa6-dev libembree-dev libglu1-mesa-dev) ;;
     fuzz) packages+=(clang-14 libclang-rt-14-dev) ;;
     *) echo "install-deps: unknown group $group" >&2; exit 2 ;;
   esac
