@@ -154,6 +154,7 @@ Status Sweep::visit(uint32_t v) {
   if (k == 0) {
     if (inside(w_left)) {  // v splits the region it lies in
       Active& r = active_[pos - 1];
+      if (r.poly < 0) return Error{"", 0, "polygon arrangement inconsistent after rounding"};
       if (r.right >= 0) {  // ... which is pending a merge: the diagonal is to the merge vertex
         add(r.poly, v, Chain::Right);
         add(r.right, v, Chain::Left);
