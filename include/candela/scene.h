@@ -12,6 +12,7 @@
 #include <candela/texture.h>
 #include <candela/types.h>
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -35,6 +36,15 @@ struct LoadOptions {
                      uint64_t total)>
       progress{};
 };
+
+// An additional clipping plane (glClipPlane, docs/clip-planes.md): points with
+// a x + b y + c z + d >= 0 are kept, the rest cut away, in every renderer. World space, or the eye
+// space of the scene's camera (x right, y up, looking down -z).
+struct ClipPlane {
+  std::array<float, 4> plane{0, 1, 0, 0};  // a, b, c, d; (a, b, c) non-zero, all finite
+  bool eye_space = false;
+};
+constexpr int kMaxClipPlanes = 8;  // cutting any one object: the scene's and the object's
 
 struct ObjectInfo {
   ObjectId id = 0;
@@ -88,6 +98,10 @@ class CANDELA_API Scene {
   void set_material(MaterialId id, const Material& material);  // replaces it (also loaded ones)
   void set_object_material(ObjectId object, MaterialId material);
   void set_object_transform(ObjectId object, const Matrix4& world_from_object);
+  // Clip planes cutting every object, and planes cutting one object after the scene's (each
+  // call replaces that list). Throws for a bad plane or more than kMaxClipPlanes on an object.
+  void set_clip_planes(const std::vector<ClipPlane>& planes);
+  void set_object_clip_planes(ObjectId object, const std::vector<ClipPlane>& planes);
   TextureId add_texture(const ImageData& image);
   void add_light(const Light& light);
   void clear_lights();

@@ -1,7 +1,8 @@
 // The JSON scene file (docs/scene-format.md), top level: text in, a checked Scene out.
 // - Syntax errors come from nlohmann::json's parser and carry the line of the offending byte.
 // - The sections are read in a fixed order (image, camera, ambient, environment, lights,
-//   materials, nodes; scene_json.h lists the file of each), so that nodes can name materials.
+//   materials, clip_planes, nodes; scene_json.h lists the file of each), so that nodes can name
+//   materials and their clip planes be counted with the scene's.
 //   Unknown top-level keys are warnings in LoadStats.
 // - The file is read by the checked reader (io/file_access.h); a NUL byte anywhere refuses it
 //   (nlohmann would take it for the end of the text), and the JSON tree is charged to the
@@ -69,8 +70,9 @@ Result<scene::Scene> parse(const std::string& text, const std::string& source,
   c.budget = &budget;
   c.stats = stats;
   c.scene.materials.push_back(scene::Material{});  // index 0: the default
-  c.check_keys(root, "",
-               {"image", "camera", "ambient", "environment", "lights", "materials", "nodes"});
+  c.check_keys(
+      root, "",
+      {"image", "camera", "ambient", "environment", "lights", "materials", "clip_planes", "nodes"});
 
   const auto with_file = [&](Error e) {
     e.file = source;
@@ -106,8 +108,14 @@ Result<scene::Scene> parse(const std::string& text, const std::string& source,
   }
   if (const Json* v = member(root, "materials"))
     if (auto r = parse_materials(c, *v); !r) return with_file(r.error());
+  if (const Json* v = member(root, "clip_planes")) {
+    auto r = parse_clip_planes(c, *v, "clip_planes");
+    if (!r) return with_file(r.error());
+    c.scene.clip_planes = std::move(*r);
+  }
   if (const Json* v = member(root, "nodes"))
     if (auto r = parse_nodes(c, *v); !r) return with_file(r.error());
+  if (auto r = spread_node_clip_planes(c); !r) return with_file(r.error());
 
   if (auto ok = check_camera(c.scene, source); !ok) return ok.error();
   LoadStats local;

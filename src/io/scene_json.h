@@ -7,6 +7,7 @@
 //   scene_json_shapes.cpp       built-in shapes of a node's "shape"
 //   scene_json_nodes.cpp        "nodes": transforms, referenced mesh files, the node tree
 //   scene_json_environment.cpp  "environment" as a map file
+//   scene_json_clip_planes.cpp  "clip_planes" of the scene and of nodes
 //   scene_file.cpp              the top level: syntax errors, sections in order, the checks
 // Conventions of every section: a value's Error message starts with its JSON path
 // ("nodes[2].transform.scale: expected a number or 3 numbers"); the top level adds the file.
@@ -109,6 +110,11 @@ Status parse_nodes(Context& c, const Json& j);
 // Pieces of a node (scene_json_nodes.cpp, scene_json_shapes.cpp).
 Result<Mat4> parse_transform(const Json& j, const std::string& path);
 Result<scene::MeshId> parse_shape(Context& c, const Json& j, const std::string& path);
+// "clip_planes" (scene_json_clip_planes.cpp): an array of planes at `path`; and, once every node
+// is read, each node's planes handed to its whole subtree (error past kMaxClipPlanes on a mesh).
+Result<std::vector<scene::ClipPlane>> parse_clip_planes(Context& c, const Json& j,
+                                                        const std::string& path);
+Status spread_node_clip_planes(Context& c);
 // A file named in the scene under `key`, relative to the scene file's folder, by the folder rule
 // (io/file_access.h); the Error's message starts with the key.
 Result<std::string> resolve(const Context& c, const std::string& file, const std::string& key);

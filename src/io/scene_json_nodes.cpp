@@ -81,7 +81,7 @@ Result<const Json*> parse_node(Context& c, const Json& j, NodeId id) {
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string& k = it.key();
     if (k != "name" && k != "transform" && k != "shape" && k != "mesh" && k != "material" &&
-        k != "children")
+        k != "children" && k != "clip_planes")
       c.warn(k + ": unknown key ignored");
   }
   scene::Node node;
@@ -100,6 +100,11 @@ Result<const Json*> parse_node(Context& c, const Json& j, NodeId id) {
       if (it == c.material_ids.end()) return fail("material", "unknown material \"" + name + "\"");
       node.material = it->second;
     }
+  }
+  if (const Json* planes = member(j, "clip_planes")) {
+    CANDELA_TRY(const std::vector<scene::ClipPlane> cut,
+                parse_clip_planes(c, *planes, "clip_planes"));
+    for (const scene::ClipPlane& p : cut) c.scene.node_clip_planes.push_back({id, p});
   }
   const Json* shape = member(j, "shape");
   const Json* mesh = member(j, "mesh");

@@ -21,12 +21,14 @@
 #include "raster/frame_memory.h"
 #include "raster/geometry/assemble.h"
 #include "raster/geometry/cull.h"
+#include "raster/geometry/user_planes.h"
 #include "raster/geometry/vertex_transform.h"
 #include "raster/rasterize/bin.h"
 #include "raster/rasterize/scan.h"
 #include "raster/rasterize/scanline.h"
 #include "raster/wireframe.h"
 #include "scene/camera.h"
+#include "scene/clip_planes.h"
 
 namespace candela::raster {
 namespace {
@@ -270,16 +272,28 @@ void init_fragment_context(FragmentContext& ctx, const scene::Scene& scene,
   ctx.view_rays = scene::make_view_rays(cam.clip_from_view, orthographic);
 }
 
+// Whether the sphere lies wholly on the cut-away side of one of the planes.
+bool outside_a_plane(const scene::WorldClipPlanes& planes, const Sphere& s) {
+  for (int k = 0; k < planes.count; ++k) {
+    const Vec4& p = planes.plane[k];
+    const Vec3 n = p.xyz();
+    if (dot(n, s.center) + p.w < -s.radius * length(n)) return true;
+  }
+  return false;
+}
+
 // Stage 2, object culling: false when the instance's bounding sphere lies outside the frustum
-// (or it has no triangles); counts the instance's fate either way.
-bool instance_visible(const Frustum& frustum, const scene::Instance& inst, const scene::Mesh& mesh,
-                      RasterStats& stats) {
+// or wholly cut away by one of its clip planes (or it has no triangles); counts the instance's
+// fate either way.
+bool instance_visible(const Frustum& frustum, const scene::WorldClipPlanes& planes,
+                      const scene::Instance& inst, const scene::Mesh& mesh, RasterStats& stats) {
   ++stats.instances;
   const Sphere local = bounding_sphere(scene::mesh_bounds(mesh));
   const Sphere world{transform_point(inst.world_from_object, local.center),
                      local.radius * max_scale(inst.world_from_object)};
   const Containment where = classify_sphere(frustum, world);
-  if (where == Containment::Outside || mesh.triangle_count() == 0) {
+  if (where == Containment::Outside || mesh.triangle_count() == 0 ||
+      outside_a_plane(planes, world)) {
     ++stats.instances_culled;
     stats.triangles_submitted += mesh.triangle_count();
     return false;
@@ -332,8 +346,10 @@ DrawState make_draw(const scene::Scene& scene, const scene::Instance& inst, cons
 void transform_instance(const scene::Mesh& mesh, const scene::Instance& inst,
                         const scene::CameraMatrices& cam, const DrawState& draw,
                         std::span<const shading::ShadingLight> lights, Color ambient,
-                        Viewport viewport, parallel::Executor& executor, TransformedVertices& tv) {
+                        Viewport viewport, const UserClipPlanes& user_planes,
+                        parallel::Executor& executor, TransformedVertices& tv) {
   VertexTransformInput vin;
+  vin.user_planes = user_planes;
   vin.view_from_object = cam.view_from_world * inst.world_from_object;
   vin.clip_from_object = cam.clip_from_view * vin.view_from_object;
   vin.normal_view_from_object = normal_matrix(vin.view_from_object);
@@ -342,6 +358,15 @@ void transform_instance(const scene::Mesh& mesh, const scene::Instance& inst,
   vin.ambient = ambient;
   vin.viewport = viewport;
   transform_vertices(mesh, vin, executor, tv);
+}
+
+// The view whose eye space the scene's eye-space clip planes are given in: the scene camera's,
+// also when another camera draws (a plane is part of the scene, not of a view).
+Mat4 eye_view_from_world(const scene::Scene& scene, const scene::CameraMatrices& drawn,
+                         const RasterSettings& settings) {
+  if (!settings.camera) return drawn.view_from_world;
+  const auto own = scene::camera_matrices(scene.camera, 1.0f);
+  return own ? own->view_from_world : drawn.view_from_world;
 }
 
 }  // namespace
@@ -358,13 +383,18 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   if (scene.materials.empty())
     return Error{"", 0, "scene has no materials (index 0 is the default)"};
 
+  if (const Status planes = scene::check_clip_planes(scene); !planes) return planes.error();
+  // Eye-space clip planes belong to the scene's camera, whichever camera draws (clip_planes.h).
+  const Mat4 planes_eye_from_world = eye_view_from_world(scene, *cam, settings);
+  const Mat4 world_from_clip = inverse(cam->clip_from_world).value_or(Mat4{});
+
   parallel::Executor executor(settings.threads);
   const std::vector<shading::ShadingLight> lights =
       shading::prepare_lights(scene.lights, cam->view_from_world);
   if (settings.edges == EdgeMode::Wireframe) {
     clear(fb, scene.image.background);
-    const WireframeStats w =
-        draw_wireframe(scene, *cam, fb, false, settings.edge_color, settings.line_clip);
+    const WireframeStats w = draw_wireframe(scene, *cam, fb, false, settings.edge_color,
+                                            settings.line_clip, &planes_eye_from_world);
     stats.edges_drawn = w.edges, stats.edge_pixels = w.pixels;
     stats.ms_total = total.milliseconds();
     return stats;
@@ -385,15 +415,18 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
     if (!report(settings.progress, double(inst_index) / double(flat.instances.size()), "raster"))
       return Error{"", 0, "cancelled"};
     const scene::Mesh& mesh = scene.meshes[inst.mesh];
-    if (!instance_visible(frustum, inst, mesh, stats)) continue;
+    const scene::WorldClipPlanes world_planes =
+        scene::world_clip_planes(scene, inst.node, planes_eye_from_world);
+    if (!instance_visible(frustum, world_planes, inst, mesh, stats)) continue;
+    const UserClipPlanes user_planes = clip_space_planes(world_planes, world_from_clip);
     const DrawState& draw =
         draws.emplace_back(make_draw(scene, inst, mesh, settings, fb.aov.enabled, ortho));
     const auto draw_index = static_cast<uint32_t>(draws.size() - 1);
     frame.ctx.draws = draws;
 
     Stopwatch sw_vertex;
-    transform_instance(mesh, inst, *cam, draw, lights, scene.ambient_light, viewport, executor,
-                       mem.vertices);
+    transform_instance(mesh, inst, *cam, draw, lights, scene.ambient_light, viewport, user_planes,
+                       executor, mem.vertices);
     stats.vertices += mesh.vertex_count();
     stats.ms_vertex += sw_vertex.milliseconds();
 
@@ -406,14 +439,15 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
     in.exact_depth = exact_depth;
     in.margin = fb.samples > 1 ? 1 : 0;
     in.debug = settings.debug;
+    in.user_planes = user_planes;
     frame.draw(in);
     stats.ms_geometry += sw_geometry.milliseconds() - (stats.ms_raster - raster_before);
   }
   frame.finish();
   resolve_samples(fb);
   if (settings.edges == EdgeMode::Overlay) {
-    const WireframeStats w =
-        draw_wireframe(scene, *cam, fb, true, settings.edge_color, settings.line_clip);
+    const WireframeStats w = draw_wireframe(scene, *cam, fb, true, settings.edge_color,
+                                            settings.line_clip, &planes_eye_from_world);
     stats.edges_drawn = w.edges, stats.edge_pixels = w.pixels;
   }
   report(settings.progress, 1.0, "raster");

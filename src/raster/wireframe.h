@@ -22,8 +22,11 @@ struct WireframeStats {
 // really in front.
 constexpr float kEdgeDepthBias = 2e-5f;
 
+// The scene's additional clip planes cut the lines as they cut the triangles; eye-space ones
+// are in the eye space of planes_eye_from_world (null: camera.view_from_world).
 WireframeStats draw_wireframe(const scene::Scene& scene, const scene::CameraMatrices& camera,
                               Framebuffer& fb, bool depth_test, Color color,
-                              LineClip clip = LineClip::LiangBarsky);
+                              LineClip clip = LineClip::LiangBarsky,
+                              const Mat4* planes_eye_from_world = nullptr);
 
 }  // namespace candela::raster

@@ -14,6 +14,7 @@
 #include "render/limits_convert.h"
 #include "render/scene_impl.h"
 #include "scene/camera.h"
+#include "scene/clip_planes.h"
 #include "scene/demo.h"
 
 namespace candela {
@@ -90,6 +91,7 @@ Scene Scene::draws(size_t first, size_t end) const {
   d.image = s.image, d.camera = s.camera, d.ambient_light = s.ambient_light;
   d.lights = s.lights, d.materials = s.materials, d.textures = s.textures;
   d.environment = s.environment, d.environment_map = s.environment_map;
+  d.clip_planes = s.clip_planes;
   d.meshes.resize(s.meshes.size());
   // Each kept draw becomes a root node placed by its world transform: flattening it gives the
   // same instance (the root's world matrix is its local one, unmultiplied).
@@ -101,6 +103,9 @@ Scene Scene::draws(size_t first, size_t end) const {
     n.local = inst.world_from_object;
     n.mesh = inst.mesh;
     n.material = inst.material;
+    for (const scene::NodeClipPlane& c : s.node_clip_planes)
+      if (c.node == inst.node)
+        d.node_clip_planes.push_back({scene::NodeId(d.nodes.size()), c.plane});
     d.roots.push_back(scene::NodeId(d.nodes.size()));
     d.nodes.push_back(std::move(n));
   }
@@ -187,6 +192,38 @@ void Scene::set_object_transform(ObjectId object, const Matrix4& world_from_obje
   node_of(const_cast<scene::Scene&>(impl_->scene), object);  // checks only
   const Mat4 local = checked_transform(world_from_object);
   node_of(mutable_impl().scene, object).local = local;
+}
+
+namespace {
+
+scene::ClipPlane to_internal(const ClipPlane& p) {
+  return {{p.plane[0], p.plane[1], p.plane[2], p.plane[3]},
+          p.eye_space ? scene::ClipSpace::Eye : scene::ClipSpace::World};
+}
+
+}  // namespace
+
+void Scene::set_clip_planes(const std::vector<ClipPlane>& planes) {
+  scene::Scene s = impl_->scene;  // checked on a copy: a refused call changes nothing
+  s.clip_planes.clear();
+  for (const ClipPlane& p : planes) s.clip_planes.push_back(to_internal(p));
+  api::take(scene::check_clip_planes(s));
+  mutable_impl().scene.clip_planes = std::move(s.clip_planes);
+}
+
+void Scene::set_object_clip_planes(ObjectId object, const std::vector<ClipPlane>& planes) {
+  node_of(const_cast<scene::Scene&>(impl_->scene), object);  // checks only
+  const auto node = scene::NodeId(object - 1);
+  std::vector<scene::NodeClipPlane> list;
+  for (const scene::NodeClipPlane& n : impl_->scene.node_clip_planes)
+    if (n.node != node) list.push_back(n);
+  for (const ClipPlane& p : planes) list.push_back({node, to_internal(p)});
+  scene::Scene s;  // only what check_clip_planes reads
+  s.nodes = impl_->scene.nodes;
+  s.clip_planes = impl_->scene.clip_planes;
+  s.node_clip_planes = list;
+  api::take(scene::check_clip_planes(s));
+  mutable_impl().scene.node_clip_planes = std::move(list);
 }
 
 TextureId Scene::add_texture(const ImageData& image) {

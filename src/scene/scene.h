@@ -215,6 +215,22 @@ struct EnvironmentMap {
   float rotation_deg = 0;     // turns the map about +y (counter-clockwise seen from above)
 };
 
+// An additional clipping plane (OpenGL's glClipPlane): points with a x + b y + c z + d >= 0 are
+// kept, the rest cut away, in every renderer (docs/clip-planes.md). Eye-space planes are fixed
+// to the scene's camera (its view_from_world), world-space ones to the world.
+enum class ClipSpace : uint8_t { World, Eye };
+struct ClipPlane {
+  Vec4 plane;  // (a, b, c, d); (a, b, c) non-zero and everything finite (clip_planes.h)
+  ClipSpace space = ClipSpace::World;
+};
+// A plane that cuts only one node's own mesh (not its children's), after the scene's planes.
+struct NodeClipPlane {
+  NodeId node = 0;
+  ClipPlane plane;
+};
+// The clipper's slots: a mesh is cut by at most this many planes (the scene's and its node's).
+constexpr int kMaxClipPlanes = 8;
+
 struct Scene {
   ImageSettings image;
   Camera camera;
@@ -230,6 +246,8 @@ struct Scene {
   std::optional<Color> environment;
   // An equirectangular radiance map; when set it replaces `environment`.
   std::optional<EnvironmentMap> environment_map;
+  std::vector<ClipPlane> clip_planes;           // cut every mesh
+  std::vector<NodeClipPlane> node_clip_planes;  // cut one node's mesh each
 };
 
 // One mesh drawn once: the result of flattening the graph.

@@ -8,8 +8,11 @@
 #include <string>
 
 #include "core/timer.h"
+#include "scene/camera.h"
+#include "scene/clip_planes.h"
 #include "trace/accel/bvh_build.h"
 #include "trace/accel/intersect_shapes.h"
+#include "trace/clip_interval.h"
 #include "trace/ray_offset.h"
 #include "trace/surface_shading.h"
 
@@ -135,6 +138,10 @@ Result<TraceScene> build_trace_scene(const scene::Scene& sc, AccelKind accel, bo
                        "\": the index of refraction must be greater than 0 (got " +
                        std::to_string(ior) + ")"};
   }
+  if (const Status planes = scene::check_clip_planes(sc); !planes) return planes.error();
+  // Eye-space planes are fixed to the scene's camera (the identity when it has none to give).
+  const auto cam = scene::camera_matrices(sc.camera, 1.0f);
+  const Mat4 eye_from_world = cam ? cam->view_from_world : Mat4::identity();
   s.accel = accel;
   s.lights = shading::prepare_lights(sc.lights, Mat4::identity());
   const scene::FlattenResult flat = scene::flatten(sc);
@@ -162,6 +169,10 @@ Result<TraceScene> build_trace_scene(const scene::Scene& sc, AccelKind accel, bo
     ti.normal_cols = columns(ti.normal_from_object);
     ti.mesh = inst.mesh;
     ti.node = inst.node;
+    const scene::WorldClipPlanes planes = scene::world_clip_planes(sc, inst.node, eye_from_world);
+    ti.clip_first = static_cast<uint32_t>(s.clip_planes.size());
+    ti.clip_count = static_cast<uint8_t>(planes.count);
+    s.clip_planes.insert(s.clip_planes.end(), planes.plane, planes.plane + planes.count);
     ti.material = inst.material < sc.materials.size() ? inst.material : 0;
     {
       const scene::Material& mat = sc.materials[ti.material];
@@ -249,8 +260,8 @@ Status move_instances(TraceScene& s, const std::vector<Mat4>& world_from_object)
 namespace {
 
 // Tests instance i, lowering hit. Ties in t: the smaller instance wins, then the smaller triangle.
-[[gnu::always_inline]] inline void intersect_instance(const TraceScene& s, uint32_t i,
-                                                      const Ray& ray, SceneHit& hit) {
+[[gnu::always_inline]] inline void intersect_instance_whole(const TraceScene& s, uint32_t i,
+                                                            const Ray& ray, SceneHit& hit) {
   const TraceInstance& ti = s.instances[i];
   Vec3 o, d;
   to_object(ti, ray, o, d);
@@ -262,6 +273,7 @@ namespace {
       hit.instance = i;
       hit.triangle = kNoHit;
       hit.o_object = o, hit.d_object = d;
+      hit.t_object = *t;
     }
     return;
   }
@@ -275,6 +287,45 @@ namespace {
     hit.triangle = mh.triangle;
     hit.b0 = mh.tri.b0, hit.b1 = mh.tri.b1, hit.b2 = mh.tri.b2;
   }
+}
+
+// The part of `ray` (0, t_max) that instance i's clip planes keep, as a ray from the start of
+// that part: false when none is left. `start` is the t the returned ray's origin lies at.
+bool clipped_ray(const TraceScene& s, const TraceInstance& ti, const Ray& ray, Ray& out,
+                 float& start) {
+  float t0 = 0, t1 = ray.t_max;
+  if (!clip_ray_interval(&s.clip_planes[ti.clip_first], ti.clip_count, ray.o, ray.d, t0, t1))
+    return false;
+  start = t0;
+  out.o = t0 > 0 ? ray.o + ray.d * t0 : ray.o;
+  out.d = ray.d;
+  out.t_max = t1 - t0;
+  return out.t_max > 0;
+}
+
+// Instance i with clip planes: hit only inside its kept interval; a hit from a moved origin
+// counts at start + t, and wins only when that is nearer than the hit so far.
+[[gnu::noinline]] void intersect_instance_clipped(const TraceScene& s, uint32_t i, const Ray& ray,
+                                                  SceneHit& hit) {
+  Ray r;
+  float start = 0;
+  if (!clipped_ray(s, s.instances[i], Ray{ray.o, ray.d, hit.t}, r, start)) return;
+  SceneHit h;
+  h.t = r.t_max;
+  intersect_instance_whole(s, i, r, h);
+  if (h.instance != i) return;
+  const float t = start + h.t;
+  if (!(t < hit.t || (t == hit.t && i < hit.instance))) return;
+  hit = h;
+  hit.t = t;
+}
+
+[[gnu::always_inline]] inline void intersect_instance(const TraceScene& s, uint32_t i,
+                                                      const Ray& ray, SceneHit& hit) {
+  if (s.instances[i].clip_count != 0)
+    intersect_instance_clipped(s, i, ray, hit);
+  else
+    intersect_instance_whole(s, i, ray, hit);
 }
 
 // An alpha-tested instance: nearest hits one after another, each cut-out skipped by a
@@ -298,11 +349,14 @@ namespace {
 [[gnu::always_inline]] inline bool occluded_instance(const TraceScene& s, uint32_t i,
                                                      const Ray& ray) {
   const TraceInstance& ti = s.instances[i];
-  if (ti.alpha_tested) return occluded_alpha_tested(s, i, ray);
+  if (ti.alpha_tested) return occluded_alpha_tested(s, i, ray);  // clipped by intersect_instance
+  Ray r = ray;
+  float start = 0;
+  if (ti.clip_count != 0 && !clipped_ray(s, ti, ray, r, start)) return false;
   Vec3 o, d;
-  to_object(ti, ray, o, d);
-  if (ti.accel == kNoHit) return intersect_shape(ti.shape, o, d, ray.t_max).has_value();
-  return occluded_mesh(s.meshes[ti.accel], make_mesh_ray(o, d), ray.t_max);
+  to_object(ti, r, o, d);
+  if (ti.accel == kNoHit) return intersect_shape(ti.shape, o, d, r.t_max).has_value();
+  return occluded_mesh(s.meshes[ti.accel], make_mesh_ray(o, d), r.t_max);
 }
 
 }  // namespace
@@ -397,7 +451,8 @@ SurfacePoint surface_point(const TraceScene& s, const Ray& /*ray: its shape hits
   sp.textured = ti.textured;
   Vec3 p_obj, err_obj, ng_obj, ns_obj;
   if (hit.triangle == kNoHit) {
-    const ShapeSurface ss = shape_surface(ti.shape, hit.o_object, hit.d_object, hit.t, ti.textured);
+    const ShapeSurface ss =
+        shape_surface(ti.shape, hit.o_object, hit.d_object, hit.t_object, ti.textured);
     p_obj = ss.p, err_obj = ss.p_error, ng_obj = ss.n, ns_obj = ss.n;
     sp.uv = ss.uv;
     if (ti.textured) {

@@ -41,6 +41,10 @@ struct TraceInstance {
   // normal_from_object's, for hits going back.
   bool affine = false, world_affine = false;
   AffineColumns object_cols, world_cols, normal_cols;  // set where affine, world_affine
+  // The clip planes cutting this instance (scene's and node's, world space):
+  // TraceScene::clip_planes[clip_first, clip_first + clip_count).
+  uint32_t clip_first = 0;
+  uint8_t clip_count = 0;
 };
 
 struct SceneBuildStats {
@@ -66,10 +70,12 @@ struct TraceScene {
   std::vector<shading::ShadingLight> lights;  // world space
   // Per material, the Phong terms it is shaded with (shading::phong_model).
   std::vector<scene::PhongModel> phong;
+  std::vector<Vec4> clip_planes;  // world space, ranges of them named by the instances
   SceneBuildStats stats;
 };
 
-// Errors: a material whose index of refraction is 0 or below (named in the message).
+// Errors: a material whose index of refraction is 0 or below (named in the message); bad clip
+// planes (scene/clip_planes.h; eye-space ones are the scene camera's).
 Result<TraceScene> build_trace_scene(const scene::Scene& scene, AccelKind accel, bool tessellate,
                                      parallel::Executor& executor);
 
@@ -85,14 +91,18 @@ struct SceneHit {
   uint32_t triangle = kNoHit;  // kNoHit for analytic shapes
   float b0 = 0, b1 = 0, b2 = 0;
   Vec3 o_object, d_object;  // an analytic shape's hit: the ray in its object space
+  float t_object = 0;       // and the hit's t along it (t minus the clipped-off start)
 };
 
 // The nearest hit with 0 < t < ray.t_max; ties in t go to the smaller (instance, triangle).
+// An instance with clip planes is hit only inside its part of the ray (clip_interval.h): from
+// the interval's start the ray goes on from the plane (origin moved there, t added back).
 bool intersect(const TraceScene& s, const Ray& ray, SceneHit& hit);
 // Whether anything lies at 0 < t < ray.t_max (shadow rays: any hit, early exit). Surfaces of
 // alpha-tested instances (Mask or Blend) are absent where their alpha (surface_shading.h,
 // colour texture at level 0) is below the material's alpha_cutoff: those instances are walked
-// nearest hit first, continuing past each cut-out, at most kMaxAlphaLayers times.
+// nearest hit first, continuing past each cut-out, at most kMaxAlphaLayers times. Clip planes
+// cut shadow rays as they cut every ray.
 bool occluded(const TraceScene& s, const Ray& ray);
 
 // What shading needs at a hit, in world space.

@@ -11,6 +11,7 @@
 
 #include "core/mat4.h"
 #include "raster/geometry/clip.h"
+#include "raster/geometry/clip_line.h"
 #include "scene/camera.h"
 
 namespace candela::raster {
@@ -327,10 +328,119 @@ TEST(ClipTriangle, OutputStaysWithinNineVertices) {
       }
     }
     const ClippedPolygon p = clip(v[0], v[1], v[2]);
-    ASSERT_LE(p.count, kMaxClippedVertices);
+    ASSERT_LE(p.count, kMaxFrustumClippedVertices);
     ASSERT_NE(p.count, 1);
     ASSERT_NE(p.count, 2);
   }
+}
+
+// Additional planes (glClipPlane's, in clip space): clipped by the same pass as the frustum's.
+
+ClippedPolygon clip_user(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
+                         const UserClipPlanes& user, uint8_t frustum = 0, int num_varyings = 2) {
+  ClippedPolygon p;
+  const uint8_t mask = user_clip_outcode(user, a.pos) | user_clip_outcode(user, b.pos) |
+                       user_clip_outcode(user, c.pos);
+  clip_triangle(a, b, c, num_varyings, frustum, user, mask, p);
+  return p;
+}
+
+TEST(ClipUserPlanes, AUserPlaneEqualToAFrustumPlaneCutsAlike) {
+  // w - x >= 0 written as the additional plane (-1, 0, 0, 1): the same vertices, except that
+  // the frustum's crossing is snapped onto x = w exactly and the user plane's is not.
+  UserClipPlanes right;
+  right.count = 1;
+  right.plane[0] = {-1, 0, 0, 1};
+  const ClipVertex a = vertex(-0.5f, -0.5f, 0), b = vertex(2.5f, 0.1f, 0.3f),
+                   c = vertex(0.2f, 0.9f, -0.2f, 1.5f);
+  const ClippedPolygon f = clip(a, b, c, kClipRight, 0);
+  const ClippedPolygon u = clip_user(a, b, c, right, 0, 0);
+  ASSERT_EQ(f.count, 4);
+  ASSERT_EQ(u.count, f.count);
+  for (int i = 0; i < f.count; ++i)
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(u.v[i].pos[k], f.v[i].pos[k], 1e-6f) << i << " " << k;
+  EXPECT_GT(ndc_area2(u), 0);  // the winding kept
+}
+
+TEST(ClipUserPlanes, SharedEdgeGivesBitIdenticalVerticesRandom) {
+  // Pairs of triangles sharing edge AC, cut by 1 to 8 random planes (and the frustum in half
+  // of the trials), in both windings: the vertices on AC are the same bits in each polygon,
+  // so neighbours meet without a crack or an overlap.
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<float> u(-3, 3), uw(0.2f, 3), un(-1, 1);
+  int crossings = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    ClipVertex v[4];
+    for (ClipVertex& x : v) {
+      x = vertex(u(rng), u(rng), u(rng), uw(rng));
+      x.var[1] = u(rng);
+    }
+    v[1].var[0] = v[3].var[0] = 1;
+    UserClipPlanes user;
+    user.count = 1 + trial % kMaxUserClipPlanes;
+    for (int k = 0; k < user.count; ++k) user.plane[k] = {un(rng), un(rng), un(rng), un(rng) * 2};
+    const uint8_t frustum = trial % 2 == 0 ? kClipAll : 0;
+    const ClippedPolygon p_abc = clip_user(v[0], v[1], v[2], user, frustum);
+    const auto abc = on_edge_ac(p_abc);
+    const auto acd = on_edge_ac(clip_user(v[0], v[2], v[3], user, frustum));
+    const auto cba = on_edge_ac(clip_user(v[2], v[1], v[0], user, frustum));
+    if (!abc.empty() && !acd.empty()) {
+      EXPECT_TRUE(same_set(abc, acd)) << "trial " << trial;
+      crossings += !same_bits(abc[0], v[0], 2) || abc.size() > 1;
+    }
+    EXPECT_TRUE(same_set(abc, cba)) << "trial " << trial;
+    // Every vertex kept lies inside every plane up to rounding.
+    for (int i = 0; i < p_abc.count; ++i)
+      for (int k = 0; k < user.count; ++k) {
+        const Vec4& q = user.plane[k];
+        const Vec4& x = p_abc.v[i].pos;
+        const double scale = std::fabs(q.x * x.x) + std::fabs(q.y * x.y) + std::fabs(q.z * x.z) +
+                             std::fabs(q.w * x.w);
+        EXPECT_GE(user_clip_distance(q, x), -1e-6 * scale) << trial << " " << i << " " << k;
+      }
+    ASSERT_LE(p_abc.count, kMaxClippedVertices);
+  }
+  EXPECT_GT(crossings, 300);
+}
+
+TEST(ClipUserPlanes, EightPlanesAndTheFrustumStayWithinTheBound) {
+  // A triangle much larger than the view volume, cut by the frustum and by eight planes
+  // tangent to a circle inside it: the regular octagon is left, within 3 + 6 + 8.
+  UserClipPlanes user;
+  user.count = kMaxUserClipPlanes;
+  for (int k = 0; k < user.count; ++k) {
+    const float a = 0.3f + 6.2831853f * float(k) / float(user.count);
+    user.plane[k] = {-std::cos(a), -std::sin(a), 0, 0.8f};  // keep x cos + y sin <= 0.8 w
+  }
+  const ClippedPolygon p =
+      clip_user(vertex(-30, -30, 0), vertex(30, -30, 0), vertex(0, 40, 0), user, kClipAll, 0);
+  EXPECT_EQ(p.count, 8);  // the octagon (the frustum's square lies around it)
+  EXPECT_LE(p.count, kMaxClippedVertices);
+  EXPECT_GT(ndc_area2(p), 0);
+  // Everything outside one plane: nothing left.
+  UserClipPlanes none;
+  none.count = 1;
+  none.plane[0] = {0, 0, 0, -1};
+  EXPECT_EQ(clip_user(vertex(0, 0, 0), vertex(0.5f, 0, 0), vertex(0, 0.5f, 0), none).count, 0);
+}
+
+TEST(ClipUserPlanes, LinesAreCutAtThePlane) {
+  UserClipPlanes user;
+  user.count = 2;
+  user.plane[0] = {1, 0, 0, 0};        // x >= 0
+  user.plane[1] = {0, -1, 0, 0.5f};    // y <= 0.5 w
+  Vec4 a{-1, 0, 0, 1}, b{1, 0, 0, 1};  // crosses x = 0 at its middle
+  ASSERT_TRUE(clip_line_user_planes(user, a, b));
+  EXPECT_FLOAT_EQ(a.x, 0);
+  EXPECT_EQ(b, (Vec4{1, 0, 0, 1}));         // inside: bit-identical
+  Vec4 c{0.2f, 1, 0, 1}, d{0.4f, 2, 0, 1};  // above y = 0.5: gone
+  EXPECT_FALSE(clip_line_user_planes(user, c, d));
+  Vec4 e{0.1f, 0, 0, 1}, f{0.1f, 1, 0, 1};
+  ASSERT_TRUE(clip_line_user_planes(user, e, f));
+  EXPECT_FLOAT_EQ(f.y, 0.5f);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  Vec4 g{nan, 0, 0, 1}, h{0.1f, 0, 0, 1};
+  EXPECT_FALSE(clip_line_user_planes(user, g, h));
 }
 
 }  // namespace

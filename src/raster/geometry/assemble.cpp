@@ -83,7 +83,10 @@ void assemble_chunk(const AssemblyInput& in, size_t first, size_t last, Geometry
       continue;
     }
     const uint8_t oc[3] = {tv.outcode[i[0]], tv.outcode[i[1]], tv.outcode[i[2]]};
-    if (oc[0] & oc[1] & oc[2] & kClipAll) {  // all three outside one plane
+    uint8_t uc[3] = {0, 0, 0};  // outside which additional planes
+    if (!tv.user_outcode.empty())
+      uc[0] = tv.user_outcode[i[0]], uc[1] = tv.user_outcode[i[1]], uc[2] = tv.user_outcode[i[2]];
+    if ((oc[0] & oc[1] & oc[2] & kClipAll) || (uc[0] & uc[1] & uc[2])) {  // all outside one plane
       ++stats.triangles_clip_rejected;
       continue;
     }
@@ -104,7 +107,7 @@ void assemble_chunk(const AssemblyInput& in, size_t first, size_t last, Geometry
         var[k] = face_var[k];
       }
     }
-    if ((oc[0] | oc[1] | oc[2]) == 0) {
+    if ((oc[0] | oc[1] | oc[2] | uc[0] | uc[1] | uc[2]) == 0) {
       emit(in, primitive, tv.window[i[0]], var[0], tv.window[i[1]], var[1], tv.window[i[2]], var[2],
            out);
       continue;
@@ -115,7 +118,8 @@ void assemble_chunk(const AssemblyInput& in, size_t first, size_t last, Geometry
       cv[k].pos = tv.clip[i[k]];
       std::copy(var[k], var[k] + nv, cv[k].var);
     }
-    clip_triangle(cv[0], cv[1], cv[2], nv, (oc[0] | oc[1] | oc[2]) & kClipAll, poly);
+    clip_triangle(cv[0], cv[1], cv[2], nv, (oc[0] | oc[1] | oc[2]) & kClipAll, in.user_planes,
+                  uc[0] | uc[1] | uc[2], poly);
     if (poly.count < 3) {
       ++stats.triangles_clip_rejected;
       continue;

@@ -47,6 +47,7 @@ struct AssemblyInput {
   bool exact_depth = false;           // the depth or distance AOV: keep each triangle's view plane
   int margin = 0;                     // bounding-box margin in pixels (1 for multisampling)
   const DebugPixel* debug = nullptr;  // when set, the pixel whose covering triangles are listed
+  UserClipPlanes user_planes{};       // the draw's additional clip planes (clip space)
 };
 
 // Triangles [first, last) (indices of triangles, not of the index buffer) into out, which is

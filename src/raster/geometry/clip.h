@@ -1,7 +1,8 @@
 // Stage 4, clipping in homogeneous clip space before the divide by w (Sutherland-Hodgman, one
-// plane at a time, against the six planes -w <= x, y, z <= w).
-// In: a triangle of ClipVertex (clip position + varyings). Out: a convex polygon of up to nine
-// vertices (each plane adds at most one), which the pipeline fans back into triangles.
+// plane at a time, against the six planes -w <= x, y, z <= w, then up to eight additional
+// planes of any orientation, glClipPlane's, given in clip space: dot(plane, p_clip) >= 0 kept).
+// In: a triangle of ClipVertex (clip position + varyings). Out: a convex polygon of up to
+// 3 + 6 + 8 vertices (each plane adds at most one), which the pipeline fans back into triangles.
 // New vertices are interpolated at t = d_in / (d_in - d_out), always from the inside vertex
 // toward the outside one, so an edge shared by two triangles yields bit-identical vertices.
 #pragma once
@@ -21,7 +22,16 @@ struct ClipVertex {
   float var[kMaxVaryings];
 };
 
-constexpr int kMaxClippedVertices = 9;
+// Additional planes in clip space: plane_clip = plane_world * world_from_clip (a plane is a row
+// vector, so it goes through the inverse of the points' matrix; scene/clip_planes.h).
+constexpr int kMaxUserClipPlanes = 8;
+struct UserClipPlanes {
+  int count = 0;
+  Vec4 plane[kMaxUserClipPlanes];
+};
+
+constexpr int kMaxFrustumClippedVertices = 3 + 6;  // without additional planes
+constexpr int kMaxClippedVertices = kMaxFrustumClippedVertices + kMaxUserClipPlanes;
 struct ClippedPolygon {
   int count = 0;
   ClipVertex v[kMaxClippedVertices];
@@ -55,10 +65,32 @@ inline uint8_t clip_outcode(const Vec4& p) {
   return code;
 }
 
+// Signed distance of p to an additional plane, inside when >= 0: one fixed sum in double, so a
+// vertex has the same distance in every triangle that shares it.
+inline double user_clip_distance(const Vec4& plane, const Vec4& p) {
+  return double{plane.x} * p.x + double{plane.y} * p.y + double{plane.z} * p.z +
+         double{plane.w} * p.w;
+}
+// Bit k set when p is outside additional plane k (a NaN distance is outside).
+inline uint8_t user_clip_outcode(const UserClipPlanes& user, const Vec4& p) {
+  uint8_t code = 0;
+  for (int k = 0; k < user.count; ++k)
+    if (!(user_clip_distance(user.plane[k], p) >= 0)) code |= static_cast<uint8_t>(1u << k);
+  return code;
+}
+
 // Clips triangle (a, b, c) against the planes in `planes` (a mask of ClipPlane bits; the
-// pipeline passes the union of the vertices' outcodes). Copies only the first num_varyings
-// varyings. out.count is 0 when nothing is left, else 3..9, in the input's winding order.
+// pipeline passes the union of the vertices' outcodes), then against the additional planes in
+// `user_planes` (bit k: user.plane[k]), in that fixed order. Copies only the first num_varyings
+// varyings. out.count is 0 when nothing is left, else 3..kMaxClippedVertices, in the input's
+// winding order.
 void clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, int num_varyings,
-                   uint8_t planes, ClippedPolygon& out);
+                   uint8_t planes, const UserClipPlanes& user, uint8_t user_planes,
+                   ClippedPolygon& out);
+// The six frustum planes only.
+inline void clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
+                          int num_varyings, uint8_t planes, ClippedPolygon& out) {
+  clip_triangle(a, b, c, num_varyings, planes, UserClipPlanes{}, 0, out);
+}
 
 }  // namespace candela::raster

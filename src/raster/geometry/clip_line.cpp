@@ -4,8 +4,6 @@
 
 #include <cmath>
 
-#include "raster/geometry/clip.h"
-
 namespace candela::raster {
 namespace {
 
@@ -55,6 +53,27 @@ bool clip_line_homogeneous_cohen_sutherland(Vec4& a, Vec4& b) {
     (move_a ? ca : cb) = c;
   }
   return (ca | cb) == 0;
+}
+
+bool clip_line_user_planes(const UserClipPlanes& user, Vec4& a, Vec4& b) {
+  double t0 = 0, t1 = 1;
+  for (int k = 0; k < user.count; ++k) {
+    const double da = user_clip_distance(user.plane[k], a);
+    const double db = user_clip_distance(user.plane[k], b);
+    if (!(da == da) || !(db == db)) return false;
+    if (da < 0 && db < 0) return false;
+    if (da >= 0 && db >= 0) continue;
+    const double t = da / (da - db);
+    if (da < 0)
+      t0 = std::fmax(t0, t);
+    else
+      t1 = std::fmin(t1, t);
+    if (t0 > t1) return false;
+  }
+  const Vec4 a0 = a;
+  if (t0 > 0) a = lerp4(a0, b, t0);
+  if (t1 < 1) b = lerp4(a0, b, t1);
+  return true;
 }
 
 bool clip_line_homogeneous_liang_barsky(Vec4& a, Vec4& b) {

@@ -20,6 +20,8 @@ void transform_vertices(const scene::Mesh& mesh, const VertexTransformInput& in,
   out.window.resize(n);
   out.var.resize(n * size_t(nv));
   out.p_view.resize(flat ? n : 0);
+  const bool user_planes = in.user_planes.count > 0;
+  out.user_outcode.resize(user_planes ? n : 0);
   const scene::Material& mat = *draw.material;
   const bool has_normals = mesh.normals.size() == n;
   const bool has_colors = mesh.colors.size() == n;
@@ -68,6 +70,7 @@ void transform_vertices(const scene::Mesh& mesh, const VertexTransformInput& in,
       uint8_t oc = clip_outcode(clip);
       if (oc == 0 && !to_window(clip, in.viewport, out.window[i])) oc = kClipNoWindow;
       out.outcode[i] = oc;
+      if (user_planes) out.user_outcode[i] = user_clip_outcode(in.user_planes, clip);
     }
   });
 }

@@ -3,7 +3,8 @@
 // only what the draw needs): the clip-space position, the clip outcode, the varyings of its
 // draw's layout (draw_state.h), the view-space position when flat shading needs it, and, when
 // the vertex lies inside the view volume, its window position (divided, mapped and snapped once
-// per vertex instead of once per triangle corner).
+// per vertex instead of once per triangle corner), and with additional clip planes the
+// outcode against them.
 #pragma once
 #include <span>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "core/mat4.h"
 #include "parallel/parallel_for.h"
 #include "raster/draw_state.h"
+#include "raster/geometry/clip.h"
 #include "raster/geometry/viewport.h"
 #include "shading/phong.h"
 
@@ -24,6 +26,7 @@ struct VertexTransformInput {
   std::span<const shading::ShadingLight> lights;  // view space
   Color ambient;
   Viewport viewport;
+  UserClipPlanes user_planes{};  // the draw's additional clip planes, in clip space
 };
 
 // Outcode bit (beside the six of clip.h) of a vertex inside the view volume whose window
@@ -33,10 +36,11 @@ constexpr uint8_t kClipNoWindow = 1 << 6;
 struct TransformedVertices {
   int num_varyings = 0;
   std::vector<Vec4> clip;
-  std::vector<uint8_t> outcode;   // clip_outcode of clip[i], or kClipNoWindow
-  std::vector<WindowPos> window;  // valid where outcode[i] == 0
-  std::vector<float> var;         // num_varyings per vertex
-  std::vector<Vec3> p_view;       // flat shading only (the face colour is lit per triangle)
+  std::vector<uint8_t> outcode;       // clip_outcode of clip[i], or kClipNoWindow
+  std::vector<uint8_t> user_outcode;  // user_clip_outcode of clip[i]; empty without planes
+  std::vector<WindowPos> window;      // valid where outcode[i] == 0
+  std::vector<float> var;             // num_varyings per vertex
+  std::vector<Vec3> p_view;           // flat shading only (the face colour is lit per triangle)
   const float* varyings(size_t i) const { return var.data() + i * size_t(num_varyings); }
 };
 
