@@ -79,6 +79,7 @@ std::string flag_of(const std::string& api) {
       {"trace.min_weight", "--min-weight"},
       {"trace.accel", "--accel"},
       {"trace.tessellate", "--tessellate"},
+      {"trace.shadows", "--shadows"},
       {"trace.light_pick", "--light-pick"},
       {"photon.global_photons", "--photons"},
       {"photon.caustic_photons", "--caustic-photons"},

@@ -22,6 +22,11 @@ void add_trace_options(CLI::App& r, RenderOptions& o) {
             "whitted: path weight below which recursion stops (default 1/256)");
   r.add_flag("--tessellate", t.tessellate,
              "whitted: intersect the triangles of spheres, planes and cubes, not the exact shapes");
+  add_enum(r, "--shadows", t.shadows,
+           {{"opaque", Shadows::Opaque}, {"filtered", Shadows::Filtered}},
+           "whitted: shadow rays blocked by every surface, or filtered through transparent ones "
+           "(their transmission and absorption)",
+           "opaque");
 }
 
 }  // namespace candela::app

@@ -31,6 +31,9 @@ enum class LineClip : uint8_t { LiangBarsky, CohenSutherland };  // of the edges
 enum class PixelFilter : uint8_t { Box, Tent };
 enum class Accel : uint8_t { Bvh, Grid, None };
 enum class LightPick : uint8_t { Power, Uniform };
+// Whitted's shadow rays: every surface blocks the light (Opaque), or transparent ones pass it
+// attenuated by their transmission and absorption (Filtered; docs/ray-tracing.md).
+enum class Shadows : uint8_t { Opaque, Filtered };
 
 struct RasterOptions {
   Cull cull = Cull::Back;
@@ -52,6 +55,7 @@ struct TraceOptions {
   float min_weight = 1.0f / 256;  // whitted: path weight below which recursion stops
   Accel accel = Accel::Bvh;
   bool tessellate = false;  // whitted: intersect the triangles of built-in shapes, not the shapes
+  Shadows shadows = Shadows::Opaque;        // whitted
   LightPick light_pick = LightPick::Power;  // path, photon
 };
 

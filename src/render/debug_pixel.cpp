@@ -133,7 +133,8 @@ void describe_whitted(const Job& job, int wx, int wy, std::string& out) {
       trace::build_trace_scene(job.scene, trace::AccelKind::Bvh, o.trace.tessellate, executor));
   const trace::CameraRays camera = take(trace::make_camera_rays(job.camera, job.width, job.height));
   std::vector<trace::WhittedEvent> events;
-  const trace::WhittedSettings ws{s.max_depth, o.trace.min_weight, &events};
+  trace::WhittedSettings ws{s.max_depth, o.trace.min_weight, &events};
+  ws.shadows = whitted_settings(job).shadows;
   trace::RayCounts counts;
   trace::WhittedScratch scratch;
   const Color sum = trace::trace_pixel(ts, camera, trace::make_camera_cone(camera), s, ws, wx, wy,

@@ -95,6 +95,7 @@ std::vector<std::string> unused_options(const RenderOptions& o) {
   add(!whitted, t.min_weight != d.trace.min_weight, "trace.min_weight");
   add(!rays, t.accel != d.trace.accel, "trace.accel");
   add(!whitted, t.tessellate != d.trace.tessellate, "trace.tessellate");
+  add(!whitted, t.shadows != d.trace.shadows, "trace.shadows");
   add(!gi, t.light_pick != d.trace.light_pick, "trace.light_pick");
   const PhotonOptions& p = o.photon;
   add(r != Renderer::Photon, p.global_photons != d.photon.global_photons, "photon.global_photons");

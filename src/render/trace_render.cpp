@@ -50,6 +50,8 @@ trace::TraceSettings whitted_settings(const Job& job) {
   s.min_weight = o.trace.min_weight;
   s.accel = accel_of(job);
   s.tessellate = o.trace.tessellate;
+  s.shadows = o.trace.shadows == Shadows::Filtered ? trace::ShadowMode::Filtered
+                                                   : trace::ShadowMode::Opaque;
   s.progress = job.progress;
   s.camera = &job.camera;
   if (s.spp > trace::kMaxSpp) raise("spp must be between 1 and " + std::to_string(trace::kMaxSpp));

@@ -83,7 +83,8 @@ Result<TraceStats> render_trace(const TraceScene& ts, const TraceSettings& setti
   const int tiles_y = (win.height + kTraceTile - 1) / kTraceTile;
   const size_t tiles = size_t(tiles_x) * tiles_y;
   std::vector<RayCounts> tile_counts(tiles);
-  const WhittedSettings ws{settings.max_depth, settings.min_weight};
+  WhittedSettings ws{settings.max_depth, settings.min_weight};
+  ws.shadows = settings.shadows;
   const CameraCone cone = make_camera_cone(*camera);
   const float inv_spp = 1.0f / static_cast<float>(settings.spp);
   std::atomic<size_t> done{0};

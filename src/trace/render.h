@@ -39,9 +39,10 @@ struct TraceSettings {
   int max_depth = 8;
   float min_weight = 1.0f / 256;
   AccelKind accel = AccelKind::Bvh;
-  bool tessellate = false;                // intersect the triangles of spheres, planes and cubes
-  Progress* progress = nullptr;           // told the fraction of tiles done; can cancel
-  const scene::Camera* camera = nullptr;  // when set, traced from instead of scene.camera
+  bool tessellate = false;                  // intersect the triangles of spheres, planes and cubes
+  ShadowMode shadows = ShadowMode::Opaque;  // whitted: glass blocks lights, or filters them
+  Progress* progress = nullptr;             // told the fraction of tiles done; can cancel
+  const scene::Camera* camera = nullptr;    // when set, traced from instead of scene.camera
   // When set, only these pixels (inside the frame) are traced; the image is the window's size.
   std::optional<PixelWindow> window{};
 };

@@ -6,6 +6,7 @@
 #include "shading/gltf_brdf.h"
 #include "trace/optics.h"
 #include "trace/ray_offset.h"
+#include "trace/shadow.h"
 #include "trace/surface_shading.h"
 
 namespace candela::trace {
@@ -18,10 +19,11 @@ void RayCounts::add(const RayCounts& o) {
 
 namespace {
 
-// The lights that reach p (one shadow ray each), appended to `out`. Lights below the shading
-// normal contribute nothing to Phong and get no ray.
+// The lights that reach p (one shadow ray each), appended to `out` with the radiance that
+// arrives (shadow.h). Lights below the shading normal contribute nothing to Phong and get no ray.
 void visible_lights(const TraceScene& s, const SurfacePoint& sp, Vec3 ng, Vec3 ns,
-                    std::vector<shading::ShadingLight>& out, RayCounts& counts) {
+                    ShadowMode shadows, std::vector<shading::ShadingLight>& out,
+                    RayCounts& counts) {
   out.clear();
   for (const shading::ShadingLight& light : s.lights) {
     Ray shadow;
@@ -40,7 +42,10 @@ void visible_lights(const TraceScene& s, const SurfacePoint& sp, Vec3 ng, Vec3 n
     if (light.kind != shading::ShadingLight::Kind::Directional)
       shadow.d = light.position - shadow.o;
     ++counts.shadow;
-    if (!occluded(s, shadow)) out.push_back(light);
+    const Color through = shadow_transmittance(s, shadow, shadows);
+    if (!(through.x > 0 || through.y > 0 || through.z > 0)) continue;
+    out.push_back(light);
+    out.back().radiance = light.radiance * through;
   }
 }
 
@@ -87,7 +92,7 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
   } else {
     if (scratch.visible.size() <= static_cast<size_t>(depth)) scratch.visible.resize(depth + 1);
     std::vector<shading::ShadingLight>& lights = scratch.visible[static_cast<size_t>(depth)];
-    visible_lights(s, sp, ng, ns, lights, counts);
+    visible_lights(s, sp, ng, ns, settings.shadows, lights, counts);
     lights_seen = lights.size();
     const Color ambient = s.scene->ambient_light;
     if (m.metal_roughness() && !(kt > 0)) {  // glTF: its own BRDF (transmission: Phong's)
@@ -119,14 +124,17 @@ Color whitted_radiance(const TraceScene& s, const WhittedSettings& settings, con
     if (dot(r, ng) <= 0) r = reflect(ray.d, ng);  // a shading normal may tip it below the surface
     return r;
   };
+  // The mirror takes kr of the light; the transparent part kt of the rest, split by Fresnel
+  // (total internal reflection included): the branch weights sum to kr + kt (1 - kr) <= 1.
+  const float kt_rest = kt * (1 - kr);
   if (kr > 0) result += trace(mirror(), kr, counts.reflection);
-  if (kt > 0) {
+  if (kt_rest > 0) {
     const float n_i = front ? 1.0f : ph.ior, n_t = front ? ph.ior : 1.0f;
     const std::optional<Vec3> refracted = refract(ray.d, ns, n_i / n_t);
     const Fresnel f = refracted ? fresnel_dielectric(dot(v, ns), n_i, n_t) : Fresnel{1, 0};
-    result += trace(mirror(), kt * f.reflectance, counts.reflection);
+    result += trace(mirror(), kt_rest * f.reflectance, counts.reflection);
     if (refracted && dot(*refracted, ng) < 0)
-      result += trace(*refracted, kt * f.transmittance, counts.refraction);
+      result += trace(*refracted, kt_rest * f.transmittance, counts.refraction);
   }
   if (!front && kt > 0) {  // the ray travelled inside this medium for distance t
     const Color& a = ph.absorption;

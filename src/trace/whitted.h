@@ -2,10 +2,13 @@
 // display"). In: a world-space ray with a unit direction, its depth and path weight. Out: the
 // linear radiance along it. At each hit:
 //   L = (1 - kt) Phong(lights not in shadow) + kt Phong_specular(same lights)
-//     + kr L(mirror ray) + kt (F L(reflected ray) + (1 - F) L(refracted ray))
+//     + kr L(mirror ray) + kt (1 - kr) (F L(reflected ray) + (1 - F) L(refracted ray))
 // with kr = reflectivity, kt = transparency, F the unpolarised Fresnel reflectance (optics.h;
-// 1 past the critical angle: total internal reflection). Phong is shading::phong, the
-// rasterizer's model, evaluated in world space with one shadow ray per light. A ray leaving a
+// 1 past the critical angle: total internal reflection). The mirror takes its share first and
+// the transparent part splits what is left (POV-Ray's conserve_energy), so the secondary rays'
+// weights sum to kr + kt (1 - kr) <= 1 on every path, total internal reflection included.
+// Phong is shading::phong, the rasterizer's model, evaluated in world space with one shadow ray
+// per light, opaque or filtered by the transparent surfaces it crosses (shadow.h). A ray leaving a
 // transparent medium is attenuated by exp(-absorption * distance) (Beer-Lambert; media do not
 // nest, outside is air). A branch is traced only while depth < max_depth and its path weight
 // stays at or above min_weight; a miss returns the background. The material at a hit
@@ -20,6 +23,7 @@
 #include <vector>
 
 #include "trace/ray_cone.h"
+#include "trace/shadow.h"
 #include "trace/trace_scene.h"
 
 namespace candela::trace {
@@ -48,6 +52,7 @@ struct WhittedSettings {
   int max_depth = 8;
   float min_weight = 1.0f / 256;
   std::vector<WhittedEvent>* events = nullptr;  // when set, every call appends its record
+  ShadowMode shadows = ShadowMode::Opaque;
 };
 
 struct RayCounts {
