@@ -19,6 +19,10 @@ CLI::App* add_draw_command(CLI::App& app, DrawCommand& c) {
   add_int(*cmd, "--height", c.height, 1, 16384, "output height (default: the drawing's)");
   cmd->add_flag("--aliased", c.aliased,
                 "aliased scanline fill (top-left rule) instead of area coverage");
+  add_enum(*cmd, "--blending", c.blending,
+           {{"srgb", DrawBlending::Srgb}, {"linear", DrawBlending::Linear}},
+           "compositing space: srgb as SVG, librsvg and browsers; linear light (gamma-correct)",
+           "srgb");
   cmd->add_option("--background", c.background,
                   "background colour, e.g. white or #rrggbb (default: transparent)");
   cmd->add_flag("--stats", c.stats, "print counts and timings");
@@ -30,6 +34,7 @@ int run_draw(const DrawCommand& c) {
   DrawOptions o;
   o.width = c.width, o.height = c.height;
   o.antialias = !c.aliased;
+  o.blending = c.blending;
   o.background = c.background;
   o.max_memory_bytes = c.limits.max_memory_bytes;
   // A colour value, never markup: anything else is a usage error before the drawing is read.

@@ -3,6 +3,7 @@
 // status: 0 success, 1 bad input (the message names the file and the problem),
 // 2 usage, as the other subcommands.
 #pragma once
+#include <candela/drawing.h>
 #include <candela/limits.h>
 
 #include <CLI/CLI.hpp>
@@ -14,8 +15,9 @@ struct DrawCommand {
   std::string input;
   std::string output = "out.png";
   int width = 0,
-      height = 0;          // one given: the other follows the drawing's aspect ratio
-  bool aliased = false;    // the scanline fill instead of area coverage
+      height = 0;        // one given: the other follows the drawing's aspect ratio
+  bool aliased = false;  // the scanline fill instead of area coverage
+  DrawBlending blending = DrawBlending::Srgb;
   std::string background;  // a colour (SVG syntax); empty: transparent
   bool stats = false;
   LoadLimits limits;  // --max-memory

@@ -34,7 +34,7 @@ std::vector<Vec2d> random_points(size_t n) {
 void BM_LinesSubpixel(benchmark::State& state) {
   const auto p = random_points(size_t(state.range(0)) * 2);
   draw2d::Canvas c = *make_canvas(kW, kH);
-  const LinearRgba paint{1, 1, 1, 1};
+  const CanvasRgba paint{1, 1, 1, 1};
   for (auto _ : state) {
     for (size_t i = 0; i + 1 < p.size(); i += 2)
       draw2d::subpixel_line(p[i], p[i + 1], c.scissor, [&](int x, int y) { c.at(x, y) = paint; });
@@ -47,7 +47,7 @@ BENCHMARK(BM_LinesSubpixel)->Arg(1000000)->Unit(benchmark::kMillisecond);
 void BM_LinesBresenham(benchmark::State& state) {
   const auto p = random_points(size_t(state.range(0)) * 2);
   draw2d::Canvas c = *make_canvas(kW, kH);
-  const LinearRgba paint{1, 1, 1, 1};
+  const CanvasRgba paint{1, 1, 1, 1};
   for (auto _ : state) {
     for (size_t i = 0; i + 1 < p.size(); i += 2)
       draw2d::bresenham_line(int(p[i].x), int(p[i].y), int(p[i + 1].x), int(p[i + 1].y),
@@ -61,7 +61,7 @@ BENCHMARK(BM_LinesBresenham)->Arg(1000000)->Unit(benchmark::kMillisecond);
 void BM_LinesWu(benchmark::State& state) {
   const auto p = random_points(size_t(state.range(0)) * 2);
   draw2d::Canvas c = *make_canvas(kW, kH);
-  const LinearRgba paint{1, 1, 1, 1};
+  const CanvasRgba paint{1, 1, 1, 1};
   for (auto _ : state) {
     for (size_t i = 0; i + 1 < p.size(); i += 2)
       draw2d::wu_line(p[i], p[i + 1], c.scissor,

@@ -1,5 +1,7 @@
 // 2D drawings: an SVG file (the subset of docs/svg.md) rasterized with area coverage
 // anti-aliasing (or aliased, the top-left fill rule) to 8-bit RGBA, straight alpha, sRGB.
+// Colours are composited in sRGB as SVG specifies (color-interpolation: sRGB; librsvg and
+// browsers do the same), or in linear light on request.
 #pragma once
 #include <candela/export.h>
 #include <candela/limits.h>
@@ -10,9 +12,15 @@
 
 namespace candela {
 
+// The space translucent paint and anti-aliased edges are composited in: Srgb (the SVG
+// specification's default), or Linear light (gamma-correct: a half-covered white pixel on black
+// is sRGB 188, not 128).
+enum class DrawBlending : uint8_t { Srgb, Linear };
+
 struct DrawOptions {
   int width = 0, height = 0;  // 0: the drawing's size; one given, the other keeps its aspect
   bool antialias = true;
+  DrawBlending blending = DrawBlending::Srgb;
   std::string background{};  // an SVG colour ("white", "#rrggbb"); "": transparent
   // The memory the document and the canvas may take (docs/limits.md), refused before it is
   // allocated.

@@ -9,7 +9,7 @@
 
 namespace candela::draw2d {
 
-void draw_line_area(Canvas& c, Vec2d a, Vec2d b, double width, const LinearRgba& paint,
+void draw_line_area(Canvas& c, Vec2d a, Vec2d b, double width, const CanvasRgba& paint,
                     CoverageScratch& scratch) {
   if (!(width > 0) || c.scissor.empty()) return;
   // Ends beyond the scissor grown by half the width (plus 2 pixels) only cut the rectangle

@@ -11,7 +11,7 @@
 
 namespace candela::draw2d {
 
-void draw_line_area(Canvas& c, Vec2d a, Vec2d b, double width, const LinearRgba& paint,
+void draw_line_area(Canvas& c, Vec2d a, Vec2d b, double width, const CanvasRgba& paint,
                     CoverageScratch& scratch);
 
 }  // namespace candela::draw2d

@@ -34,7 +34,7 @@ Result<Canvas> render_drawing(const scene::Drawing& d, int width, int height,
         !ok)
       return ok.error();
   }
-  auto made = make_canvas(width, height, linear_paint(o.background));
+  auto made = make_canvas(width, height, canvas_paint(o.background, o.blending), o.blending);
   if (!made) return made.error();
   Canvas c = std::move(made).value();
   DrawingRenderStats stats;
@@ -44,7 +44,7 @@ Result<Canvas> render_drawing(const scene::Drawing& d, int width, int height,
   FillScratch fill;
   std::vector<Polyline> lines;
   Polygon poly;
-  auto paint_polygon = [&](const Polygon& p, FillRule rule, const LinearRgba& paint) {
+  auto paint_polygon = [&](const Polygon& p, FillRule rule, const CanvasRgba& paint) {
     if (o.antialias)
       coverage_fill(p, rule, c.scissor, cov, [&](int y, int x0, int x1, const float* k) {
         blend_row(c, y, x0, x1, k, paint);
@@ -70,7 +70,7 @@ Result<Canvas> render_drawing(const scene::Drawing& d, int width, int height,
       for (const Polyline& p : lines)
         if (p.points.size() >= 3) poly.push_back(p.points);
       if (!poly.empty()) {
-        paint_polygon(poly, item.fill_rule, linear_paint(*item.fill));
+        paint_polygon(poly, item.fill_rule, canvas_paint(*item.fill, o.blending));
         ++stats.fills;
       }
     }
@@ -80,7 +80,7 @@ Result<Canvas> render_drawing(const scene::Drawing& d, int width, int height,
       poly.clear();
       for (const Polyline& p : lines) stroke_polyline(p, sp, poly);
       if (!poly.empty()) {
-        paint_polygon(poly, FillRule::NonZero, linear_paint(item.stroke->color));
+        paint_polygon(poly, FillRule::NonZero, canvas_paint(item.stroke->color, o.blending));
         ++stats.strokes;
       }
     }

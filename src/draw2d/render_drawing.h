@@ -2,7 +2,8 @@
 // contours are mapped to pixels through the viewBox (scene::pixel_from_user) and flattened
 // (flatten.h); the fill is the area-coverage fill (coverage_fill.h) of all contours under the
 // item's fill rule (open contours closed implicitly); the stroke is the outline of
-// stroke.h filled nonzero; both are blended source-over in linear light (canvas.h), fill first.
+// stroke.h filled nonzero; both are blended source-over (canvas.h: in sRGB as SVG specifies, or
+// in linear light), fill first.
 // Options select the aliased scanline fill instead, for comparison. Contours with non-finite
 // or out-of-range coordinates are skipped and counted.
 #pragma once
@@ -18,12 +19,13 @@ namespace candela::draw2d {
 struct DrawingRenderOptions {
   bool antialias = true;
   scene::Rgba background{0, 0, 0, 0};  // transparent
+  Blending blending = Blending::Srgb;  // the space colours are composited in (canvas.h)
   // The canvas (kCanvasBytesPerPixel a pixel, with its 8-bit copy) must fit: checked before it
   // is allocated (core/limits.h).
   uint64_t max_memory_bytes = Limits{}.max_memory_bytes;
 };
-// A canvas pixel (linear RGBA floats) and the same pixel encoded to 8 bits for writing.
-constexpr uint64_t kCanvasBytesPerPixel = sizeof(LinearRgba) + 4;
+// A canvas pixel (RGBA floats) and the same pixel encoded to 8 bits for writing.
+constexpr uint64_t kCanvasBytesPerPixel = sizeof(CanvasRgba) + 4;
 
 struct DrawingRenderStats {
   size_t items = 0, fills = 0, strokes = 0;

@@ -49,6 +49,8 @@ DrawingImage draw_svg(const std::string& path, const DrawOptions& o) {
     w = side(d.width), h = side(d.height);
   draw2d::DrawingRenderOptions ro;
   ro.antialias = o.antialias;
+  ro.blending =
+      o.blending == DrawBlending::Linear ? draw2d::Blending::Linear : draw2d::Blending::Srgb;
   ro.max_memory_bytes = o.max_memory_bytes;
   if (!o.background.empty()) {
     // Read as a colour value, never spliced into markup.

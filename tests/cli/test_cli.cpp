@@ -157,6 +157,46 @@ TEST(Cli, MalformedSvgIsExitOneNamingTheFile) {
   EXPECT_NE(r.output.find(svg.string()), std::string::npos) << r.output;
 }
 
+// Whitted's shadow rays: --shadows opaque (the default) or filtered; anything else is a usage
+// error, and the option with another renderer is named as ignored.
+TEST(Cli, WhittedShadowModes) {
+  const std::string scene = std::string(CANDELA_EXAMPLES) + "/filtered_shadows.json";
+  for (const char* mode : {"opaque", "filtered"}) {
+    const CliRun r = run("render " + scene + " --renderer whitted --width 64 --height 36 -o " +
+                         temp("shadows.png").string() + " --shadows " + mode);
+    EXPECT_EQ(r.status, 0) << mode << "\n" << r.output;
+  }
+  const CliRun bad = run("render " + scene + " --renderer whitted --shadows glass");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.output.find("expected one of opaque, filtered"), std::string::npos) << bad.output;
+  const CliRun raster = run("render " + scene + " --width 32 --height 18 --shadows filtered -o " +
+                            temp("shadows.png").string());
+  EXPECT_EQ(raster.status, 0) << raster.output;
+  EXPECT_NE(raster.output.find("--shadows does not apply"), std::string::npos) << raster.output;
+}
+
+// candela draw composites in sRGB by default (SVG's rule), in linear light on request: the
+// centre of examples/translucent.svg's 50% green square over white is 255 x (0.5, 0.75098, 0.5)
+// = (127.5, 191.5, 127.5), rounded up; in linear light (188, 205, 188) (docs/svg.md).
+TEST(Cli, DrawBlendsInSrgbByDefaultAndInLinearLightOnRequest) {
+  const std::string svg = std::string(CANDELA_EXAMPLES) + "/translucent.svg";
+  const auto centre = [&](const std::string& flags) {
+    const fs::path out = temp("blend.png");
+    const CliRun r = run("draw " + svg + " -o " + out.string() + flags);
+    EXPECT_EQ(r.status, 0) << r.output;
+    auto img = io::read_png(out.string(), 4);
+    EXPECT_TRUE(img);
+    if (!img) return std::array<int, 3>{};
+    const uint8_t* p = &img->pixels[(size_t(40) * img->width + 40) * 4];
+    return std::array<int, 3>{p[0], p[1], p[2]};
+  };
+  EXPECT_EQ(centre(""), (std::array<int, 3>{128, 192, 128}));
+  EXPECT_EQ(centre(" --blending srgb"), (std::array<int, 3>{128, 192, 128}));
+  EXPECT_EQ(centre(" --blending linear"), (std::array<int, 3>{188, 205, 188}));
+  EXPECT_EQ(run("draw " + svg + " -o " + temp("blend.png").string() + " --blending gamma").status,
+            2);
+}
+
 TEST(Cli, AntiAliasingModesRender) {
   for (const char* aa : {"msaa2", "msaa4", "msaa8", "ssaa2", "ssaa3"}) {
     const CliRun r =

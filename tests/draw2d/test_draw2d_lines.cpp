@@ -134,7 +134,7 @@ TEST(Draw2dAaLines, WuSumsToOnePerColumnAndAreaLineToItsArea) {
   ASSERT_TRUE(c.ok());
   CoverageScratch scratch;
   const Vec2d a{5.25, 7.5}, b{50.75, 40.125};
-  draw_line_area(*c, a, b, 1.0, LinearRgba{1, 1, 1, 1}, scratch);
+  draw_line_area(*c, a, b, 1.0, CanvasRgba{1, 1, 1, 1}, scratch);
   double total = 0;
   for (const auto& p : c->pixels) total += p.a;
   const double len = std::hypot(b.x - a.x, b.y - a.y);
@@ -165,7 +165,7 @@ TEST(Draw2dAaLines, WuClipsLikeTheUnclippedLineAndAreaLinesSurviveHugeEnds) {
   auto c = make_canvas(32, 32);
   ASSERT_TRUE(c.ok());
   CoverageScratch scratch;
-  draw_line_area(*c, {-1e30, 10.5}, {1e30, 10.5}, 1.0, LinearRgba{1, 1, 1, 1}, scratch);
+  draw_line_area(*c, {-1e30, 10.5}, {1e30, 10.5}, 1.0, CanvasRgba{1, 1, 1, 1}, scratch);
   double total = 0;
   for (int y = 0; y < 32; ++y)
     for (int x = 0; x < 32; ++x) {
@@ -175,7 +175,7 @@ TEST(Draw2dAaLines, WuClipsLikeTheUnclippedLineAndAreaLinesSurviveHugeEnds) {
       }
     }
   EXPECT_NEAR(total, 32.0, 1e-3);
-  draw_line_area(*c, {std::nan(""), 1}, {5, 5}, 1.0, LinearRgba{1, 0, 0, 1}, scratch);
+  draw_line_area(*c, {std::nan(""), 1}, {5, 5}, 1.0, CanvasRgba{1, 0, 0, 1}, scratch);
   EXPECT_NEAR(c->at(3, 3).r, 0.0, 0.0);
 }
 
