@@ -41,6 +41,15 @@ struct Srgb8Table {
 
 }  // namespace
 
+const std::array<float, 256>& linear_from_srgb8_table() {
+  static const std::array<float, 256> table = [] {  // immutable; thread-safe initialisation
+    std::array<float, 256> t;
+    for (int k = 0; k < 256; ++k) t[size_t(k)] = linear_from_srgb(static_cast<float>(k) / 255.0f);
+    return t;
+  }();
+  return table;
+}
+
 uint8_t srgb8_from_linear(float v) {
   static const Srgb8Table table;  // immutable after first use; thread-safe initialisation
   if (!(v > 0)) return 0;         // also NaN

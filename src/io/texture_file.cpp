@@ -1,19 +1,20 @@
 // Texture decoding: an image file or an encoded image in memory in, a scene::Texture out
-// (stb_image; its implementation lives in libstb). 8-bit images are decoded through a 256-entry
-// table of the IEC 61966-2-1 transfer function (core/srgb.h) when srgb is set, 16-bit ones
-// through the formula; alpha is always linear. Rows are flipped from the file's top-to-bottom
-// order to the bottom-to-top order of scene/texture.h, then the mip chain is box-filtered.
+// (stb_image; its implementation lives in libstb). 8-bit images keep their bytes (Srgb8 when
+// srgb is set, else Unorm8: decoded at lookup, scene/texture.h); 16-bit ones are decoded through
+// the IEC 61966-2-1 formula (core/srgb.h) when srgb is set and stored as half floats; alpha is
+// always linear. Rows are flipped from the file's top-to-bottom order to the bottom-to-top order
+// of scene/texture.h, then the mip chain is box-filtered.
 // The checks before decoding are in check_declared_size (and check_png_chunks).
 #include "io/texture_file.h"
 
 #include <stb_image.h>
 
-#include <array>
 #include <cctype>
 #include <climits>
 #include <cstring>
 #include <vector>
 
+#include "core/half.h"
 #include "core/srgb.h"
 #include "io/file_access.h"
 
@@ -75,8 +76,10 @@ Status check_declared_size(const uint8_t* data, size_t size, const std::string& 
                  std::string(format) + " declares " + std::to_string(w) + "x" + std::to_string(h) +
                      " pixels, which need at least " + std::to_string(least) + " bytes; it has " +
                      std::to_string(size) + " (truncated?)"};
-  // stb_image's 4-channel buffer, then the float texels with their mip chain (4/3).
-  const uint64_t bytes = pixels * 4 * (is16 ? 2 : 1) + pixels * sizeof(scene::Texel) * 4 / 3;
+  // stb_image's 4-channel buffer, the stored texels with their mip chain (4/3: 4 bytes a texel,
+  // 8 as halves) and the mip build's float copy of level 1 (a quarter of the texels).
+  const uint64_t bytes = pixels * 4 * (is16 ? 2 : 1) + pixels * (is16 ? 8 : 4) * 4 / 3 +
+                         pixels * sizeof(scene::Texel) / 4;
   return budget.charge(bytes, name,
                        "texture of " + std::to_string(w) + "x" + std::to_string(h) + " pixels");
 }
@@ -96,30 +99,32 @@ Result<scene::Texture> decode(const uint8_t* data, size_t size, const std::strin
     return Error{name, 0,
                  "image is " + std::to_string(w) + "x" + std::to_string(h) + " but declares " +
                      std::to_string(expected_w) + "x" + std::to_string(expected_h)};
-  scene::MipLevel level{w, h, std::vector<scene::Texel>(size_t(w) * size_t(h))};
-  const auto store = [&](auto* pixels, auto to_linear, float scale) {
-    for (int y = 0; y < h; ++y) {
-      const auto* row = pixels + size_t(h - 1 - y) * size_t(w) * 4;  // file rows top to bottom
-      scene::Texel* out = level.texels.data() + size_t(y) * size_t(w);
-      for (int x = 0; x < w; ++x, row += 4)
-        out[x] = {to_linear(row[0]), to_linear(row[1]), to_linear(row[2]), float(row[3]) * scale};
-    }
-  };
+  scene::MipLevel level;
+  level.width = w, level.height = h;
+  const size_t row_values = size_t(w) * 4;
   if (is16) {
     stbi_us* px = stbi_load_16_from_memory(data, len, &w, &h, &n, 4);
     if (!px) return Error{name, 0, std::string("cannot decode image: ") + stbi_failure_reason()};
     constexpr float k = 1.0f / 65535.0f;
-    store(
-        px, [&](stbi_us v) { return srgb ? linear_from_srgb(v * k) : v * k; }, k);
+    level.format = scene::TexelFormat::Half;
+    level.halves.resize(row_values * size_t(h));
+    for (int y = 0; y < h; ++y) {
+      const stbi_us* row = px + size_t(h - 1 - y) * row_values;  // file rows top to bottom
+      uint16_t* out = level.halves.data() + size_t(y) * row_values;
+      for (size_t i = 0; i < row_values; ++i) {
+        const float v = row[i] * k;
+        out[i] = half_from_float(srgb && i % 4 != 3 ? linear_from_srgb(v) : v);
+      }
+    }
     stbi_image_free(px);
   } else {
     stbi_uc* px = stbi_load_from_memory(data, len, &w, &h, &n, 4);
     if (!px) return Error{name, 0, std::string("cannot decode image: ") + stbi_failure_reason()};
-    std::array<float, 256> table;
-    for (int i = 0; i < 256; ++i)
-      table[size_t(i)] = srgb ? linear_from_srgb(i / 255.0f) : i / 255.0f;
-    store(
-        px, [&](stbi_uc v) { return table[v]; }, 1.0f / 255.0f);
+    level.format = srgb ? scene::TexelFormat::Srgb8 : scene::TexelFormat::Unorm8;
+    level.bytes.resize(row_values * size_t(h));
+    for (int y = 0; y < h; ++y)  // file rows top to bottom
+      std::memcpy(level.bytes.data() + size_t(y) * row_values, px + size_t(h - 1 - y) * row_values,
+                  row_values);
     stbi_image_free(px);
   }
   scene::Texture tex;

@@ -1,10 +1,11 @@
 // Texture images from files or memory (PNG, JPEG, ... through stb_image) into scene::Texture:
-// four linear float channels, rows bottom to top, mip chain built. Colour textures (srgb = true)
-// are decoded from sRGB to linear; data maps (normal, metal-roughness) are kept as stored.
+// four channels, rows bottom to top, mip chain built; 8-bit images stored as their bytes
+// (Srgb8 for colour textures, srgb = true, decoded at lookup; Unorm8 for data maps: normal,
+// metal-roughness), 16-bit ones as linear half floats (scene/texture.h).
 // Before anything is decoded, the size the header declares is checked against
 // Limits::max_texture_size, against the data present (a PNG cannot hold more than deflate's
 // 1032:1 of its bytes, a JPEG needs at least a bit per 8x8 block) and against the memory budget
-// (stb_image's buffer, the float texels and the mip chain).
+// (stb_image's buffer, the stored texels and the mip chain).
 #pragma once
 #include <cstddef>
 #include <cstdint>

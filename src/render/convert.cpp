@@ -225,8 +225,8 @@ scene::Mesh to_internal(const MeshArrays& a) {
 
 namespace {
 
-// The image's texels as linear float RGBA, top row first.
-std::vector<scene::Texel> texels_of(const ImageData& im, const char* what) {
+// The image's size, channels and values, checked (errors name `what`).
+void check_image(const ImageData& im, const char* what) {
   if (im.width < 1 || im.height < 1 || im.width > kMaxImageSize || im.height > kMaxImageSize)
     raise(std::string(what) + " size " + std::to_string(im.width) + "x" +
           std::to_string(im.height) + " must be between 1 and " + std::to_string(kMaxImageSize));
@@ -240,6 +240,12 @@ std::vector<scene::Texel> texels_of(const ImageData& im, const char* what) {
     raise(std::string(what) + ": " + std::to_string(im.width) + "x" + std::to_string(im.height) +
           "x" + std::to_string(c) + " needs " + std::to_string(n * c) + " values, got " +
           std::to_string(got));
+}
+
+// The image's texels as linear float RGBA, top row first.
+std::vector<scene::Texel> texels_of(const ImageData& im, const char* what) {
+  check_image(im, what);
+  const size_t n = size_t(im.width) * size_t(im.height), c = size_t(im.channels);
   std::vector<scene::Texel> out(n);
   for (size_t i = 0; i < n; ++i) {
     float v[4] = {0, 0, 0, 1};
@@ -261,17 +267,35 @@ std::vector<scene::Texel> texels_of(const ImageData& im, const char* what) {
 
 }  // namespace
 
+// 8-bit images keep their bytes (Srgb8 or Unorm8, expanded to RGBA), float ones become half
+// floats (scene/texture.h); rows bottom to top (shading/texture.h).
 scene::Texture to_internal(const ImageData& im) {
-  std::vector<scene::Texel> top_first = texels_of(im, "texture");
   scene::Texture t;
   t.name = im.name.empty() ? "texture" : im.name;
-  scene::MipLevel level;
-  level.width = im.width, level.height = im.height;
-  level.texels.resize(top_first.size());
   const size_t w = size_t(im.width);
-  for (int row = 0; row < im.height; ++row)  // rows bottom to top (shading/texture.h)
-    std::copy_n(&top_first[size_t(row) * w], w, &level.texels[size_t(im.height - 1 - row) * w]);
-  t.levels.push_back(std::move(level));
+  if (!im.u8.empty() || im.f32.empty()) {
+    check_image(im, "texture");
+    const size_t c = size_t(im.channels), n = w * size_t(im.height);
+    scene::MipLevel level;
+    level.width = im.width, level.height = im.height;
+    level.format = im.srgb ? scene::TexelFormat::Srgb8 : scene::TexelFormat::Unorm8;
+    level.bytes.resize(4 * n);
+    for (size_t i = 0; i < n; ++i) {
+      uint8_t v[4] = {0, 0, 0, 255};
+      for (size_t k = 0; k < c; ++k) v[k] = im.u8[i * c + k];
+      if (c <= 2) v[3] = c == 2 ? v[1] : 255, v[1] = v[2] = v[0];
+      const size_t row = i / w, bottom_first = (size_t(im.height) - 1 - row) * w + i % w;
+      std::copy_n(v, 4, &level.bytes[4 * bottom_first]);
+    }
+    t.levels.push_back(std::move(level));
+  } else {
+    const std::vector<scene::Texel> top_first = texels_of(im, "texture");
+    std::vector<scene::Texel> bottom_first(top_first.size());
+    for (int row = 0; row < im.height; ++row)
+      std::copy_n(&top_first[size_t(row) * w], w, &bottom_first[size_t(im.height - 1 - row) * w]);
+    t.levels.push_back(
+        scene::make_level(im.width, im.height, scene::TexelFormat::Half, bottom_first));
+  }
   scene::build_mipmaps(t);
   return t;
 }

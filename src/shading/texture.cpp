@@ -1,4 +1,5 @@
-// Texture sampling: a Texture (mip chain, linear RGBA, rows bottom to top), a TextureRef (wrap
+// Texture sampling: a Texture (mip chain, RGBA in its storage format, rows bottom to top:
+// scene/texture.h; each texel decoded to linear before it is filtered), a TextureRef (wrap
 // modes, filter, uv transform) and uv in, a linear RGBA value out. Follows OpenGL's rules
 // (GL 4.6 core, section 8.14): nearest picks the texel containing uv, bilinear blends the four
 // texels around uv - half a texel, trilinear blends the two mip levels around lambda = log2 rho,
@@ -38,8 +39,10 @@ int64_t floor_index(double x) {
   return static_cast<int64_t>(std::floor(std::clamp(x, -kMaxCoord, kMaxCoord)));
 }
 
-const scene::Texel& texel(const scene::MipLevel& l, int64_t i, int64_t j) {
-  return l.texels[static_cast<size_t>(j) * static_cast<size_t>(l.width) + static_cast<size_t>(i)];
+// srgb8: the decoding table (linear_from_srgb8_table), looked up once per sample.
+scene::Texel texel(const scene::MipLevel& l, int64_t i, int64_t j, const float* srgb8) {
+  return scene::texel_at(
+      l, static_cast<size_t>(j) * static_cast<size_t>(l.width) + static_cast<size_t>(i), srgb8);
 }
 
 scene::Texel mix(const scene::Texel& a, const scene::Texel& b, float t) {
@@ -47,13 +50,15 @@ scene::Texel mix(const scene::Texel& a, const scene::Texel& b, float t) {
           a.a + (b.a - a.a) * t};
 }
 
-scene::Texel sample_nearest(const scene::MipLevel& l, const scene::TextureRef& ref, Vec2 uv) {
+scene::Texel sample_nearest(const scene::MipLevel& l, const scene::TextureRef& ref, Vec2 uv,
+                            const float* srgb8) {
   const int64_t i = wrap_index(floor_index(double(uv.x) * l.width), l.width, ref.wrap_s);
   const int64_t j = wrap_index(floor_index(double(uv.y) * l.height), l.height, ref.wrap_t);
-  return texel(l, i, j);
+  return texel(l, i, j, srgb8);
 }
 
-scene::Texel sample_bilinear(const scene::MipLevel& l, const scene::TextureRef& ref, Vec2 uv) {
+scene::Texel sample_bilinear(const scene::MipLevel& l, const scene::TextureRef& ref, Vec2 uv,
+                             const float* srgb8) {
   const double x = double(uv.x) * l.width - 0.5, y = double(uv.y) * l.height - 0.5;
   const int64_t i0 = floor_index(x), j0 = floor_index(y);
   const float fx = static_cast<float>(std::clamp(x, -kMaxCoord, kMaxCoord) - double(i0));
@@ -62,8 +67,8 @@ scene::Texel sample_bilinear(const scene::MipLevel& l, const scene::TextureRef& 
                 xb = wrap_index(i0 + 1, l.width, ref.wrap_s);
   const int64_t ya = wrap_index(j0, l.height, ref.wrap_t),
                 yb = wrap_index(j0 + 1, l.height, ref.wrap_t);
-  const scene::Texel lo = mix(texel(l, xa, ya), texel(l, xb, ya), fx);
-  const scene::Texel hi = mix(texel(l, xa, yb), texel(l, xb, yb), fx);
+  const scene::Texel lo = mix(texel(l, xa, ya, srgb8), texel(l, xb, ya, srgb8), fx);
+  const scene::Texel hi = mix(texel(l, xa, yb, srgb8), texel(l, xb, yb, srgb8), fx);
   return mix(lo, hi, fy);
 }
 
@@ -90,11 +95,12 @@ scene::Texel sample(const scene::Texture& tex, const scene::TextureRef& ref, Vec
   if (tex.levels.empty() || !scene::level_ok(tex.levels[0])) return kMagenta;
   if (!std::isfinite(uv.x)) uv.x = 0;
   if (!std::isfinite(uv.y)) uv.y = 0;
+  const float* srgb8 = linear_from_srgb8_table().data();
   switch (ref.filter) {
     case scene::Filter::Nearest:
-      return sample_nearest(tex.levels[0], ref, uv);
+      return sample_nearest(tex.levels[0], ref, uv, srgb8);
     case scene::Filter::Bilinear:
-      return sample_bilinear(tex.levels[0], ref, uv);
+      return sample_bilinear(tex.levels[0], ref, uv, srgb8);
     case scene::Filter::Trilinear:
       break;
   }
@@ -105,9 +111,9 @@ scene::Texel sample(const scene::Texture& tex, const scene::TextureRef& ref, Vec
   const float lambda = std::isfinite(lod) ? std::clamp(lod, 0.0f, top) : (lod > 0 ? top : 0.0f);
   const size_t l0 = static_cast<size_t>(std::floor(lambda));
   const float f = lambda - static_cast<float>(l0);
-  const scene::Texel a = sample_bilinear(tex.levels[l0], ref, uv);
+  const scene::Texel a = sample_bilinear(tex.levels[l0], ref, uv, srgb8);
   if (f <= 0 || l0 + 1 >= usable) return a;
-  return mix(a, sample_bilinear(tex.levels[l0 + 1], ref, uv), f);
+  return mix(a, sample_bilinear(tex.levels[l0 + 1], ref, uv, srgb8), f);
 }
 
 }  // namespace candela::shading

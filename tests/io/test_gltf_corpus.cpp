@@ -105,10 +105,12 @@ TEST(GltfCorpus, BoxTexturedVariantsAreIdentical) {
       ASSERT_EQ(a.size(), b.size());
       ASSERT_GT(a[0].width, 1);
       for (size_t l = 0; l < a.size(); ++l) {
-        ASSERT_EQ(a[l].texels.size(), b[l].texels.size());
-        for (size_t t = 0; t < a[l].texels.size(); ++t) {
-          ASSERT_EQ(a[l].texels[t].r, b[l].texels[t].r);
-          ASSERT_EQ(a[l].texels[t].a, b[l].texels[t].a);
+        ASSERT_EQ(a[l].format, b[l].format);
+        ASSERT_TRUE(scene::level_ok(a[l]) && scene::level_ok(b[l]));
+        ASSERT_EQ(a[l].width * a[l].height, b[l].width * b[l].height);
+        for (size_t t = 0; t < size_t(a[l].width) * size_t(a[l].height); ++t) {
+          ASSERT_EQ(scene::texel_at(a[l], t).r, scene::texel_at(b[l], t).r);
+          ASSERT_EQ(scene::texel_at(a[l], t).a, scene::texel_at(b[l], t).a);
         }
       }
     }

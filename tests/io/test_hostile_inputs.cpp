@@ -140,8 +140,10 @@ TEST(HostileInput, TextureHeadersAreCheckedAgainstDataAndLimits) {
   Budget small(Limits{.max_memory_bytes = 64 * kMiB});
   auto expands = load_texture(zeros, true, &small);
   ASSERT_FALSE(expands);
+  // 32 MiB of 16-bit RGBA from stb_image, 43 MiB of half-float texels with their mips, 16 MiB
+  // for the mip build's float level 1 (117 MiB while texels were floats).
   EXPECT_TRUE(has(expands.error().message,
-                  "texture of 2048x2048 pixels needs 117 MiB, over the "
+                  "texture of 2048x2048 pixels needs 91 MiB, over the "
                   "memory budget of 64 MiB"))
       << expands.error().message;
   Budget enough(Limits{.max_memory_bytes = 256 * kMiB});

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "core/srgb.h"
+#include "io/exr_file.h"
 #include "io/obj.h"
 #include "io/scene_file.h"
 #include "io/texture_file.h"
@@ -38,16 +39,43 @@ TEST(TextureFile, DecodesSrgbFlipsRowsAndBuildsMips) {
   ASSERT_EQ(t->levels.size(), 2u);
   const auto& l = t->levels[0];
   ASSERT_EQ(l.width, 2);
+  // 8-bit storage, decoded at lookup (scene/texture.h).
+  EXPECT_EQ(l.format, scene::TexelFormat::Srgb8);
   // Row 0 is the bottom row of the image: blue, grey.
-  EXPECT_EQ(l.texels[0].b, 1.0f);
-  EXPECT_NEAR(l.texels[1].r, linear_from_srgb(128 / 255.0f), 1e-6f);
-  EXPECT_NEAR(l.texels[1].a, 64 / 255.0f, 1e-6f);  // alpha stays linear
-  EXPECT_EQ(l.texels[2].r, 1.0f);                  // top-left: red
-  EXPECT_EQ(l.texels[3].g, 1.0f);
+  EXPECT_EQ(scene::texel_at(l, 0).b, 1.0f);
+  EXPECT_NEAR(scene::texel_at(l, 1).r, linear_from_srgb(128 / 255.0f), 1e-6f);
+  EXPECT_NEAR(scene::texel_at(l, 1).a, 64 / 255.0f, 1e-6f);  // alpha stays linear
+  EXPECT_EQ(scene::texel_at(l, 2).r, 1.0f);                  // top-left: red
+  EXPECT_EQ(scene::texel_at(l, 3).g, 1.0f);
   auto linear = load_texture(p, false);
   ASSERT_TRUE(linear);
-  EXPECT_NEAR(linear->levels[0].texels[1].r, 128 / 255.0f, 1e-6f);
+  EXPECT_EQ(linear->levels[0].format, scene::TexelFormat::Unorm8);
+  EXPECT_NEAR(scene::texel_at(linear->levels[0], 1).r, 128 / 255.0f, 1e-6f);
   EXPECT_EQ(t->levels[1].width, 1);
+}
+
+// A 16-bit PNG is stored as linear half floats: each texel within half's rounding (2^-11
+// relative) of its value, decoded from sRGB for a colour texture; grey fills r, g and b.
+TEST(TextureFile, SixteenBitImagesAreStoredAsHalfFloats) {
+  const fs::path d = temp_dir("png16");
+  const std::string p = (d / "grey16.png").string();
+  const std::vector<uint16_t> values = {0, 1000, 32768, 65535, 12345, 54321};
+  ASSERT_TRUE(write_png16(p, 3, 2, values));
+  for (const bool srgb : {true, false}) {
+    auto t = load_texture(p, srgb);
+    ASSERT_TRUE(t) << t.error().to_string();
+    const scene::MipLevel& l = t->levels[0];
+    EXPECT_EQ(l.format, scene::TexelFormat::Half);
+    for (int row = 0; row < 2; ++row)
+      for (int x = 0; x < 3; ++x) {
+        const float v = values[size_t(row) * 3 + size_t(x)] / 65535.0f;
+        const float want = srgb ? linear_from_srgb(v) : v;
+        const scene::Texel got = scene::texel_at(l, size_t(1 - row) * 3 + size_t(x));  // flipped
+        EXPECT_NEAR(got.r, want, want * 0x1p-11f + 1e-7f) << srgb << " " << x << "," << row;
+        EXPECT_EQ(got.g, got.r);
+        EXPECT_EQ(got.a, 1.0f);
+      }
+  }
 }
 
 TEST(TextureFile, ErrorsNameTheFile) {
