@@ -12,13 +12,13 @@
 
 namespace candela {
 
+// As a texture, u8 data is kept as bytes (4 a texel, decoded at lookup) and f32 data as half
+// floats (8 a texel; finite values beyond +-65504 are clamped to it).
 struct ImageData {
   int width = 0, height = 0, channels = 0;  // channels 1..4
   std::span<const uint8_t> u8{};            // width * height * channels, or empty
   std::span<const float> f32{};             // or this one (exactly one of the two is set)
   bool srgb = true;                         // u8 colour data is sRGB-encoded
-  // Textures keep u8 data as bytes (4 a texel, decoded at lookup) and f32 data as half floats
-  // (8 a texel; finite values beyond +-65504 are clamped to it).
   std::string name{};                       // for messages and SceneInfo
 };
 
