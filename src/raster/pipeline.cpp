@@ -393,7 +393,8 @@ void drop_planes(Framebuffer& fb, uint32_t added) {
 // The non-photorealistic passes after the surfaces, in their order: hatching replaces the
 // shaded tones, then edges and lines are drawn over it.
 void npr_passes(const scene::Scene& scene, const scene::CameraMatrices& cam, bool ortho,
-                const RasterSettings& settings, Framebuffer& fb, RasterStats& stats) {
+                const RasterSettings& settings, const Mat4& planes_eye_from_world, Framebuffer& fb,
+                RasterStats& stats) {
   const npr::NprSettings& n = settings.npr;
   Stopwatch sw;
   if (n.hatching)
@@ -405,8 +406,8 @@ void npr_passes(const scene::Scene& scene, const scene::CameraMatrices& cam, boo
                                 n.depth_threshold, n.crease_angle_deg),
         n.line_color);
   if (n.lines) {
-    const npr::FeatureLineStats l =
-        npr::draw_feature_lines(scene, cam, ortho, settings.front_face, n, settings.line_clip, fb);
+    const npr::FeatureLineStats l = npr::draw_feature_lines(
+        scene, cam, ortho, settings.front_face, n, settings.line_clip, fb, &planes_eye_from_world);
     stats.npr_silhouettes = l.silhouettes, stats.npr_creases = l.creases;
     stats.npr_boundaries = l.boundaries, stats.npr_line_pixels = l.pixels;
   }
@@ -503,7 +504,7 @@ Result<RasterStats> render(const scene::Scene& scene, const RasterSettings& sett
   frame.finish();
   resolve_samples(fb);
   if (settings.npr.hatching || settings.npr.image_edges || settings.npr.lines)
-    npr_passes(scene, *cam, ortho, settings, fb, stats);
+    npr_passes(scene, *cam, ortho, settings, planes_eye_from_world, fb, stats);
   drop_planes(fb, added_planes);
   if (settings.edges == EdgeMode::Overlay) {
     const WireframeStats w = draw_wireframe(scene, *cam, fb, true, settings.edge_color,

@@ -180,6 +180,28 @@ TEST(FeatureLines, AreNotHiddenByTheirOwnFacesButByWhatIsInFront) {
   EXPECT_EQ(hidden.npr_line_pixels, 0u);
 }
 
+// Lines are cut by the additional clipping planes as the surfaces are: a plane keeping x >= 0
+// leaves the square's outline only on that side (the square spans x in [-1, 1] before its tilt,
+// and the camera looks down -z, so window x < width/2 is world x < 0 near the centre).
+TEST(FeatureLines, AreCutByTheClipPlanesAsTheSurfacesAre) {
+  scene::Scene sc = plane_scene(false);
+  const RasterStats whole = draw_lines(sc, CullMode::None);
+  sc.clip_planes.push_back(scene::ClipPlane{{1, 0, 0, 0}});
+  RasterSettings rs;
+  rs.npr.lines = true;
+  auto fb = make_framebuffer(160, 120);
+  auto st = render(sc, rs, *fb);
+  ASSERT_TRUE(st) << st.error().message;
+  EXPECT_GT(st->npr_line_pixels, 0u);
+  EXPECT_LT(st->npr_line_pixels, whole.npr_line_pixels * 3 / 4);
+  for (int y = 0; y < fb->height; ++y)
+    for (int x = 0; x < fb->width / 2 - 1; ++x) {
+      const size_t i = fb->index(x, y);
+      EXPECT_EQ(fb->r[i], 1.0f) << x << "," << y;  // nothing drawn left of the cut
+      if (fb->r[i] != 1.0f) return;
+    }
+}
+
 TEST(FeatureLines, BadSettingsAreRefusedWithTheirRange) {
   const scene::Scene sc = plane_scene(false);
   auto fb = make_framebuffer(32, 32);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 
+#include "raster/geometry/user_planes.h"
 #include "raster/line_3d.h"
 #include "raster/npr/feature_edges.h"
 
@@ -41,8 +42,11 @@ float window_depth_slope(const Vec4* c, int width, int height) {
 FeatureLineStats draw_feature_lines(const scene::Scene& scene, const scene::CameraMatrices& camera,
                                     bool orthographic, FrontFace front_face,
                                     const NprSettings& settings, LineClip line_clip,
-                                    Framebuffer& fb) {
+                                    Framebuffer& fb, const Mat4* planes_eye_from_world) {
   FeatureLineStats stats;
+  const Mat4& eye_from_world =
+      planes_eye_from_world ? *planes_eye_from_world : camera.view_from_world;
+  const Mat4 world_from_clip = inverse(camera.clip_from_world).value_or(Mat4{});
   const scene::FlattenResult flat = scene::flatten(scene);
   std::vector<std::optional<MeshEdges>> mesh_edges(scene.meshes.size());
   std::vector<Vec4> clip;
@@ -62,6 +66,8 @@ FeatureLineStats draw_feature_lines(const scene::Scene& scene, const scene::Came
     const Vec4 eye = *object_from_view * eye_view;
     const float facing_sign = det3(view_from_object) < 0 ? -winding : winding;
     const Mat4 clip_from_object = camera.clip_from_view * view_from_object;
+    const UserClipPlanes user = clip_space_planes(
+        scene::world_clip_planes(scene, inst.node, eye_from_world), world_from_clip);
     clip.resize(mesh.positions.size());
     for (size_t i = 0; i < mesh.positions.size(); ++i) {
       const Vec3 p = mesh.positions[i];
@@ -80,7 +86,7 @@ FeatureLineStats draw_feature_lines(const scene::Scene& scene, const scene::Came
       const float slope = std::max(face_slope(e.face0), face_slope(e.face1));
       const float offset =
           std::min(kLineOffsetMax, kLineOffsetUnits + (float(w) * 0.5f + 1) * slope);
-      draw_clip_space_line(clip[e.a], clip[e.b], fb.width, fb.height, line_clip,
+      draw_clip_space_line(clip[e.a], clip[e.b], fb.width, fb.height, line_clip, user,
                            [&](int x, int y, double z) {
                              const float zl = static_cast<float>(z) - offset;
                              for (int dy = lo; dy <= hi; ++dy)

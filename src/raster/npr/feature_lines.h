@@ -8,6 +8,8 @@
 // A face seen edge-on (a silhouette's) has a steep slope and so a large offset, but only there;
 // surfaces really in front stay in front. Lines wider than one pixel stamp a width x width
 // square at every pixel of the one-pixel line, each tested alone.
+// Lines are cut by the scene's and nodes' additional clipping planes as the surfaces are
+// (eye-space planes in planes_eye_from_world's eye, the scene camera's; null: the drawn one's).
 // In: scene, camera matrices, settings (width, crease angle, colour, front-face winding), the
 // framebuffer with the surfaces' depth. Out: line pixels in its colour; counts.
 #pragma once
@@ -32,6 +34,7 @@ struct FeatureLineStats {
 
 FeatureLineStats draw_feature_lines(const scene::Scene& scene, const scene::CameraMatrices& camera,
                                     bool orthographic, FrontFace front_face,
-                                    const NprSettings& settings, LineClip clip, Framebuffer& fb);
+                                    const NprSettings& settings, LineClip clip, Framebuffer& fb,
+                                    const Mat4* planes_eye_from_world = nullptr);
 
 }  // namespace candela::raster::npr
