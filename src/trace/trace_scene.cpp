@@ -1,4 +1,5 @@
-// Scene preparation, the two-level queries and hit reconstruction (see trace_scene.h).
+// Scene preparation and the two-level queries (see trace_scene.h); hit reconstruction is
+// surface_point.cpp's.
 // Error bounds follow pbrt-v3 section 3.9: a barycentric point has absolute error
 // gamma(7) * sum |b_i p_i|; a transformed point adds (gamma(3) + 1) |M| e + gamma(3) |M| |p|.
 #include "trace/trace_scene.h"
@@ -12,6 +13,7 @@
 #include "scene/clip_planes.h"
 #include "trace/accel/bvh_build.h"
 #include "trace/accel/intersect_shapes.h"
+#include "trace/affine_columns.h"
 #include "trace/clip_interval.h"
 #include "trace/ray_offset.h"
 #include "trace/surface_shading.h"
@@ -38,33 +40,6 @@ Bounds3 transform_bounds(const Mat4& m, const Bounds3& b) {
   out.lo -= pad;
   out.hi += pad;
   return out;
-}
-
-bool affine_matrix(const Mat4& m) {
-  return m.m[3][0] == 0 && m.m[3][1] == 0 && m.m[3][2] == 0 && m.m[3][3] == 1;
-}
-
-AffineColumns columns(const Mat4& m) {
-  AffineColumns a;
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 4; ++i) a.c[j][i] = i < 3 ? m.m[i][j] : 0;
-  return a;
-}
-
-// transform_point and transform_vector (core/mat4.h) of an affine matrix, inline and with their
-// operations in their order (row i: m0 x + m1 y + m2 z + m3 w), four lanes at once: for a finite
-// point the fourth row gives w = 1 and no division.
-[[gnu::always_inline]] inline Vec3 affine_point(const AffineColumns& m, Vec3 p) {
-  alignas(16) float r[4];
-  for (int i = 0; i < 4; ++i)
-    r[i] = m.c[0][i] * p.x + m.c[1][i] * p.y + m.c[2][i] * p.z + m.c[3][i] * 1.0f;
-  return {r[0], r[1], r[2]};
-}
-[[gnu::always_inline]] inline Vec3 affine_vector(const AffineColumns& m, Vec3 v) {
-  alignas(16) float r[4];
-  for (int i = 0; i < 4; ++i)
-    r[i] = m.c[0][i] * v.x + m.c[1][i] * v.y + m.c[2][i] * v.z + m.c[3][i] * 0.0f;
-  return {r[0], r[1], r[2]};
 }
 
 // The ray in instance ti's object space.
@@ -111,18 +86,6 @@ void refit_top(TraceScene& s) {
   }
 }
 
-Vec3 transform_point_error(const Mat4& m, Vec3 p, Vec3 e) {
-  Vec3 out;
-  for (int i = 0; i < 3; ++i) {
-    const float* r = m.m[i];
-    out[i] =
-        (gamma(3) + 1) * (std::fabs(r[0]) * e.x + std::fabs(r[1]) * e.y + std::fabs(r[2]) * e.z) +
-        gamma(3) * (std::fabs(r[0] * p.x) + std::fabs(r[1] * p.y) + std::fabs(r[2] * p.z) +
-                    std::fabs(r[3]));
-  }
-  return out;
-}
-
 }  // namespace
 
 Result<TraceScene> build_trace_scene(const scene::Scene& sc, AccelKind accel, bool tessellate,
@@ -164,9 +127,9 @@ Result<TraceScene> build_trace_scene(const scene::Scene& sc, AccelKind accel, bo
     ti.normal_from_object = normal_matrix(inst.world_from_object);
     ti.affine = affine_matrix(ti.object_from_world);
     ti.world_affine = affine_matrix(ti.world_from_object) && affine_matrix(ti.normal_from_object);
-    ti.object_cols = columns(ti.object_from_world);
-    ti.world_cols = columns(ti.world_from_object);
-    ti.normal_cols = columns(ti.normal_from_object);
+    ti.object_cols = affine_columns(ti.object_from_world);
+    ti.world_cols = affine_columns(ti.world_from_object);
+    ti.normal_cols = affine_columns(ti.normal_from_object);
     ti.mesh = inst.mesh;
     ti.node = inst.node;
     const scene::WorldClipPlanes planes = scene::world_clip_planes(sc, inst.node, eye_from_world);
@@ -249,9 +212,9 @@ Status move_instances(TraceScene& s, const std::vector<Mat4>& world_from_object)
     ti.normal_from_object = normal_matrix(world_from_object[i]);
     ti.affine = affine_matrix(ti.object_from_world);
     ti.world_affine = affine_matrix(ti.world_from_object) && affine_matrix(ti.normal_from_object);
-    ti.object_cols = columns(ti.object_from_world);
-    ti.world_cols = columns(ti.world_from_object);
-    ti.normal_cols = columns(ti.normal_from_object);
+    ti.object_cols = affine_columns(ti.object_from_world);
+    ti.world_cols = affine_columns(ti.world_from_object);
+    ti.normal_cols = affine_columns(ti.normal_from_object);
   }
   refit_top(s);
   return {};
@@ -441,79 +404,6 @@ bool occluded(const TraceScene& s, const Ray& ray) {
     if (sp == 0) return false;
     i = stack[--sp];
   }
-}
-
-SurfacePoint surface_point(const TraceScene& s, const Ray& /*ray: its shape hits keep it*/,
-                           const SceneHit& hit) {
-  const TraceInstance& ti = s.instances[hit.instance];
-  SurfacePoint sp;
-  sp.material = ti.material;
-  sp.textured = ti.textured;
-  Vec3 p_obj, err_obj, ng_obj, ns_obj;
-  if (hit.triangle == kNoHit) {
-    const ShapeSurface ss =
-        shape_surface(ti.shape, hit.o_object, hit.d_object, hit.t_object, ti.textured);
-    p_obj = ss.p, err_obj = ss.p_error, ng_obj = ss.n, ns_obj = ss.n;
-    sp.uv = ss.uv;
-    if (ti.textured) {
-      sp.dpdu = transform_vector(ti.world_from_object, ss.dpdu);
-      sp.dpdv = transform_vector(ti.world_from_object, ss.dpdv);
-    }
-  } else {
-    const scene::Mesh& m = s.scene->meshes[ti.mesh];
-    const uint32_t* idx = &m.indices[3 * size_t(hit.triangle)];
-    const Vec3 p0 = m.positions[idx[0]], p1 = m.positions[idx[1]], p2 = m.positions[idx[2]];
-    p_obj = p0 * hit.b0 + p1 * hit.b1 + p2 * hit.b2;
-    err_obj = (abs(p0 * hit.b0) + abs(p1 * hit.b1) + abs(p2 * hit.b2)) * gamma(7);
-    // The watertight test accepts any computed t > 0, and its t rounds by about gamma(32) of
-    // the vertices' distance from the origin: a ray leaving the triangle must start further
-    // off it than that, on every axis (the edge may lie on a coordinate plane).
-    const Vec3 reach = max(abs(p0 - p_obj), max(abs(p1 - p_obj), abs(p2 - p_obj)));
-    const float test_error = gamma(32) * max_component(reach);
-    err_obj = max(err_obj, Vec3{test_error, test_error, test_error});
-    ng_obj = cross(p1 - p0, p2 - p0);
-    ns_obj = ng_obj;
-    if (m.normals.size() == m.positions.size()) {
-      const Vec3 n =
-          m.normals[idx[0]] * hit.b0 + m.normals[idx[1]] * hit.b1 + m.normals[idx[2]] * hit.b2;
-      if (dot(n, n) > 0 && is_finite(n)) ns_obj = n;  // zero-length normals: the face normal
-    }
-    if (m.colors.size() == m.positions.size())
-      sp.vertex_color =
-          m.colors[idx[0]] * hit.b0 + m.colors[idx[1]] * hit.b1 + m.colors[idx[2]] * hit.b2;
-    if (m.uvs.size() == m.positions.size()) {
-      const Vec2 uv0 = m.uvs[idx[0]], uv1 = m.uvs[idx[1]], uv2 = m.uvs[idx[2]];
-      sp.uv = uv0 * hit.b0 + uv1 * hit.b1 + uv2 * hit.b2;
-      if (ti.textured) {  // the per-triangle dP/du, dP/dv from the position and uv edges
-        const Vec3 e1 = p1 - p0, e2 = p2 - p0;
-        const Vec2 d1 = uv1 - uv0, d2 = uv2 - uv0;
-        const float det = d1.x * d2.y - d1.y * d2.x;
-        if (det != 0 && std::isfinite(1 / det)) {
-          const float inv = 1 / det;
-          sp.dpdu = transform_vector(ti.world_from_object, (e1 * d2.y - e2 * d1.y) * inv);
-          sp.dpdv = transform_vector(ti.world_from_object, (e2 * d1.x - e1 * d2.x) * inv);
-        }
-      }
-    }
-  }
-  sp.p_object = p_obj;
-  if (ti.world_affine) {
-    sp.p = affine_point(ti.world_cols, p_obj);
-    sp.ng = normalize(affine_vector(ti.normal_cols, ng_obj));
-    // Shapes and flat triangles: one normal, transformed once.
-    sp.ns = ns_obj == ng_obj ? sp.ng : normalize(affine_vector(ti.normal_cols, ns_obj));
-  } else {
-    sp.p = transform_point(ti.world_from_object, p_obj);
-    sp.ng = normalize(transform_vector(ti.normal_from_object, ng_obj));
-    sp.ns = normalize(transform_vector(ti.normal_from_object, ns_obj));
-  }
-  // A ray leaving from near sp.p is intersected in object space: its origin's rounding on the
-  // way back (object_from_world) counts as error of this point too.
-  err_obj += transform_point_error(ti.object_from_world, sp.p, Vec3{});
-  sp.p_error = transform_point_error(ti.world_from_object, p_obj, err_obj);
-  if (!(dot(sp.ns, sp.ns) > 0.5f)) sp.ns = sp.ng;
-  if (dot(sp.ns, sp.ng) < 0) sp.ns = -sp.ns;  // winding decides the orientation
-  return sp;
 }
 
 }  // namespace candela::trace
