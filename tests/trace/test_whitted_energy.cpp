@@ -67,6 +67,8 @@ scene::Scene furnace_scene() {
   return sc;
 }
 
+// The prepared scene points into `sc`, which must outlive it (a temporary would not).
+TraceScene prepare(const scene::Scene&&) = delete;
 TraceScene prepare(const scene::Scene& sc) {
   parallel::Executor executor(1);
   auto ts = build_trace_scene(sc, AccelKind::Bvh, false, executor);
@@ -167,7 +169,8 @@ void expect_near(Color a, Color b, float tol) {
 }  // namespace
 
 TEST(WhittedShadows, FilteredThroughASlabIsTransmissionTimesBeerLambert) {
-  const TraceScene ts = prepare(slab_scene(true));
+  const scene::Scene sc = slab_scene(true);
+  const TraceScene ts = prepare(sc);
   Ray to_sun;  // directional: unit d, unbounded
   to_sun.o = {0.3f, -0.2f, 1e-4f}, to_sun.d = {0, 0, 1}, to_sun.t_max = kInfinity;
   Ray to_point;  // point light at z = 3: d unnormalised, t_max 1
