@@ -32,38 +32,35 @@ Image8 encode_srgb8(int width, int height, PixelFn&& pixel) {
   return img;
 }
 
-// Straight (not premultiplied) colour and linear alpha: PixelFn(x, y, alpha) returns the Color
-// and sets alpha.
-template <class PixelFn>
-Image8 encode_srgb8_alpha(int width, int height, PixelFn&& pixel) {
+// Four 8-bit channels: the colour's three through `encode`, alpha through unorm8_from_linear.
+template <class Encode, class PixelFn>
+Image8 encode8_alpha(int width, int height, Encode&& encode, PixelFn&& pixel) {
   Image8 img{width, height, 4, std::vector<uint8_t>(size_t(width) * size_t(height) * 4)};
   uint8_t* out = img.pixels.data();
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x, out += 4) {
       float alpha = 1;
       const Color c = pixel(x, y, alpha);
-      out[0] = srgb8_from_linear(c.x), out[1] = srgb8_from_linear(c.y),
-      out[2] = srgb8_from_linear(c.z);
+      out[0] = encode(c.x), out[1] = encode(c.y), out[2] = encode(c.z);
       out[3] = unorm8_from_linear(alpha);
     }
   return img;
+}
+
+// Straight (not premultiplied) colour and linear alpha: PixelFn(x, y, alpha) returns the Color
+// and sets alpha.
+template <class PixelFn>
+Image8 encode_srgb8_alpha(int width, int height, PixelFn&& pixel) {
+  return encode8_alpha(
+      width, height, [](float v) { return srgb8_from_linear(v); }, pixel);
 }
 
 // Colour already encoded (sRGB code values in [0, 1], e.g. composited in sRGB) and alpha: each
 // channel to round(255 v), as unorm8_from_linear. PixelFn as encode_srgb8_alpha's.
 template <class PixelFn>
 Image8 encode_unorm8_alpha(int width, int height, PixelFn&& pixel) {
-  Image8 img{width, height, 4, std::vector<uint8_t>(size_t(width) * size_t(height) * 4)};
-  uint8_t* out = img.pixels.data();
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x, out += 4) {
-      float alpha = 1;
-      const Color c = pixel(x, y, alpha);
-      out[0] = unorm8_from_linear(c.x), out[1] = unorm8_from_linear(c.y),
-      out[2] = unorm8_from_linear(c.z);
-      out[3] = unorm8_from_linear(alpha);
-    }
-  return img;
+  return encode8_alpha(
+      width, height, [](float v) { return unorm8_from_linear(v); }, pixel);
 }
 
 }  // namespace candela::color

@@ -55,11 +55,13 @@ bool clip_line_homogeneous_cohen_sutherland(Vec4& a, Vec4& b) {
   return (ca | cb) == 0;
 }
 
-bool clip_line_user_planes(const UserClipPlanes& user, Vec4& a, Vec4& b) {
+// Liang-Barsky's parametric cut of the segment a-b by `count` half-spaces, distance(k, p) >= 0
+// inside: shared by the frustum's six planes and the additional clipping planes.
+template <class Distance>
+bool cut_segment(int count, Distance&& distance, Vec4& a, Vec4& b) {
   double t0 = 0, t1 = 1;
-  for (int k = 0; k < user.count; ++k) {
-    const double da = user_clip_distance(user.plane[k], a);
-    const double db = user_clip_distance(user.plane[k], b);
+  for (int k = 0; k < count; ++k) {
+    const double da = distance(k, a), db = distance(k, b);
     if (!(da == da) || !(db == db)) return false;
     if (da < 0 && db < 0) return false;
     if (da >= 0 && db >= 0) continue;
@@ -76,26 +78,16 @@ bool clip_line_user_planes(const UserClipPlanes& user, Vec4& a, Vec4& b) {
   return true;
 }
 
+bool clip_line_user_planes(const UserClipPlanes& user, Vec4& a, Vec4& b) {
+  return cut_segment(
+      user.count, [&](int k, const Vec4& p) { return user_clip_distance(user.plane[k], p); }, a, b);
+}
+
 bool clip_line_homogeneous_liang_barsky(Vec4& a, Vec4& b) {
   if (!is_finite(a) || !is_finite(b)) return false;
   if (clip_outcode(a) == 0 && clip_outcode(b) == 0) return true;
-  double t0 = 0, t1 = 1;
-  for (int i = 0; i < 6; ++i) {
-    const double da = homogeneous_distance(a, i), db = homogeneous_distance(b, i);
-    if (!(da == da) || !(db == db)) return false;
-    if (da < 0 && db < 0) return false;
-    if (da >= 0 && db >= 0) continue;
-    const double t = da / (da - db);
-    if (da < 0)
-      t0 = std::fmax(t0, t);
-    else
-      t1 = std::fmin(t1, t);
-    if (t0 > t1) return false;
-  }
-  const Vec4 a0 = a;
-  if (t0 > 0) a = lerp4(a0, b, t0);
-  if (t1 < 1) b = lerp4(a0, b, t1);
-  return true;
+  return cut_segment(
+      6, [](int i, const Vec4& p) { return homogeneous_distance(p, i); }, a, b);
 }
 
 }  // namespace candela::raster
